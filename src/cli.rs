@@ -1,0 +1,56 @@
+//! Command-line types (clap). Nothing here computes.
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// Designs and checks the power-coupling device of a dual-motor tracked vehicle's steering
+/// system: load cases, coupling modes, NGW gear set, ISO 6336 rating, clutches and brake.
+#[derive(Debug, Parser)]
+#[command(name = "coupler-design", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Output format of `loads` and `check`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Tables for a terminal.
+    Text,
+    /// One JSON document (see docs/json.md).
+    Json,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Load cases (analogue of Table 3) and coupling (analogue of Table 6).
+    Loads {
+        /// The design file (TOML).
+        design: PathBuf,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+    /// Runs every stage and prints the verdict; exit 0 pass, 1 a check fails, 2 bad input.
+    Check {
+        /// The design file (TOML).
+        design: PathBuf,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Cli;
+    use clap::CommandFactory;
+
+    #[test]
+    fn clap_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+}

@@ -1,0 +1,466 @@
+//! A reader over a parsed TOML table that collects every problem in one pass.
+//!
+//! serde's `deny_unknown_fields` stops at the first problem and cannot suggest the nearest key,
+//! so the design file is read key by key: each read records the key as known, checks its type
+//! and range, and files a [`Problem`] instead of returning early. `finish` then reports every key
+//! that no read asked for, with the nearest valid key suggested.
+
+use std::cell::RefCell;
+use std::fmt;
+
+use toml::{Table, Value};
+
+/// One problem found in a design file: the dotted key, the value as written, and what is allowed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    /// Dotted TOML key, such as `vehicle.mass_kg` or `load_cases[2].radius_m`.
+    pub key: String,
+    /// The value as written in the file, when there is one.
+    pub value: Option<String>,
+    /// What is wrong and what is allowed.
+    pub message: String,
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.value {
+            Some(v) => write!(f, "{} = {}: {}", self.key, v, self.message),
+            None => write!(f, "{}: {}", self.key, self.message),
+        }
+    }
+}
+
+/// An allowed interval for a number; `None` ends are open to infinity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    lo: Option<(f64, bool)>,
+    hi: Option<(f64, bool)>,
+}
+
+impl Range {
+    /// x > lo
+    pub const fn gt(lo: f64) -> Self {
+        Range { lo: Some((lo, false)), hi: None }
+    }
+    /// x >= lo
+    pub const fn ge(lo: f64) -> Self {
+        Range { lo: Some((lo, true)), hi: None }
+    }
+    /// lo < x <= hi
+    pub const fn gt_le(lo: f64, hi: f64) -> Self {
+        Range { lo: Some((lo, false)), hi: Some((hi, true)) }
+    }
+    /// lo <= x <= hi
+    pub const fn ge_le(lo: f64, hi: f64) -> Self {
+        Range { lo: Some((lo, true)), hi: Some((hi, true)) }
+    }
+    /// lo < x < hi
+    pub const fn gt_lt(lo: f64, hi: f64) -> Self {
+        Range { lo: Some((lo, false)), hi: Some((hi, false)) }
+    }
+    /// lo <= x < hi
+    pub const fn ge_lt(lo: f64, hi: f64) -> Self {
+        Range { lo: Some((lo, true)), hi: Some((hi, false)) }
+    }
+
+    /// Whether `x` lies in the range.
+    pub fn contains(&self, x: f64) -> bool {
+        let lo_ok = match self.lo {
+            None => true,
+            Some((l, true)) => x >= l,
+            Some((l, false)) => x > l,
+        };
+        let hi_ok = match self.hi {
+            None => true,
+            Some((h, true)) => x <= h,
+            Some((h, false)) => x < h,
+        };
+        lo_ok && hi_ok
+    }
+}
+
+impl fmt::Display for Range {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.lo, self.hi) {
+            (None, None) => write!(f, "any finite number"),
+            (Some((l, incl)), None) => write!(f, "{} {}", if incl { ">=" } else { ">" }, l),
+            (None, Some((h, incl))) => write!(f, "{} {}", if incl { "<=" } else { "<" }, h),
+            (Some((l, li)), Some((h, hi))) => write!(
+                f,
+                "{}{}, {}{}",
+                if li { "[" } else { "(" },
+                l,
+                h,
+                if hi { "]" } else { ")" }
+            ),
+        }
+    }
+}
+
+/// Collects problems and the keys that fell back to their defaults.
+#[derive(Debug, Default)]
+pub struct Reader {
+    problems: RefCell<Vec<Problem>>,
+    defaulted: RefCell<Vec<String>>,
+}
+
+impl Reader {
+    /// Files a problem.
+    pub fn problem(&self, key: impl Into<String>, value: Option<&Value>, message: impl Into<String>) {
+        self.problems.borrow_mut().push(Problem {
+            key: key.into(),
+            value: value.map(show_value),
+            message: message.into(),
+        });
+    }
+
+    /// Whether any problem has been filed so far.
+    pub fn has_problems(&self) -> bool {
+        !self.problems.borrow().is_empty()
+    }
+
+    /// The problems and defaulted keys, in the order found.
+    pub fn into_parts(self) -> (Vec<Problem>, Vec<String>) {
+        (self.problems.into_inner(), self.defaulted.into_inner())
+    }
+
+    /// A view of a table at a dotted prefix.
+    pub fn section<'r, 't>(&'r self, prefix: &str, table: Option<&'t Table>) -> Section<'r, 't> {
+        Section { reader: self, prefix: prefix.to_string(), table, known: RefCell::new(Vec::new()) }
+    }
+}
+
+/// Shows a TOML value the way the user wrote it (strings quoted, tables abbreviated).
+pub fn show_value(v: &Value) -> String {
+    match v {
+        Value::Table(_) => "{ ... }".to_string(),
+        Value::Array(a) if a.len() > 6 => format!("[{} items]", a.len()),
+        other => other.to_string(),
+    }
+}
+
+fn type_name(v: &Value) -> &'static str {
+    match v {
+        Value::String(_) => "a string",
+        Value::Integer(_) => "an integer",
+        Value::Float(_) => "a float",
+        Value::Boolean(_) => "a boolean",
+        Value::Datetime(_) => "a date-time",
+        Value::Array(_) => "an array",
+        Value::Table(_) => "a table",
+    }
+}
+
+/// One table of the design file, read key by key.
+pub struct Section<'r, 't> {
+    reader: &'r Reader,
+    prefix: String,
+    table: Option<&'t Table>,
+    known: RefCell<Vec<String>>,
+}
+
+impl<'r, 't> Section<'r, 't> {
+    /// The dotted key of `key` in this section.
+    pub fn key(&self, key: &str) -> String {
+        if self.prefix.is_empty() { key.to_string() } else { format!("{}.{}", self.prefix, key) }
+    }
+
+    /// Whether the section exists in the file.
+    pub fn present(&self) -> bool {
+        self.table.is_some()
+    }
+
+    /// Whether the file sets `key` (and records it as known).
+    pub fn has(&self, key: &str) -> bool {
+        self.get(key).is_some()
+    }
+
+    /// The reader behind this section, for cross-field problems.
+    pub fn reader(&self) -> &'r Reader {
+        self.reader
+    }
+
+    fn get(&self, key: &str) -> Option<&'t Value> {
+        self.known.borrow_mut().push(key.to_string());
+        self.table.and_then(|t| t.get(key))
+    }
+
+    /// The raw value of `key`, for messages about cross-field problems.
+    pub fn raw(&self, key: &str) -> Option<&'t Value> {
+        self.table.and_then(|t| t.get(key))
+    }
+
+    fn number(&self, key: &str, v: &Value, range: Range) -> Option<f64> {
+        let x = match v {
+            Value::Float(x) => *x,
+            Value::Integer(i) => *i as f64,
+            other => {
+                self.reader.problem(
+                    self.key(key),
+                    Some(v),
+                    format!("expected a number {range}, found {}", type_name(other)),
+                );
+                return None;
+            }
+        };
+        if !x.is_finite() {
+            self.reader.problem(self.key(key), Some(v), format!("must be a finite number {range}"));
+            return None;
+        }
+        if !range.contains(x) {
+            self.reader.problem(self.key(key), Some(v), format!("out of range; allowed {range}"));
+            return None;
+        }
+        Some(x)
+    }
+
+    /// A required number in `range`.
+    pub fn f64_req(&self, key: &str, range: Range) -> Option<f64> {
+        match self.get(key) {
+            Some(v) => self.number(key, v, range),
+            None => {
+                self.reader.problem(self.key(key), None, format!("missing; a number {range} is required"));
+                None
+            }
+        }
+    }
+
+    /// An optional number in `range`.
+    pub fn f64_opt(&self, key: &str, range: Range) -> Option<f64> {
+        self.get(key).and_then(|v| self.number(key, v, range))
+    }
+
+    /// A number in `range` with a documented default. A bad value yields the default so that
+    /// later checks still run; the problem is filed all the same.
+    pub fn f64_or(&self, key: &str, default: f64, range: Range) -> f64 {
+        match self.get(key) {
+            Some(v) => self.number(key, v, range).unwrap_or(default),
+            None => {
+                self.reader.defaulted.borrow_mut().push(format!("{} = {}", self.key(key), default));
+                default
+            }
+        }
+    }
+
+    fn integer(&self, key: &str, v: &Value, lo: i64, hi: i64) -> Option<u32> {
+        match v {
+            Value::Integer(i) if (lo..=hi).contains(i) => Some(*i as u32),
+            Value::Integer(_) => {
+                self.reader.problem(self.key(key), Some(v), format!("out of range; allowed {lo} to {hi}"));
+                None
+            }
+            other => {
+                self.reader.problem(
+                    self.key(key),
+                    Some(v),
+                    format!("expected a whole number from {lo} to {hi}, found {}", type_name(other)),
+                );
+                None
+            }
+        }
+    }
+
+    /// An optional whole number in lo..=hi.
+    pub fn u32_opt(&self, key: &str, lo: i64, hi: i64) -> Option<u32> {
+        self.get(key).and_then(|v| self.integer(key, v, lo, hi))
+    }
+
+    /// A whole number in lo..=hi with a default.
+    pub fn u32_or(&self, key: &str, default: u32, lo: i64, hi: i64) -> u32 {
+        match self.get(key) {
+            Some(v) => self.integer(key, v, lo, hi).unwrap_or(default),
+            None => {
+                self.reader.defaulted.borrow_mut().push(format!("{} = {}", self.key(key), default));
+                default
+            }
+        }
+    }
+
+    /// A boolean with a default.
+    pub fn bool_or(&self, key: &str, default: bool) -> bool {
+        match self.get(key) {
+            Some(Value::Boolean(b)) => *b,
+            Some(v) => {
+                self.reader.problem(
+                    self.key(key),
+                    Some(v),
+                    format!("expected true or false, found {}", type_name(v)),
+                );
+                default
+            }
+            None => {
+                self.reader.defaulted.borrow_mut().push(format!("{} = {}", self.key(key), default));
+                default
+            }
+        }
+    }
+
+    /// A string, or `default` when absent.
+    pub fn string_or(&self, key: &str, default: &str) -> String {
+        match self.get(key) {
+            Some(Value::String(s)) => s.clone(),
+            Some(v) => {
+                self.reader.problem(self.key(key), Some(v), format!("expected a string, found {}", type_name(v)));
+                default.to_string()
+            }
+            None => default.to_string(),
+        }
+    }
+
+    /// An optional string.
+    pub fn string_opt(&self, key: &str) -> Option<String> {
+        match self.get(key) {
+            Some(Value::String(s)) => Some(s.clone()),
+            Some(v) => {
+                self.reader.problem(self.key(key), Some(v), format!("expected a string, found {}", type_name(v)));
+                None
+            }
+            None => None,
+        }
+    }
+
+    /// One of `choices`; `default` when absent (None makes the key required).
+    pub fn choice(&self, key: &str, choices: &[&'static str], default: Option<&'static str>) -> Option<&'static str> {
+        let allowed = choices.iter().map(|c| format!("\"{c}\"")).collect::<Vec<_>>().join(", ");
+        match self.get(key) {
+            Some(Value::String(s)) => match choices.iter().find(|c| **c == s.as_str()) {
+                Some(c) => Some(c),
+                None => {
+                    let v = Value::String(s.clone());
+                    let hint = nearest(s, choices.iter().copied())
+                        .map(|n| format!("; did you mean \"{n}\"?"))
+                        .unwrap_or_default();
+                    self.reader.problem(self.key(key), Some(&v), format!("allowed {allowed}{hint}"));
+                    default
+                }
+            },
+            Some(v) => {
+                self.reader.problem(self.key(key), Some(v), format!("expected one of {allowed}, found {}", type_name(v)));
+                default
+            }
+            None => match default {
+                Some(d) => {
+                    self.reader.defaulted.borrow_mut().push(format!("{} = \"{}\"", self.key(key), d));
+                    Some(d)
+                }
+                None => {
+                    self.reader.problem(self.key(key), None, format!("missing; one of {allowed} is required"));
+                    None
+                }
+            },
+        }
+    }
+
+    /// A sub-table; absent gives an empty section (its required keys then report as missing).
+    pub fn table(&self, key: &str) -> Section<'r, 't> {
+        let sub = match self.get(key) {
+            Some(Value::Table(t)) => Some(t),
+            Some(v) => {
+                self.reader.problem(self.key(key), Some(v), format!("expected a table [{}], found {}", self.key(key), type_name(v)));
+                None
+            }
+            None => None,
+        };
+        self.reader.section(&self.key(key), sub)
+    }
+
+    /// An array of tables `[[key]]`; each element is a section named `key[i]`.
+    pub fn tables(&self, key: &str) -> Vec<Section<'r, 't>> {
+        match self.get(key) {
+            Some(Value::Array(items)) => items
+                .iter()
+                .enumerate()
+                .filter_map(|(i, item)| {
+                    let name = format!("{}[{}]", self.key(key), i);
+                    match item {
+                        Value::Table(t) => Some(self.reader.section(&name, Some(t))),
+                        other => {
+                            self.reader.problem(name, Some(other), format!("expected a table, found {}", type_name(other)));
+                            None
+                        }
+                    }
+                })
+                .collect(),
+            Some(v) => {
+                self.reader.problem(self.key(key), Some(v), format!("expected an array of tables [[{}]], found {}", self.key(key), type_name(v)));
+                Vec::new()
+            }
+            None => Vec::new(),
+        }
+    }
+
+    /// Reports every key of the section that no read asked for, with the nearest known key.
+    pub fn finish(&self) {
+        let Some(table) = self.table else { return };
+        let known = self.known.borrow();
+        for (k, v) in table {
+            if known.iter().any(|n| n == k) {
+                continue;
+            }
+            let msg = match nearest(k, known.iter().map(String::as_str)) {
+                Some(n) => format!("unknown key; did you mean {}?", self.key(n)),
+                None => {
+                    let mut names: Vec<&str> = known.iter().map(String::as_str).collect();
+                    names.sort_unstable();
+                    names.dedup();
+                    format!("unknown key; allowed keys here: {}", names.join(", "))
+                }
+            };
+            self.reader.problem(self.key(k), Some(v), msg);
+        }
+    }
+}
+
+/// The candidate nearest to `word` by edit distance, when it is close enough to be a typo.
+pub fn nearest<'a>(word: &str, candidates: impl Iterator<Item = &'a str>) -> Option<&'a str> {
+    let limit = (word.chars().count() / 3).max(2);
+    candidates
+        .map(|c| (levenshtein(&word.to_lowercase(), &c.to_lowercase()), c))
+        .filter(|(d, c)| *d <= limit || c.starts_with(word) || word.starts_with(*c))
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
+}
+
+/// Levenshtein edit distance (insertions, deletions, substitutions), over chars.
+pub fn levenshtein(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != *cb);
+            cur[j + 1] = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edit_distance_by_hand() {
+        // kitten -> sitting: substitute k/s, e/i, insert g = 3 (the textbook example).
+        assert_eq!(levenshtein("kitten", "sitting"), 3);
+        assert_eq!(levenshtein("tread", "tread_m"), 2);
+        assert_eq!(levenshtein("", "abc"), 3);
+    }
+
+    #[test]
+    fn nearest_key_is_suggested() {
+        let keys = ["tread_m", "mass_kg", "sprocket_radius_m"];
+        assert_eq!(nearest("tread", keys.iter().copied()), Some("tread_m"));
+        assert_eq!(nearest("mass_g", keys.iter().copied()), Some("mass_kg"));
+        assert_eq!(nearest("colour", keys.iter().copied()), None);
+    }
+
+    #[test]
+    fn range_display_and_contains() {
+        assert_eq!(Range::gt_le(0.0, 1.0).to_string(), "(0, 1]");
+        assert!(Range::gt_le(0.0, 1.0).contains(1.0));
+        assert!(!Range::gt_le(0.0, 1.0).contains(0.0));
+        assert_eq!(Range::gt(0.0).to_string(), "> 0");
+    }
+}

@@ -1,0 +1,83 @@
+//! Error types, one enum per stage, and the top-level [`Error`] that `main` maps to exit codes.
+//!
+//! Messages are lowercase, carry no trailing period, and say what to do: the file, the dotted
+//! TOML key, the value and what is allowed.
+
+use thiserror::Error;
+
+use crate::design::reader::Problem;
+
+/// Problems reading or validating a design file (exit code 2).
+#[derive(Debug, Error)]
+pub enum DesignError {
+    /// The file could not be read.
+    #[error("{path}: cannot read the design file")]
+    Io {
+        /// Path as given on the command line.
+        path: String,
+        /// The operating system's reason.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML; `message` keeps the toml crate's block (line, column, caret).
+    #[error("{path}: {message}")]
+    Syntax {
+        /// Path as given.
+        path: String,
+        /// The parser's message with its line, column and caret block.
+        message: String,
+    },
+    /// The file parsed but some values are missing, unknown, of the wrong type or out of range.
+    #[error("{}", show_problems(.path, .problems))]
+    Invalid {
+        /// Path as given.
+        path: String,
+        /// Every problem found, in file order.
+        problems: Vec<Problem>,
+    },
+}
+
+fn show_problems(path: &str, problems: &[Problem]) -> String {
+    let mut out = String::new();
+    for p in problems {
+        out.push_str(&format!("{path}: {p}\n"));
+    }
+    let n = problems.len();
+    out.push_str(&format!("{n} problem{} in {path}", if n == 1 { "" } else { "s" }));
+    out
+}
+
+/// Problems with the command line that clap cannot see (exit code 2).
+#[derive(Debug, Error)]
+pub enum UsageError {
+    /// A flag's value is outside what is allowed.
+    #[error("{flag} {value}: {message}")]
+    BadFlag {
+        /// The flag as typed.
+        flag: String,
+        /// The value given.
+        value: String,
+        /// What is allowed.
+        message: String,
+    },
+}
+
+/// Any error the library returns; every one of them means exit code 2.
+#[derive(Debug, Error)]
+pub enum Error {
+    /// The design file.
+    #[error(transparent)]
+    Design(#[from] DesignError),
+    /// The command line.
+    #[error(transparent)]
+    Usage(#[from] UsageError),
+    /// Writing an output file.
+    #[error("{path}: cannot write")]
+    Write {
+        /// The output path.
+        path: String,
+        /// The operating system's reason.
+        #[source]
+        source: std::io::Error,
+    },
+}

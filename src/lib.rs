@@ -1,0 +1,85 @@
+//! coupler-design: designs and checks the power-coupling device of a dual-motor tracked
+//! vehicle's steering system (Zhai, Huang, Kavuma, Energies 2017).
+//!
+//! The pipeline runs one way: design file → validated [`design::Design`] → load cases
+//! ([`vehicle::steering`]) → coupling judgement and device torques ([`vehicle::coupling`]) →
+//! verdict → report. [`analyse`] runs it; nothing here prints.
+
+pub mod design;
+pub mod error;
+pub mod report;
+pub mod units;
+pub mod vehicle;
+
+use serde::Serialize;
+
+use design::Design;
+use vehicle::coupling::{self, CaseCoupling, Devices};
+use vehicle::steering::{self, LoadCase};
+
+/// One pass or fail judgement of the verdict.
+#[derive(Debug, Clone, Serialize)]
+pub struct Check {
+    /// What is checked.
+    pub name: String,
+    /// Whether it passes.
+    pub pass: bool,
+    /// The figures behind the judgement.
+    pub detail: String,
+}
+
+/// Everything the pipeline computes for one design.
+#[derive(Debug, Clone, Serialize)]
+pub struct Analysis {
+    /// The validated design.
+    pub design: Design,
+    /// R0 of Eq. (7), when it exists.
+    pub r0_m: Option<f64>,
+    /// Load cases (the analogue of Table 3).
+    pub load_cases: Vec<LoadCase>,
+    /// Coupling of each load case (the analogue of Table 6).
+    pub couplings: Vec<CaseCoupling>,
+    /// Device torques (section 3.4).
+    pub devices: Devices,
+    /// Every check of the verdict.
+    pub checks: Vec<Check>,
+    /// Notes: limits applied, methods outside their range, differences from the paper.
+    pub notes: Vec<String>,
+}
+
+impl Analysis {
+    /// Whether every check passes.
+    pub fn pass(&self) -> bool {
+        self.checks.iter().all(|c| c.pass)
+    }
+}
+
+/// Runs the whole pipeline on a validated design.
+pub fn analyse(design: Design) -> Analysis {
+    let load_cases = steering::load_cases(&design);
+    let couplings = coupling::couple(&design, &load_cases);
+    let devices = coupling::devices(&couplings);
+    let mut notes = design.notes.clone();
+    let ratio = 1.0 + design.planetary.k();
+    if (ratio / design.vehicle.drive_ratio - 1.0).abs() > 0.005 {
+        notes.push(format!(
+            "vehicle.drive_ratio = {} differs from the planetary stage's ratio {:.4} by more than 0.5 %; the load cases use the drive ratio, the coupling uses the stage",
+            design.vehicle.drive_ratio, ratio
+        ));
+    }
+    let mut checks = Vec::new();
+    for c in &couplings {
+        notes.extend(c.notes.iter().cloned());
+        let detail = if c.met() {
+            format!("met; outer coupling {}, inner {}", c.outer.mode.as_str(), c.inner.mode.as_str())
+        } else {
+            format!(
+                "short: outer {:.1} N·m / {:.1} kW, inner {:.1} N·m / {:.1} kW",
+                c.outer.unmet_torque_nm, c.outer.unmet_power_kw, c.inner.unmet_torque_nm, c.inner.unmet_power_kw
+            )
+        };
+        checks.push(Check { name: format!("traction demand met: {}", c.name), pass: c.met(), detail });
+    }
+    let r0_m = steering::r0_m(&design);
+    Analysis { design, r0_m, load_cases, couplings, devices, checks, notes }
+}

@@ -1,0 +1,104 @@
+//! The JSON document of `loads` and `check` (`--format json`), a stable contract documented in
+//! `docs/json.md`. serde_json writes a non-finite number as null, so none can reach the output
+//! as NaN or infinity.
+
+use serde_json::{json, Value};
+
+use crate::vehicle::coupling::{CaseCoupling, DeviceDuty, OperatingPoint, SideCoupling};
+use crate::vehicle::steering::{LoadCase, TrackLoad};
+use crate::Analysis;
+
+fn point(p: &OperatingPoint) -> Value {
+    json!({ "torque_nm": p.torque_nm, "speed_rpm": p.speed_rpm, "power_kw": p.power_kw })
+}
+
+fn side(t: &TrackLoad, c: &SideCoupling) -> Value {
+    json!({
+        "direction": t.direction.as_str(),
+        "track_speed_m_s": t.track_speed_m_s,
+        "force_n": t.force_n,
+        "rolling_resistance_n": t.rolling_resistance_n,
+        "sprocket_torque_nm": t.sprocket_torque_nm,
+        "sprocket_speed_rpm": t.sprocket_speed_rpm,
+        "motor_torque_nm": t.motor_torque_nm,
+        "motor_speed_rpm": t.motor_speed_rpm,
+        "motor_power_kw": t.motor_power_kw,
+        "limits": serde_json::to_value(&t.limits).unwrap_or(Value::Null),
+        "coupling": {
+            "mode": c.mode.as_str(),
+            "needed_mode": c.needed_mode.as_str(),
+            "steering_motor_torque_nm": c.steering_motor.torque_nm,
+            "steering_motor_speed_rpm": c.steering_motor.speed_rpm,
+            "steering_motor_power_kw": c.steering_motor.power_kw,
+            "available_torque_nm": c.available_torque_nm,
+            "propulsion": point(&c.propulsion),
+            "sun_torque_nm": c.sun_torque_nm,
+            "ring_torque_nm": c.ring_torque_nm,
+            "ring_speed_rpm": c.ring_speed_rpm,
+            "delivered_torque_nm": c.delivered_torque_nm,
+            "delivered_power_kw": c.delivered_power_kw,
+            "unmet_torque_nm": c.unmet_torque_nm,
+            "unmet_power_kw": c.unmet_power_kw,
+            "clutch_1_torque_nm": c.clutch_1_torque_nm,
+            "clutch_2_torque_nm": c.clutch_2_torque_nm,
+            "brake_torque_nm": c.brake_torque_nm,
+            "without": point(&c.without),
+        },
+    })
+}
+
+fn load_case(l: &LoadCase, c: &CaseCoupling) -> Value {
+    json!({
+        "name": l.name,
+        "regime": l.regime.as_str(),
+        "radius_m": l.radius_m,
+        "radius_in_treads": l.radius_in_treads,
+        "speed_kmh": l.speed_kmh,
+        "yaw_rate_rad_s": l.yaw_rate_rad_s,
+        "yaw_acceleration_rad_s2": l.yaw_acceleration_rad_s2,
+        "lateral_acceleration_m_s2": l.lateral_acceleration_m_s2,
+        "equation": l.equation,
+        "steering_resistance_coefficient": l.steering_resistance_coefficient,
+        "steering_resistance_moment_nm": l.steering_resistance_moment_nm,
+        "longitudinal_inertia_force_n": l.longitudinal_inertia_force_n,
+        "yaw_inertia_moment_nm": l.yaw_inertia_moment_nm,
+        "outer": side(&l.outer, &c.outer),
+        "inner": side(&l.inner, &c.inner),
+        "steering_motor": {
+            "torque_nm": c.steering_motor.point.torque_nm,
+            "speed_rpm": c.steering_motor.point.speed_rpm,
+            "power_kw": c.steering_motor.point.power_kw,
+            "available_torque_nm": c.steering_motor.available_torque_nm,
+            "serves": c.steering_motor.serves,
+            "reason": c.steering_motor.reason,
+        },
+        "without_coupling_speed_factor": c.without_speed_factor,
+        "met": c.met(),
+    })
+}
+
+fn device(d: &DeviceDuty) -> Value {
+    json!({
+        "required_torque_nm": d.required_torque_nm,
+        "governing_load_case": d.governing_load_case,
+        "governing_side": d.governing_side,
+    })
+}
+
+/// The whole analysis as one JSON document.
+pub fn document(a: &Analysis, design_file: &str) -> Value {
+    json!({
+        "design": { "name": a.design.name, "file": design_file },
+        "r0_m": a.r0_m,
+        "load_cases": a.load_cases.iter().zip(&a.couplings).map(|(l, c)| load_case(l, c)).collect::<Vec<_>>(),
+        "devices": {
+            "clutch_1": device(&a.devices.clutch_1),
+            "clutch_2": device(&a.devices.clutch_2),
+            "brake_1": device(&a.devices.brake_1),
+        },
+        "checks": serde_json::to_value(&a.checks).unwrap_or(Value::Null),
+        "pass": a.pass(),
+        "notes": a.notes,
+        "defaulted": a.design.defaulted,
+    })
+}

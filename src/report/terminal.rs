@@ -1,0 +1,205 @@
+//! Terminal tables (comfy-table). Units stand in brackets in every header.
+
+use comfy_table::presets::UTF8_FULL_CONDENSED;
+use comfy_table::{CellAlignment, ContentArrangement, Table};
+
+use crate::vehicle::coupling::SideCoupling;
+use crate::Analysis;
+
+/// A number with `d` decimals; never prints NaN or infinity.
+pub fn num(x: f64, d: usize) -> String {
+    if x.is_finite() {
+        let s = format!("{x:.d$}");
+        // "-0.0" reads as a sign error; show zero plainly.
+        if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') { format!("{:.d$}", 0.0) } else { s }
+    } else {
+        "n/a".to_string()
+    }
+}
+
+fn table(header: &[&str]) -> Table {
+    let mut t = Table::new();
+    t.load_style(UTF8_FULL_CONDENSED).set_content_arrangement(ContentArrangement::Disabled).set_header(header.to_vec());
+    t
+}
+
+fn right_align(t: &mut Table, from: usize) {
+    let n = t.column_count();
+    for i in from..n {
+        if let Some(c) = t.column_mut(i) {
+            c.set_cell_alignment(CellAlignment::Right);
+        }
+    }
+}
+
+/// The load-case table, the analogue of the paper's Table 3.
+pub fn load_case_table(a: &Analysis) -> Table {
+    let mut t = table(&[
+        "load case", "R [m]", "V [km/h]", "T_o [N·m]", "T_i [N·m]", "n_o [1/min]", "n_i [1/min]", "P_o [kW]", "P_i [kW]", "inner track",
+        "beyond peak envelope",
+    ]);
+    for l in &a.load_cases {
+        let mut beyond = Vec::new();
+        for (side, s) in [("outer", &l.outer), ("inner", &l.inner)] {
+            for e in &s.limits.peak {
+                beyond.push(format!("{side} {} +{}%", e.limit.replace('_', " "), num(e.excess_pct, 0)));
+            }
+        }
+        t.add_row(vec![
+            l.name.clone(),
+            num(l.radius_m, 2),
+            num(l.speed_kmh, 2),
+            num(l.outer.motor_torque_nm, 1),
+            num(l.inner.motor_torque_nm, 1),
+            num(l.outer.motor_speed_rpm, 0),
+            num(l.inner.motor_speed_rpm, 0),
+            num(l.outer.motor_power_kw, 2),
+            num(l.inner.motor_power_kw, 2),
+            l.inner.direction.as_str().to_string(),
+            if beyond.is_empty() { "-".to_string() } else { beyond.join(", ") },
+        ]);
+    }
+    right_align(&mut t, 1);
+    if let Some(c) = t.column_mut(9) {
+        c.set_cell_alignment(CellAlignment::Left);
+    }
+    if let Some(c) = t.column_mut(10) {
+        c.set_cell_alignment(CellAlignment::Left);
+    }
+    t
+}
+
+fn coupling_row(case: &str, side: &str, s: &SideCoupling) -> Vec<String> {
+    vec![
+        case.to_string(),
+        side.to_string(),
+        if s.mode == s.needed_mode { s.mode.as_str().to_string() } else { format!("{} (needs {})", s.mode.as_str(), s.needed_mode.as_str()) },
+        num(s.required.torque_nm, 1),
+        num(s.without.torque_nm, 1),
+        num(s.without.speed_rpm, 0),
+        num(s.without.power_kw, 1),
+        num(s.propulsion.torque_nm, 1),
+        num(s.propulsion.speed_rpm, 0),
+        num(s.steering_motor.torque_nm, 1),
+        num(s.steering_motor.speed_rpm, 0),
+        num(s.steering_motor.power_kw, 1),
+        num(s.unmet_torque_nm, 1),
+        num(s.unmet_power_kw, 1),
+    ]
+}
+
+/// The coupling table, the analogue of the paper's Table 6.
+pub fn coupling_table(a: &Analysis) -> Table {
+    let mut t = table(&[
+        "load case", "side", "mode", "required T [N·m]", "without: T [N·m]", "n [1/min]", "P [kW]", "with: T_prop [N·m]", "n_prop [1/min]",
+        "T_s [N·m]", "n_s [1/min]", "P_s [kW]", "unmet T [N·m]", "unmet P [kW]",
+    ]);
+    for c in &a.couplings {
+        t.add_row(coupling_row(&c.name, "outer", &c.outer));
+        t.add_row(coupling_row("", "inner", &c.inner));
+    }
+    right_align(&mut t, 3);
+    t
+}
+
+/// The steering motor in each case.
+pub fn steering_motor_table(a: &Analysis) -> Table {
+    let mut t = table(&["load case", "serves", "T_s [N·m]", "n_s [1/min]", "P_s [kW]", "available [N·m]", "why"]);
+    for c in &a.couplings {
+        let s = &c.steering_motor;
+        t.add_row(vec![
+            c.name.clone(),
+            s.serves.to_string(),
+            num(s.point.torque_nm, 1),
+            num(s.point.speed_rpm, 0),
+            num(s.point.power_kw, 1),
+            num(s.available_torque_nm, 1),
+            s.reason.clone(),
+        ]);
+    }
+    right_align(&mut t, 2);
+    if let Some(c) = t.column_mut(6) {
+        c.set_cell_alignment(CellAlignment::Left);
+    }
+    t
+}
+
+/// Required device torques (section 3.4).
+pub fn devices_table(a: &Analysis) -> Table {
+    let mut t = table(&["device", "carries", "required T [N·m]", "governing load case", "side"]);
+    for (name, what, d) in [
+        ("EM clutch 1", "steering motor → ring (power coupling)", &a.devices.clutch_1),
+        ("EM clutch 2", "steering motor → sun (torque coupling)", &a.devices.clutch_2),
+        ("brake 1", "holds the ring", &a.devices.brake_1),
+    ] {
+        t.add_row(vec![
+            name.to_string(),
+            what.to_string(),
+            num(d.required_torque_nm, 1),
+            d.governing_load_case.clone().unwrap_or_else(|| "-".into()),
+            d.governing_side.unwrap_or("-").to_string(),
+        ]);
+    }
+    if let Some(c) = t.column_mut(2) {
+        c.set_cell_alignment(CellAlignment::Right);
+    }
+    t
+}
+
+fn header(a: &Analysis, file: &str) -> String {
+    format!("{}\n{}\n", a.design.name, file)
+}
+
+fn notes_and_r0(a: &Analysis, out: &mut String) {
+    match a.r0_m {
+        Some(r0) => out.push_str(&format!("R0 (Eq. (7), inner track force zero): {} m\n", num(r0, 2))),
+        None => out.push_str("R0 (Eq. (7)): no radius above B/2 makes the inner track force zero\n"),
+    }
+    if !a.notes.is_empty() {
+        out.push_str("\nnotes:\n");
+        for n in &a.notes {
+            out.push_str(&format!("- {n}\n"));
+        }
+    }
+}
+
+/// `coupler-design loads`: load cases, coupling, steering motor and devices.
+pub fn loads(a: &Analysis, file: &str) -> String {
+    let mut out = header(a, file);
+    out.push_str(&format!("\nload cases (Eqs. (1)–(7), analogue of Table 3)\n{}\n", load_case_table(a)));
+    out.push_str(&format!("\ncoupling (Table 5, Fig. 9, analogue of Table 6); motor-equivalent torques\n{}\n", coupling_table(a)));
+    out.push_str(&format!("\nsteering motor\n{}\n", steering_motor_table(a)));
+    out.push_str(&format!("\ndevices (section 3.4)\n{}\n", devices_table(a)));
+    notes_and_r0(a, &mut out);
+    out
+}
+
+/// `coupler-design check`: everything, then the verdict.
+pub fn check(a: &Analysis, file: &str) -> String {
+    let mut out = loads(a, file);
+    let mut t = table(&["check", "result", "detail"]);
+    for c in &a.checks {
+        t.add_row(vec![c.name.clone(), if c.pass { "pass".into() } else { "FAIL".into() }, c.detail.clone()]);
+    }
+    out.push_str(&format!("\nchecks\n{t}\n"));
+    let failed = a.checks.iter().filter(|c| !c.pass).count();
+    if failed == 0 {
+        out.push_str(&format!("\nverdict: PASS ({} checks)\n", a.checks.len()));
+    } else {
+        out.push_str(&format!("\nverdict: FAIL ({failed} of {} checks fail)\n", a.checks.len()));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::num;
+
+    #[test]
+    fn numbers_never_print_nan_or_negative_zero() {
+        assert_eq!(num(f64::NAN, 1), "n/a");
+        assert_eq!(num(f64::INFINITY, 1), "n/a");
+        assert_eq!(num(-0.0001, 1), "0.0");
+        assert_eq!(num(-1.26, 1), "-1.3");
+    }
+}

@@ -1,0 +1,68 @@
+//! The units convention of coupler-design.
+//!
+//! - The vehicle model (the paper's Eqs. 1–7) computes in SI: m, kg, N, N·m, rad/s, m/s, W.
+//! - Motor speeds are reported in 1/min (`_rpm`) and powers in kW, as in the paper's Tables 2–6.
+//! - Gear geometry and rating (ISO 21771, ISO 6336) compute in the standards' own units: mm, N,
+//!   N/mm² (= MPa), m/s, 1/min, because their empirical constants assume them.
+//!
+//! Every field and design-file key carries its unit in its name (`_mm`, `_m`, `_nm`, `_rpm`,
+//! `_kw`, `_mpa`, `_deg`, `_rad_s`, ...). Conversions happen at module boundaries through the
+//! named constants and functions below, never with a bare literal inside a formula.
+
+use std::f64::consts::PI;
+
+/// 1 rad/s expressed in 1/min: 30/π (the paper's 9549 = 1000·30/π when P is in kW).
+pub const RPM_PER_RAD_S: f64 = 30.0 / PI;
+/// Watts in one kilowatt.
+pub const W_PER_KW: f64 = 1000.0;
+/// Metres per second in one km/h.
+pub const M_S_PER_KMH: f64 = 1.0 / 3.6;
+/// Millimetres in one metre.
+pub const MM_PER_M: f64 = 1000.0;
+/// Degrees in one radian.
+pub const DEG_PER_RAD: f64 = 180.0 / PI;
+
+/// Converts a rotational speed in 1/min to rad/s.
+pub fn rpm_to_rad_s(n_rpm: f64) -> f64 {
+    n_rpm / RPM_PER_RAD_S
+}
+
+/// Converts rad/s to 1/min.
+pub fn rad_s_to_rpm(omega_rad_s: f64) -> f64 {
+    omega_rad_s * RPM_PER_RAD_S
+}
+
+/// Mechanical power in kW of a torque in N·m at a speed in 1/min: P = T·ω (the paper's
+/// Eq. (5), P = T·n / 9549).
+pub fn power_kw(torque_nm: f64, speed_rpm: f64) -> f64 {
+    torque_nm * rpm_to_rad_s(speed_rpm) / W_PER_KW
+}
+
+/// Torque in N·m that a power in kW gives at a speed in 1/min: T = P/ω.
+pub fn torque_from_power_nm(power_kw: f64, speed_rpm: f64) -> f64 {
+    power_kw * W_PER_KW / rpm_to_rad_s(speed_rpm)
+}
+
+/// Speed in 1/min at which a power in kW gives a torque in N·m: n = P/T.
+pub fn speed_from_power_rpm(power_kw: f64, torque_nm: f64) -> f64 {
+    rad_s_to_rpm(power_kw * W_PER_KW / torque_nm)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn paper_power_constant_is_30000_over_pi() {
+        // The paper's Eq. (5) divides T·n by 9549; 30 000/π = 9549.297.
+        assert_relative_eq!(power_kw(1.0, 1.0) * 9549.297, 1.0, max_relative = 1e-6);
+    }
+
+    #[test]
+    fn power_and_torque_round_trip() {
+        // Table 2: 40 kW at 150 N·m is reached at 40 000/(150·π/30) = 2546.5 1/min.
+        assert_relative_eq!(speed_from_power_rpm(40.0, 150.0), 2546.479, epsilon = 1e-3);
+        assert_relative_eq!(torque_from_power_nm(40.0, 2546.479), 150.0, epsilon = 1e-4);
+    }
+}

@@ -1,0 +1,489 @@
+//! Coupling judgement: which mode each side needs, what the steering motor adds, and what stays
+//! unmet (the paper's Table 5, Fig. 9 and Table 6), and the torques the EM clutches and the
+//! brake must carry (section 3.4).
+//!
+//! The NGW stage (sun in, carrier out, ring held or driven) obeys the Willis equation
+//! n_sun + k n_ring = (1 + k) n_carrier with k = z_ring / z_sun, and its torques stand
+//! sun : ring : carrier = 1 : k : −(1 + k) (lossless; the vehicle's η of Eq. (5) already carries
+//! the losses from motor to track). Torques and speeds of a side are "motor-equivalent" as in the
+//! paper's tables: the propulsion motor's own torque and speed when the ring is held.
+//!
+//! Modes (Fig. 9): none when the demand lies inside the propulsion motor's peak envelope;
+//! torque coupling (brake 1 holds the ring, EM clutch 2 joins the steering motor to the sun
+//! through gear pair 2) when the motor is short of torque below its base speed; power coupling
+//! (brake 1 released, EM clutch 1 drives the ring through gear pair 1) when it is short of power
+//! above its base speed. Table 5's operation of brake 1 is followed: engaged in torque coupling,
+//! released in power coupling. The paper's text in section 3.2 says the opposite for both modes;
+//! a held ring cannot take power and a released ring cannot react torque, so Table 5 is right.
+
+use serde::Serialize;
+
+use crate::design::Design;
+use crate::units::power_kw;
+use crate::vehicle::motor::Envelope;
+use crate::vehicle::steering::{LoadCase, TrackLoad};
+
+/// A coupling mode of Table 5.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Mode {
+    /// Straight-driving arrangement: ring held, both clutches open, steering motor off.
+    None,
+    /// Ring held by brake 1; EM clutch 2 adds the steering motor's torque at the sun.
+    Torque,
+    /// Brake 1 released; EM clutch 1 drives the ring and adds the steering motor's power.
+    Power,
+}
+
+impl Mode {
+    /// The JSON and table name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Mode::None => "none",
+            Mode::Torque => "torque",
+            Mode::Power => "power",
+        }
+    }
+}
+
+/// Torque, speed and power of a machine or shaft.
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct OperatingPoint {
+    /// Torque; negative when braking.
+    pub torque_nm: f64,
+    /// Speed (magnitude).
+    pub speed_rpm: f64,
+    /// Power; negative when braking.
+    pub power_kw: f64,
+}
+
+impl OperatingPoint {
+    fn new(torque_nm: f64, speed_rpm: f64) -> Self {
+        OperatingPoint { torque_nm, speed_rpm, power_kw: power_kw(torque_nm, speed_rpm) }
+    }
+}
+
+/// One side of one load case, with and without coupling.
+#[derive(Debug, Clone, Serialize)]
+pub struct SideCoupling {
+    /// The mode this side runs in (none when the steering motor cannot serve it).
+    pub mode: Mode,
+    /// The mode Fig. 9 calls for, served or not.
+    pub needed_mode: Mode,
+    /// What the track needs, motor-equivalent (the load case's motor point).
+    pub required: OperatingPoint,
+    /// The propulsion motor's peak-envelope torque at the required speed.
+    pub available_torque_nm: f64,
+    /// The propulsion motor's operating point with coupling.
+    pub propulsion: OperatingPoint,
+    /// This side's share of the steering motor (torque through this side's clutch, shaft speed).
+    pub steering_motor: OperatingPoint,
+    /// Sun torque with coupling (propulsion plus, in torque coupling, the steering motor's share).
+    pub sun_torque_nm: f64,
+    /// Ring torque k · T_sun (held by brake 1, or driven through clutch 1).
+    pub ring_torque_nm: f64,
+    /// Ring speed (zero when held).
+    pub ring_speed_rpm: f64,
+    /// Motor-equivalent torque reaching the track.
+    pub delivered_torque_nm: f64,
+    /// Power reaching the track (motor-equivalent).
+    pub delivered_power_kw: f64,
+    /// Torque still missing (zero when met).
+    pub unmet_torque_nm: f64,
+    /// Power still missing at the required speed.
+    pub unmet_power_kw: f64,
+    /// The side without the coupling device: torque limited to the envelope, speeds scaled so
+    /// that the power-limited side stays on its envelope (Table 6's "without" rows).
+    pub without: OperatingPoint,
+    /// Torque carried by this side's EM clutch 1 (power path).
+    pub clutch_1_torque_nm: f64,
+    /// Torque carried by this side's EM clutch 2 (torque path).
+    pub clutch_2_torque_nm: f64,
+    /// Torque held by this side's brake 1 (ring held).
+    pub brake_torque_nm: f64,
+}
+
+impl SideCoupling {
+    /// Whether the side gets all it needs (a braking excess is left to the service brakes).
+    pub fn met(&self) -> bool {
+        self.unmet_torque_nm <= 1e-9 * self.required.torque_nm.abs().max(1.0)
+            && self.unmet_power_kw <= 1e-9 * self.required.power_kw.abs().max(1.0)
+    }
+}
+
+/// The steering motor's duty in one load case.
+#[derive(Debug, Clone, Serialize)]
+pub struct SteeringMotorDuty {
+    /// Total torque, speed and power.
+    pub point: OperatingPoint,
+    /// Its peak-envelope torque at that speed.
+    pub available_torque_nm: f64,
+    /// `none`, `outer`, `inner` or `both`.
+    pub serves: &'static str,
+    /// Why it serves what it serves.
+    pub reason: String,
+}
+
+/// Coupling of one load case.
+#[derive(Debug, Clone, Serialize)]
+pub struct CaseCoupling {
+    /// The load case's name.
+    pub name: String,
+    /// The outer side.
+    pub outer: SideCoupling,
+    /// The inner side.
+    pub inner: SideCoupling,
+    /// The steering motor.
+    pub steering_motor: SteeringMotorDuty,
+    /// Share of the required vehicle speed reached without the coupling device.
+    pub without_speed_factor: f64,
+    /// Notes on this case (unmet demand, braking beyond the envelope, plausibility).
+    pub notes: Vec<String>,
+}
+
+impl CaseCoupling {
+    /// Whether both sides' traction demands are met.
+    pub fn met(&self) -> bool {
+        self.outer.met() && self.inner.met()
+    }
+}
+
+/// A device's required torque and the case and side that set it.
+#[derive(Debug, Clone, Serialize)]
+pub struct DeviceDuty {
+    /// Largest torque over all load cases and both sides.
+    pub required_torque_nm: f64,
+    /// The load case that sets it (None when the device never works).
+    pub governing_load_case: Option<String>,
+    /// `outer` or `inner`.
+    pub governing_side: Option<&'static str>,
+}
+
+/// Required torques of the devices (section 3.4).
+#[derive(Debug, Clone, Serialize)]
+pub struct Devices {
+    /// EM clutch 1, steering motor shaft to gear 1 (power coupling).
+    pub clutch_1: DeviceDuty,
+    /// EM clutch 2, steering motor shaft to gear 3 (torque coupling).
+    pub clutch_2: DeviceDuty,
+    /// Brake 1, holding the ring.
+    pub brake_1: DeviceDuty,
+}
+
+/// What one side asks of the steering motor before it is shared out.
+#[derive(Debug, Clone, Copy)]
+struct Plan {
+    mode: Mode,
+    /// Steering motor torque for the whole demand.
+    torque_nm: f64,
+    /// Signed steering-shaft speed the whole demand needs (sense of the side's sun).
+    shaft_speed_rpm: f64,
+    /// Steering-shaft speed it can run at: the need, capped at the motor's maximum speed in power
+    /// coupling (the vehicle then falls short of speed, not of torque).
+    run_speed_rpm: f64,
+    /// Demand beyond the propulsion motor, motor-equivalent torque.
+    shortfall_nm: f64,
+    /// Power coupling: sun torque and speed, ring speed.
+    sun_torque_nm: f64,
+    sun_speed_rpm: f64,
+}
+
+struct Ctx<'a> {
+    d: &'a Design,
+    k: f64,
+    prop: Envelope,
+    steer: Envelope,
+}
+
+impl Ctx<'_> {
+    fn plan(&self, side: &TrackLoad) -> Option<Plan> {
+        let t = side.motor_torque_nm;
+        let n = side.motor_speed_rpm;
+        let avail = self.prop.torque_at(n);
+        if t <= avail * (1.0 + 1e-12) {
+            return None; // inside the envelope, or braking (the device adds no braking)
+        }
+        let c = &self.d.coupling;
+        let sense = side.direction.sign();
+        if n <= self.prop.base_speed_rpm() {
+            // Torque coupling: the steering motor adds the missing torque at the sun.
+            let shortfall = t - avail;
+            Some(Plan {
+                mode: Mode::Torque,
+                torque_nm: shortfall / (c.gear_pair_2_ratio * c.gear_pair_2_efficiency),
+                shaft_speed_rpm: sense * n * c.gear_pair_2_ratio,
+                run_speed_rpm: n * c.gear_pair_2_ratio,
+                shortfall_nm: shortfall,
+                sun_torque_nm: t,
+                sun_speed_rpm: n,
+            })
+        } else {
+            // Power coupling: the propulsion motor gives its torque at the speed its power
+            // allows; the ring, driven by the steering motor, makes up the carrier speed
+            // (Willis: n_sun + k n_ring = (1 + k) n_carrier).
+            let t_sun = t.min(self.prop.torque_nm);
+            let n_sun = self.prop.speed_for_torque(t_sun).unwrap_or(0.0).min(n);
+            let carrier_x = n * (1.0 + self.k) / self.d.vehicle.drive_ratio; // (1 + k) n_carrier
+            let n_ring = (carrier_x - n_sun) / self.k;
+            if n_ring <= 0.0 {
+                return None;
+            }
+            let t_ring = self.k * t_sun;
+            Some(Plan {
+                mode: Mode::Power,
+                torque_nm: t_ring / (c.gear_pair_1_ratio * c.gear_pair_1_efficiency),
+                shaft_speed_rpm: sense * n_ring * c.gear_pair_1_ratio,
+                run_speed_rpm: (n_ring * c.gear_pair_1_ratio).min(self.steer.max_speed_rpm),
+                shortfall_nm: t - avail,
+                sun_torque_nm: t_sun,
+                sun_speed_rpm: n_sun,
+            })
+        }
+    }
+
+    /// The side with `share` (0..=1) of its plan served by the steering motor.
+    fn side(&self, load: &TrackLoad, plan: Option<Plan>, share: f64, without: OperatingPoint) -> SideCoupling {
+        let c = &self.d.coupling;
+        let t = load.motor_torque_nm;
+        let n = load.motor_speed_rpm;
+        let avail = self.prop.torque_at(n);
+        let required = OperatingPoint::new(t, n);
+        let base = SideCoupling {
+            mode: Mode::None,
+            needed_mode: plan.map_or(Mode::None, |p| p.mode),
+            required,
+            available_torque_nm: avail,
+            propulsion: OperatingPoint::new(t.clamp(-avail, avail), n),
+            steering_motor: OperatingPoint::default(),
+            sun_torque_nm: t.clamp(-avail, avail),
+            ring_torque_nm: self.k * t.clamp(-avail, avail).abs(),
+            ring_speed_rpm: 0.0,
+            delivered_torque_nm: t.clamp(-avail, avail),
+            delivered_power_kw: power_kw(t.clamp(-avail, avail), n),
+            unmet_torque_nm: (t - avail).max(0.0),
+            unmet_power_kw: power_kw((t - avail).max(0.0), n),
+            without,
+            clutch_1_torque_nm: 0.0,
+            clutch_2_torque_nm: 0.0,
+            brake_torque_nm: self.k * t.clamp(-avail, avail).abs(),
+        };
+        let Some(p) = plan else { return base };
+        if share <= 0.0 {
+            return base;
+        }
+        let ts = share * p.torque_nm;
+        let steering = OperatingPoint::new(ts, p.shaft_speed_rpm.abs());
+        match p.mode {
+            Mode::Torque => {
+                let sun = (avail + ts * c.gear_pair_2_ratio * c.gear_pair_2_efficiency).min(t);
+                SideCoupling {
+                    mode: Mode::Torque,
+                    propulsion: OperatingPoint::new(avail, n),
+                    steering_motor: steering,
+                    sun_torque_nm: sun,
+                    ring_torque_nm: self.k * sun,
+                    delivered_torque_nm: sun,
+                    delivered_power_kw: power_kw(sun, n),
+                    unmet_torque_nm: (t - sun).max(0.0),
+                    unmet_power_kw: power_kw((t - sun).max(0.0), n),
+                    clutch_2_torque_nm: ts,
+                    brake_torque_nm: self.k * sun,
+                    ..base
+                }
+            }
+            Mode::Power | Mode::None => {
+                // The steering motor holds the ring at k·T_sun (scaled by its share) and turns it
+                // as fast as it may; the carrier speed follows from Willis.
+                let sun = share * p.sun_torque_nm;
+                let n_ring = p.run_speed_rpm / c.gear_pair_1_ratio;
+                let n_reached = ((p.sun_speed_rpm + self.k * n_ring) * self.d.vehicle.drive_ratio / (1.0 + self.k)).min(n);
+                let delivered = OperatingPoint::new(sun, n_reached);
+                let unmet_t = (t - sun).max(0.0);
+                SideCoupling {
+                    mode: Mode::Power,
+                    propulsion: OperatingPoint::new(sun, p.sun_speed_rpm),
+                    steering_motor: OperatingPoint::new(ts, p.run_speed_rpm),
+                    sun_torque_nm: sun,
+                    ring_torque_nm: self.k * sun,
+                    ring_speed_rpm: n_ring,
+                    delivered_torque_nm: sun,
+                    delivered_power_kw: delivered.power_kw,
+                    unmet_torque_nm: unmet_t,
+                    unmet_power_kw: (required.power_kw - delivered.power_kw).max(0.0),
+                    clutch_1_torque_nm: ts,
+                    brake_torque_nm: 0.0,
+                    ..base
+                }
+            }
+        }
+    }
+}
+
+fn without_coupling(prop: &Envelope, case: &LoadCase) -> (f64, OperatingPoint, OperatingPoint) {
+    // The vehicle keeps its radius and slows until every motoring side is inside the envelope
+    // (Table 6, 8 B "without": n_L = 40 kW / 90 N·m = 4244 1/min, n_R scaled alike).
+    let mut factor: f64 = 1.0;
+    for s in [&case.outer, &case.inner] {
+        let t = s.motor_torque_nm;
+        if t > 0.0 && s.motor_speed_rpm > 0.0 {
+            if let Some(n_reach) = prop.speed_for_torque(t) {
+                factor = factor.min(n_reach / s.motor_speed_rpm);
+            }
+        }
+    }
+    let point = |s: &TrackLoad| {
+        let n = s.motor_speed_rpm * factor;
+        let avail = prop.torque_at(n);
+        OperatingPoint::new(s.motor_torque_nm.clamp(-avail, avail), n)
+    };
+    (factor, point(&case.outer), point(&case.inner))
+}
+
+/// The coupling judgement of every load case.
+pub fn couple(d: &Design, cases: &[LoadCase]) -> Vec<CaseCoupling> {
+    let ctx = Ctx {
+        d,
+        k: d.planetary.k(),
+        prop: Envelope::peak(&d.propulsion_motor),
+        steer: Envelope::peak(&d.steering_motor),
+    };
+    cases.iter().map(|c| couple_case(&ctx, c)).collect()
+}
+
+fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
+    let mut notes = Vec::new();
+    let po = ctx.plan(&case.outer);
+    let pi = ctx.plan(&case.inner);
+    let tol = ctx.d.coupling.speed_match_tolerance_pct / 100.0;
+    let max_s = ctx.d.steering_motor.max_speed_rpm;
+    let capacity = |n: f64| ctx.steer.torque_at(n);
+    let over_speed = |p: &Plan, side: &str, notes: &mut Vec<String>| {
+        if p.shaft_speed_rpm.abs() > max_s {
+            notes.push(format!(
+                "{}: {side} side needs the steering motor at {:.0} 1/min for {} coupling, above its maximum {:.0} 1/min{}",
+                case.name,
+                p.shaft_speed_rpm.abs(),
+                p.mode.as_str(),
+                max_s,
+                if p.mode == Mode::Power { "; it runs at its maximum and the side falls short of speed" } else { "; it cannot serve this side" }
+            ));
+        }
+    };
+    let (share_o, share_i, duty) = match (po, pi) {
+        (None, None) => (0.0, 0.0, SteeringMotorDuty {
+            point: OperatingPoint::default(),
+            available_torque_nm: ctx.steer.torque_nm,
+            serves: "none",
+            reason: "both sides inside the propulsion motor's peak envelope or braking".into(),
+        }),
+        (Some(p), None) | (None, Some(p)) => {
+            let side = if po.is_some() { "outer" } else { "inner" };
+            over_speed(&p, side, &mut notes);
+            let n = p.run_speed_rpm;
+            let cap = capacity(n);
+            let share = (cap / p.torque_nm).min(1.0);
+            let duty = SteeringMotorDuty {
+                point: OperatingPoint::new(share * p.torque_nm, n),
+                available_torque_nm: cap,
+                serves: if share > 0.0 { side } else { "none" },
+                reason: format!("only the {side} side is short of {}", if p.mode == Mode::Torque { "torque" } else { "power" }),
+            };
+            if po.is_some() { (share, 0.0, duty) } else { (0.0, share, duty) }
+        }
+        (Some(a), Some(b)) => {
+            over_speed(&a, "outer", &mut notes);
+            over_speed(&b, "inner", &mut notes);
+            let (sa, sb) = (a.shaft_speed_rpm, b.shaft_speed_rpm);
+            let larger = a.run_speed_rpm.max(b.run_speed_rpm);
+            let gap = if ctx.d.coupling.reverse_mechanism { (sa.abs() - sb.abs()).abs() } else { (sa - sb).abs() };
+            if gap <= tol * larger {
+                let cap = capacity(larger);
+                let share = (cap / (a.torque_nm + b.torque_nm)).min(1.0);
+                let duty = SteeringMotorDuty {
+                    point: OperatingPoint::new(share * (a.torque_nm + b.torque_nm), larger),
+                    available_torque_nm: cap,
+                    serves: if share > 0.0 { "both" } else { "none" },
+                    reason: format!(
+                        "both sides need the steering shaft at {:.0} 1/min{}",
+                        larger,
+                        if sa * sb < 0.0 { " in opposite senses (reverse mechanism)" } else { "" }
+                    ),
+                };
+                (share, share, duty)
+            } else {
+                let outer_first = a.shortfall_nm >= b.shortfall_nm;
+                let (p, side, other) = if outer_first { (a, "outer", "inner") } else { (b, "inner", "outer") };
+                let n = p.run_speed_rpm;
+                let cap = capacity(n);
+                let share = (cap / p.torque_nm).min(1.0);
+                let why = if !ctx.d.coupling.reverse_mechanism && (sa.abs() - sb.abs()).abs() <= tol * larger {
+                    "senses differ and the design has no reverse mechanism"
+                } else {
+                    "speeds differ"
+                };
+                let duty = SteeringMotorDuty {
+                    point: OperatingPoint::new(share * p.torque_nm, n),
+                    available_torque_nm: cap,
+                    serves: if share > 0.0 { side } else { "none" },
+                    reason: format!(
+                        "one shaft cannot serve both: outer needs {:.0} 1/min, inner {:.0} 1/min ({why}); the {side} side is short by more",
+                        sa.abs(),
+                        sb.abs()
+                    ),
+                };
+                notes.push(format!("{}: the steering motor serves the {side} side only; the {other} side keeps its shortfall", case.name));
+                if outer_first { (share, 0.0, duty) } else { (0.0, share, duty) }
+            }
+        }
+    };
+    let (factor, wo, wi) = without_coupling(&ctx.prop, case);
+    let outer = ctx.side(&case.outer, po, share_o, wo);
+    let inner = ctx.side(&case.inner, pi, share_i, wi);
+    for (name, s, load) in [("outer", &outer, &case.outer), ("inner", &inner, &case.inner)] {
+        if !s.met() {
+            notes.push(format!(
+                "{}: {name} side short by {:.1} N·m ({:.1} kW) of {:.1} N·m required",
+                case.name, s.unmet_torque_nm, s.unmet_power_kw, s.required.torque_nm
+            ));
+        }
+        if load.motor_torque_nm < 0.0 && !load.limits.within_peak() {
+            notes.push(format!(
+                "{}: {name} side brakes at {:.1} N·m, {:.1} kW, beyond the propulsion motor's peak envelope ({:.1} N·m at {:.0} 1/min); the excess is for the service brakes, the coupling device adds no braking",
+                case.name,
+                load.motor_torque_nm,
+                load.motor_power_kw,
+                load.limits.available_torque_nm,
+                load.motor_speed_rpm
+            ));
+        }
+    }
+    let g = ctx.d.vehicle.gravity_m_s2;
+    if case.lateral_acceleration_m_s2 > g {
+        notes.push(format!(
+            "{}: lateral acceleration ω²R = {:.1} m/s² exceeds 1 g; Eqs. (1)–(7) have no lateral adhesion limit, so this case is not physically reachable as specified",
+            case.name, case.lateral_acceleration_m_s2
+        ));
+    }
+    CaseCoupling { name: case.name.clone(), outer, inner, steering_motor: duty, without_speed_factor: factor, notes }
+}
+
+/// The largest torque each device carries over all cases and both sides (section 3.4).
+pub fn devices(couplings: &[CaseCoupling]) -> Devices {
+    let duty = |get: fn(&SideCoupling) -> f64| {
+        let mut best = DeviceDuty { required_torque_nm: 0.0, governing_load_case: None, governing_side: None };
+        for c in couplings {
+            for (side, s) in [("outer", &c.outer), ("inner", &c.inner)] {
+                let t = get(s);
+                if t > best.required_torque_nm {
+                    best = DeviceDuty { required_torque_nm: t, governing_load_case: Some(c.name.clone()), governing_side: Some(side) };
+                }
+            }
+        }
+        best
+    };
+    Devices {
+        clutch_1: duty(|s| s.clutch_1_torque_nm),
+        clutch_2: duty(|s| s.clutch_2_torque_nm),
+        brake_1: duty(|s| s.brake_torque_nm),
+    }
+}
