@@ -415,11 +415,19 @@ fn read_load_case(s: &Section, vehicle: Option<&Vehicle>) -> Option<LoadCaseSpec
     let r_b = s.f64_opt("radius_in_treads", Range::ge(0.0));
     let radius_m = match (s.has("radius_m"), s.has("radius_in_treads")) {
         (true, true) => {
-            s.reader().problem(s.key("radius_in_treads"), s.raw("radius_in_treads"), format!("give either {} or this key, not both", s.key("radius_m")));
+            s.reader().problem(
+                s.key("radius_in_treads"),
+                s.raw("radius_in_treads"),
+                format!("give either {} or this key, not both", s.key("radius_m")),
+            );
             None
         }
         (false, false) => {
-            s.reader().problem(s.key("radius_m"), None, "missing; give radius_m (>= 0) or radius_in_treads (>= 0, multiples of vehicle.tread_m)");
+            s.reader().problem(
+                s.key("radius_m"),
+                None,
+                "missing; give radius_m (>= 0) or radius_in_treads (>= 0, multiples of vehicle.tread_m)",
+            );
             None
         }
         (true, false) => r_m,
@@ -429,18 +437,30 @@ fn read_load_case(s: &Section, vehicle: Option<&Vehicle>) -> Option<LoadCaseSpec
     let speed = s.f64_opt("speed_kmh", Range::gt(0.0));
     let yaw_rate = match (s.has("yaw_rate_rad_s"), s.has("speed_kmh")) {
         (true, true) => {
-            s.reader().problem(s.key("speed_kmh"), s.raw("speed_kmh"), format!("give either {} or this key, not both", s.key("yaw_rate_rad_s")));
+            s.reader().problem(
+                s.key("speed_kmh"),
+                s.raw("speed_kmh"),
+                format!("give either {} or this key, not both", s.key("yaw_rate_rad_s")),
+            );
             None
         }
         (false, false) => {
-            s.reader().problem(s.key("yaw_rate_rad_s"), None, "missing; give yaw_rate_rad_s (> 0) or, for a radius > 0, speed_kmh (> 0)");
+            s.reader().problem(
+                s.key("yaw_rate_rad_s"),
+                None,
+                "missing; give yaw_rate_rad_s (> 0) or, for a radius > 0, speed_kmh (> 0)",
+            );
             None
         }
         (true, false) => yaw,
         (false, true) => match radius_m {
             Some(r) if r > 0.0 => speed.map(|v| v * crate::units::M_S_PER_KMH / r),
             Some(_) => {
-                s.reader().problem(s.key("speed_kmh"), s.raw("speed_kmh"), "a pivot turn (radius 0) has no vehicle speed; give yaw_rate_rad_s instead");
+                s.reader().problem(
+                    s.key("speed_kmh"),
+                    s.raw("speed_kmh"),
+                    "a pivot turn (radius 0) has no vehicle speed; give yaw_rate_rad_s instead",
+                );
                 None
             }
             None => None,
@@ -449,12 +469,20 @@ fn read_load_case(s: &Section, vehicle: Option<&Vehicle>) -> Option<LoadCaseSpec
     let acc = s.f64_opt("yaw_acceleration_rad_s2", Range::ge(0.0));
     let yaw_acc = match (regime, s.has("yaw_acceleration_rad_s2")) {
         (Some(Regime::Dynamic), false) => {
-            s.reader().problem(s.key("yaw_acceleration_rad_s2"), None, "missing; a dynamic case needs a yaw acceleration >= 0");
+            s.reader().problem(
+                s.key("yaw_acceleration_rad_s2"),
+                None,
+                "missing; a dynamic case needs a yaw acceleration >= 0",
+            );
             None
         }
         (Some(Regime::Steady), true) => {
             if acc.is_some_and(|a| a != 0.0) {
-                s.reader().problem(s.key("yaw_acceleration_rad_s2"), s.raw("yaw_acceleration_rad_s2"), "a steady case has no yaw acceleration; remove the key or set regime = \"dynamic\"");
+                s.reader().problem(
+                    s.key("yaw_acceleration_rad_s2"),
+                    s.raw("yaw_acceleration_rad_s2"),
+                    "a steady case has no yaw acceleration; remove the key or set regime = \"dynamic\"",
+                );
                 None
             } else {
                 acc

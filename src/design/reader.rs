@@ -85,14 +85,9 @@ impl fmt::Display for Range {
             (None, None) => write!(f, "any finite number"),
             (Some((l, incl)), None) => write!(f, "{} {}", if incl { ">=" } else { ">" }, l),
             (None, Some((h, incl))) => write!(f, "{} {}", if incl { "<=" } else { "<" }, h),
-            (Some((l, li)), Some((h, hi))) => write!(
-                f,
-                "{}{}, {}{}",
-                if li { "[" } else { "(" },
-                l,
-                h,
-                if hi { "]" } else { ")" }
-            ),
+            (Some((l, li)), Some((h, hi))) => {
+                write!(f, "{}{}, {}{}", if li { "[" } else { "(" }, l, h, if hi { "]" } else { ")" })
+            }
         }
     }
 }
@@ -281,11 +276,7 @@ impl<'r, 't> Section<'r, 't> {
         match self.get(key) {
             Some(Value::Boolean(b)) => *b,
             Some(v) => {
-                self.reader.problem(
-                    self.key(key),
-                    Some(v),
-                    format!("expected true or false, found {}", type_name(v)),
-                );
+                self.reader.problem(self.key(key), Some(v), format!("expected true or false, found {}", type_name(v)));
                 default
             }
             None => {
@@ -335,7 +326,11 @@ impl<'r, 't> Section<'r, 't> {
                 }
             },
             Some(v) => {
-                self.reader.problem(self.key(key), Some(v), format!("expected one of {allowed}, found {}", type_name(v)));
+                self.reader.problem(
+                    self.key(key),
+                    Some(v),
+                    format!("expected one of {allowed}, found {}", type_name(v)),
+                );
                 default
             }
             None => match default {
@@ -356,7 +351,11 @@ impl<'r, 't> Section<'r, 't> {
         let sub = match self.get(key) {
             Some(Value::Table(t)) => Some(t),
             Some(v) => {
-                self.reader.problem(self.key(key), Some(v), format!("expected a table [{}], found {}", self.key(key), type_name(v)));
+                self.reader.problem(
+                    self.key(key),
+                    Some(v),
+                    format!("expected a table [{}], found {}", self.key(key), type_name(v)),
+                );
                 None
             }
             None => None,
@@ -375,14 +374,22 @@ impl<'r, 't> Section<'r, 't> {
                     match item {
                         Value::Table(t) => Some(self.reader.section(&name, Some(t))),
                         other => {
-                            self.reader.problem(name, Some(other), format!("expected a table, found {}", type_name(other)));
+                            self.reader.problem(
+                                name,
+                                Some(other),
+                                format!("expected a table, found {}", type_name(other)),
+                            );
                             None
                         }
                     }
                 })
                 .collect(),
             Some(v) => {
-                self.reader.problem(self.key(key), Some(v), format!("expected an array of tables [[{}]], found {}", self.key(key), type_name(v)));
+                self.reader.problem(
+                    self.key(key),
+                    Some(v),
+                    format!("expected an array of tables [[{}]], found {}", self.key(key), type_name(v)),
+                );
                 Vec::new()
             }
             None => Vec::new(),

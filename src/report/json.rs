@@ -2,11 +2,11 @@
 //! `docs/json.md`. serde_json writes a non-finite number as null, so none can reach the output
 //! as NaN or infinity.
 
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
+use crate::Analysis;
 use crate::vehicle::coupling::{CaseCoupling, DeviceDuty, OperatingPoint, SideCoupling};
 use crate::vehicle::steering::{LoadCase, TrackLoad};
-use crate::Analysis;
 
 fn point(p: &OperatingPoint) -> Value {
     json!({ "torque_nm": p.torque_nm, "speed_rpm": p.speed_rpm, "power_kw": p.power_kw })

@@ -3,8 +3,8 @@
 use comfy_table::presets::UTF8_FULL_CONDENSED;
 use comfy_table::{CellAlignment, ContentArrangement, Table};
 
-use crate::vehicle::coupling::SideCoupling;
 use crate::Analysis;
+use crate::vehicle::coupling::SideCoupling;
 
 /// A number with `d` decimals; never prints NaN or infinity.
 pub fn num(x: f64, d: usize) -> String {
@@ -35,7 +35,16 @@ fn right_align(t: &mut Table, from: usize) {
 /// The load-case table, the analogue of the paper's Table 3.
 pub fn load_case_table(a: &Analysis) -> Table {
     let mut t = table(&[
-        "load case", "R [m]", "V [km/h]", "T_o [N·m]", "T_i [N·m]", "n_o [1/min]", "n_i [1/min]", "P_o [kW]", "P_i [kW]", "inner track",
+        "load case",
+        "R [m]",
+        "V [km/h]",
+        "T_o [N·m]",
+        "T_i [N·m]",
+        "n_o [1/min]",
+        "n_i [1/min]",
+        "P_o [kW]",
+        "P_i [kW]",
+        "inner track",
         "beyond peak envelope",
     ]);
     for l in &a.load_cases {
@@ -73,7 +82,11 @@ fn coupling_row(case: &str, side: &str, s: &SideCoupling) -> Vec<String> {
     vec![
         case.to_string(),
         side.to_string(),
-        if s.mode == s.needed_mode { s.mode.as_str().to_string() } else { format!("{} (needs {})", s.mode.as_str(), s.needed_mode.as_str()) },
+        if s.mode == s.needed_mode {
+            s.mode.as_str().to_string()
+        } else {
+            format!("{} (needs {})", s.mode.as_str(), s.needed_mode.as_str())
+        },
         num(s.required.torque_nm, 1),
         num(s.without.torque_nm, 1),
         num(s.without.speed_rpm, 0),
@@ -91,8 +104,20 @@ fn coupling_row(case: &str, side: &str, s: &SideCoupling) -> Vec<String> {
 /// The coupling table, the analogue of the paper's Table 6.
 pub fn coupling_table(a: &Analysis) -> Table {
     let mut t = table(&[
-        "load case", "side", "mode", "required T [N·m]", "without: T [N·m]", "n [1/min]", "P [kW]", "with: T_prop [N·m]", "n_prop [1/min]",
-        "T_s [N·m]", "n_s [1/min]", "P_s [kW]", "unmet T [N·m]", "unmet P [kW]",
+        "load case",
+        "side",
+        "mode",
+        "required T [N·m]",
+        "without: T [N·m]",
+        "n [1/min]",
+        "P [kW]",
+        "with: T_prop [N·m]",
+        "n_prop [1/min]",
+        "T_s [N·m]",
+        "n_s [1/min]",
+        "P_s [kW]",
+        "unmet T [N·m]",
+        "unmet P [kW]",
     ]);
     for c in &a.couplings {
         t.add_row(coupling_row(&c.name, "outer", &c.outer));
@@ -167,7 +192,10 @@ fn notes_and_r0(a: &Analysis, out: &mut String) {
 pub fn loads(a: &Analysis, file: &str) -> String {
     let mut out = header(a, file);
     out.push_str(&format!("\nload cases (Eqs. (1)–(7), analogue of Table 3)\n{}\n", load_case_table(a)));
-    out.push_str(&format!("\ncoupling (Table 5, Fig. 9, analogue of Table 6); motor-equivalent torques\n{}\n", coupling_table(a)));
+    out.push_str(&format!(
+        "\ncoupling (Table 5, Fig. 9, analogue of Table 6); motor-equivalent torques\n{}\n",
+        coupling_table(a)
+    ));
     out.push_str(&format!("\nsteering motor\n{}\n", steering_motor_table(a)));
     out.push_str(&format!("\ndevices (section 3.4)\n{}\n", devices_table(a)));
     notes_and_r0(a, &mut out);

@@ -296,7 +296,8 @@ impl Ctx<'_> {
                 // as fast as it may; the carrier speed follows from Willis.
                 let sun = share * p.sun_torque_nm;
                 let n_ring = p.run_speed_rpm / c.gear_pair_1_ratio;
-                let n_reached = ((p.sun_speed_rpm + self.k * n_ring) * self.d.vehicle.drive_ratio / (1.0 + self.k)).min(n);
+                let n_reached =
+                    ((p.sun_speed_rpm + self.k * n_ring) * self.d.vehicle.drive_ratio / (1.0 + self.k)).min(n);
                 let delivered = OperatingPoint::new(sun, n_reached);
                 let unmet_t = (t - sun).max(0.0);
                 SideCoupling {
@@ -325,10 +326,11 @@ fn without_coupling(prop: &Envelope, case: &LoadCase) -> (f64, OperatingPoint, O
     let mut factor: f64 = 1.0;
     for s in [&case.outer, &case.inner] {
         let t = s.motor_torque_nm;
-        if t > 0.0 && s.motor_speed_rpm > 0.0 {
-            if let Some(n_reach) = prop.speed_for_torque(t) {
-                factor = factor.min(n_reach / s.motor_speed_rpm);
-            }
+        if t > 0.0
+            && s.motor_speed_rpm > 0.0
+            && let Some(n_reach) = prop.speed_for_torque(t)
+        {
+            factor = factor.min(n_reach / s.motor_speed_rpm);
         }
     }
     let point = |s: &TrackLoad| {
@@ -370,12 +372,16 @@ fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
         }
     };
     let (share_o, share_i, duty) = match (po, pi) {
-        (None, None) => (0.0, 0.0, SteeringMotorDuty {
-            point: OperatingPoint::default(),
-            available_torque_nm: ctx.steer.torque_nm,
-            serves: "none",
-            reason: "both sides inside the propulsion motor's peak envelope or braking".into(),
-        }),
+        (None, None) => (
+            0.0,
+            0.0,
+            SteeringMotorDuty {
+                point: OperatingPoint::default(),
+                available_torque_nm: ctx.steer.torque_nm,
+                serves: "none",
+                reason: "both sides inside the propulsion motor's peak envelope or braking".into(),
+            },
+        ),
         (Some(p), None) | (None, Some(p)) => {
             let side = if po.is_some() { "outer" } else { "inner" };
             over_speed(&p, side, &mut notes);
@@ -386,7 +392,10 @@ fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
                 point: OperatingPoint::new(share * p.torque_nm, n),
                 available_torque_nm: cap,
                 serves: if share > 0.0 { side } else { "none" },
-                reason: format!("only the {side} side is short of {}", if p.mode == Mode::Torque { "torque" } else { "power" }),
+                reason: format!(
+                    "only the {side} side is short of {}",
+                    if p.mode == Mode::Torque { "torque" } else { "power" }
+                ),
             };
             if po.is_some() { (share, 0.0, duty) } else { (0.0, share, duty) }
         }
@@ -431,7 +440,10 @@ fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
                         sb.abs()
                     ),
                 };
-                notes.push(format!("{}: the steering motor serves the {side} side only; the {other} side keeps its shortfall", case.name));
+                notes.push(format!(
+                    "{}: the steering motor serves the {side} side only; the {other} side keeps its shortfall",
+                    case.name
+                ));
                 if outer_first { (share, 0.0, duty) } else { (0.0, share, duty) }
             }
         }
@@ -475,7 +487,11 @@ pub fn devices(couplings: &[CaseCoupling]) -> Devices {
             for (side, s) in [("outer", &c.outer), ("inner", &c.inner)] {
                 let t = get(s);
                 if t > best.required_torque_nm {
-                    best = DeviceDuty { required_torque_nm: t, governing_load_case: Some(c.name.clone()), governing_side: Some(side) };
+                    best = DeviceDuty {
+                        required_torque_nm: t,
+                        governing_load_case: Some(c.name.clone()),
+                        governing_side: Some(side),
+                    };
                 }
             }
         }

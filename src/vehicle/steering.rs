@@ -23,7 +23,7 @@
 use serde::Serialize;
 
 use crate::design::{BrakingEfficiency, Design, LoadCaseSpec, Regime, Vehicle};
-use crate::units::{power_kw, rad_s_to_rpm, M_S_PER_KMH};
+use crate::units::{M_S_PER_KMH, power_kw, rad_s_to_rpm};
 use crate::vehicle::motor::{self, LimitCheck};
 
 /// Direction a track runs in, relative to the vehicle's forward direction.

@@ -1,0 +1,221 @@
+//! CLI tests: exit codes and the exact text of every kind of input error.
+
+mod common;
+
+use common::{ngw_text, run_in, scratch};
+
+/// Writes `text` as `bad.toml` in a scratch folder and runs `check bad.toml` there.
+fn check_text(dir_name: &str, text: &str) -> (i32, String, String) {
+    let dir = scratch(dir_name);
+    std::fs::write(dir.join("bad.toml"), text).unwrap();
+    run_in(&dir, &["check", "bad.toml"])
+}
+
+fn replace(text: &str, from: &str, to: &str) -> String {
+    assert!(text.contains(from), "designs/ngw.toml no longer contains {from:?}");
+    text.replacen(from, to, 1)
+}
+
+#[test]
+fn every_problem_is_reported_at_once() {
+    let mut t = ngw_text();
+    t = replace(&t, "tread_m = 1.3", "tread = 1.3");
+    t = replace(&t, "mass_kg = 2000.0", "mass_kg = -5");
+    t = replace(&t, "transmission_efficiency = 0.9 ", "transmission_efficiency = 1.2 ");
+    t = replace(&t, "sprocket_radius_m = 0.15", "sprocket_radius_m = 0");
+    t = replace(&t, "rated_torque_nm = 64.0", "rated_torque_nm = 200.0");
+    t = replace(&t, "gravity_m_s2 = 9.81 ", "gravity_m_s2 = \"earth\" ");
+    let (code, out, err) = check_text("all-at-once", &t);
+    assert_eq!(code, 2);
+    assert_eq!(out, "");
+    let expected = "\
+error: bad.toml: vehicle.tread_m: missing; a number > 0 is required
+bad.toml: vehicle.transmission_efficiency = 1.2: out of range; allowed (0, 1]
+bad.toml: vehicle.mass_kg = -5: out of range; allowed > 0
+bad.toml: vehicle.sprocket_radius_m = 0: out of range; allowed > 0
+bad.toml: vehicle.gravity_m_s2 = \"earth\": expected a number > 0, found a string
+bad.toml: vehicle.tread = 1.3: unknown key; did you mean vehicle.tread_m?
+bad.toml: propulsion_motor.rated_torque_nm = 200.0: exceeds propulsion_motor.max_torque_nm = 150 N·m; the rated value must not exceed the maximum
+7 problems in bad.toml
+";
+    assert_eq!(err, expected);
+}
+
+#[test]
+fn unknown_key_suggests_the_nearest() {
+    let t = replace(&ngw_text(), "max_speed_rpm = 9000.0", "max_speed_rpm = 9000.0\nmax_sped_rpm = 9000.0");
+    let (code, _, err) = check_text("unknown-key", &t);
+    assert_eq!(code, 2);
+    assert_eq!(
+        err,
+        "error: bad.toml: propulsion_motor.max_sped_rpm = 9000.0: unknown key; did you mean propulsion_motor.max_speed_rpm?\n1 problem in bad.toml\n"
+    );
+}
+
+#[test]
+fn unknown_key_without_a_near_match_lists_the_allowed() {
+    let t = replace(&ngw_text(), "[model]\n", "[model]\ncolour = \"red\"\n");
+    let (code, _, err) = check_text("unknown-far", &t);
+    assert_eq!(code, 2);
+    assert_eq!(
+        err,
+        "error: bad.toml: model.colour = \"red\": unknown key; allowed keys here: braking_efficiency, steering_resistance_a, steering_resistance_b\n1 problem in bad.toml\n"
+    );
+}
+
+#[test]
+fn unknown_section_is_named() {
+    let t = format!("{}\n[vehicles]\nmass_kg = 1\n", ngw_text());
+    let (code, _, err) = check_text("unknown-section", &t);
+    assert_eq!(code, 2);
+    assert_eq!(err, "error: bad.toml: vehicles = { ... }: unknown key; did you mean vehicle?\n1 problem in bad.toml\n");
+}
+
+#[test]
+fn toml_syntax_error_keeps_line_column_and_caret() {
+    let (code, out, err) = check_text("syntax", "[vehicle]\ntread_m = = 1\n");
+    assert_eq!(code, 2);
+    assert_eq!(out, "");
+    assert_eq!(
+        err,
+        "error: bad.toml: TOML parse error at line 2, column 11\n  |\n2 | tread_m = = 1\n  |           ^\nextra `=`, expected nothing\n"
+    );
+}
+
+#[test]
+fn missing_file_is_one_line() {
+    let dir = scratch("missing");
+    let (code, out, err) = run_in(&dir, &["check", "nope.toml"]);
+    assert_eq!(code, 2);
+    assert_eq!(out, "");
+    assert_eq!(err, "error: nope.toml: cannot read the design file: No such file or directory (os error 2)\n");
+}
+
+#[test]
+fn wrong_types_and_non_finite_numbers() {
+    let mut t = ngw_text();
+    t = replace(&t, "planets = 3 ", "planets = 3.5 ");
+    t = replace(&t, "reverse_mechanism = true", "reverse_mechanism = \"yes\"");
+    t = replace(&t, "max_power_kw = 40.0", "max_power_kw = inf");
+    t = replace(&t, "yaw_inertia_kgm2 = 3000.0", "yaw_inertia_kgm2 = nan");
+    let (code, _, err) = check_text("types", &t);
+    assert_eq!(code, 2);
+    assert_eq!(
+        err,
+        "\
+error: bad.toml: vehicle.yaw_inertia_kgm2 = nan: must be a finite number > 0
+bad.toml: propulsion_motor.max_power_kw = inf: must be a finite number > 0
+bad.toml: coupling.reverse_mechanism = \"yes\": expected true or false, found a string
+bad.toml: planetary.planets = 3.5: expected a whole number from 1 to 12, found a float
+4 problems in bad.toml
+"
+    );
+}
+
+#[test]
+fn load_case_problems() {
+    let base = "[[load_cases]]\nname = \"0 B dynamic\"                   # Table 3, row 1\nregime = \"dynamic\"\nradius_in_treads = 0.0\nyaw_rate_rad_s = 1.309\nyaw_acceleration_rad_s2 = 1.309\n";
+    let mut t = ngw_text();
+    // both radius keys, no yaw acceleration in a dynamic case
+    t = replace(
+        &t,
+        base,
+        "[[load_cases]]\nname = \"0 B dynamic\"\nregime = \"dynamic\"\nradius_in_treads = 0.0\nradius_m = 0.0\nyaw_rate_rad_s = 1.309\n",
+    );
+    // a steady case with a yaw acceleration, and a duplicate name
+    t = replace(
+        &t,
+        "name = \"0 B steady\"                    # Table 3, row 4 (\"stationary\")\nregime = \"steady\"\n",
+        "name = \"0.2 B dynamic\"\nregime = \"steady\"\nyaw_acceleration_rad_s2 = 2.0\n",
+    );
+    t = replace(&t, "regime = \"steady\"\nradius_in_treads = 2.0", "regime = \"stationary\"\nradius_in_treads = 2.0");
+    let (code, _, err) = check_text("load-cases", &t);
+    assert_eq!(code, 2);
+    assert_eq!(
+        err,
+        "\
+error: bad.toml: load_cases[0].radius_in_treads = 0.0: give either load_cases[0].radius_m or this key, not both
+bad.toml: load_cases[0].yaw_acceleration_rad_s2: missing; a dynamic case needs a yaw acceleration >= 0
+bad.toml: load_cases[3].yaw_acceleration_rad_s2 = 2.0: a steady case has no yaw acceleration; remove the key or set regime = \"dynamic\"
+bad.toml: load_cases[6].regime = \"stationary\": allowed \"dynamic\", \"steady\"
+4 problems in bad.toml
+"
+    );
+}
+
+#[test]
+fn duplicate_load_case_names() {
+    let t = replace(&ngw_text(), "name = \"10 B steady\"", "name = \"8 B steady\"");
+    let (code, _, err) = check_text("duplicate", &t);
+    assert_eq!(code, 2);
+    assert_eq!(
+        err,
+        "error: bad.toml: load_cases[9].name = \"8 B steady\": duplicate load case name; names must be unique\n1 problem in bad.toml\n"
+    );
+}
+
+#[test]
+fn missing_sections_are_each_reported() {
+    let (code, _, err) = check_text("empty", "[design]\nname = \"x\"\n");
+    assert_eq!(code, 2);
+    assert!(err.starts_with("error: bad.toml: vehicle.tread_m: missing; a number > 0 is required\n"), "{err}");
+    assert!(err.contains("bad.toml: load_cases: missing; at least one [[load_cases]] table is required\n"), "{err}");
+    assert!(err.contains("bad.toml: planetary.target_ratio: missing; a number (2, 20] is required\n"), "{err}");
+    assert!(err.ends_with(" problems in bad.toml\n"), "{err}");
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    let dir = scratch("usage");
+    let (code, _, err) = run_in(&dir, &["frobnicate"]);
+    assert_eq!(code, 2);
+    assert!(err.starts_with("error: unrecognized subcommand 'frobnicate'"), "{err}");
+    let (code, _, _) = run_in(&dir, &["check"]);
+    assert_eq!(code, 2);
+    let (code, _, _) = run_in(&dir, &["check", "x.toml", "--format", "yaml"]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn check_of_the_paper_design_computes_and_fails_with_1() {
+    // The paper's design leaves the inner side short in the 0.2 B and 0.5 B turns (one steering
+    // shaft cannot run at two sun speeds) and the 10 B turn short of power: exit code 1.
+    let (code, out, err) = run_in(&common::root(), &["check", "designs/ngw.toml"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(out.contains("verdict: FAIL"));
+    assert_eq!(err, "");
+}
+
+#[test]
+fn json_contract_of_loads_and_check() {
+    for cmd in ["loads", "check"] {
+        let (code, out, _) = run_in(&common::root(), &[cmd, "designs/ngw.toml", "--format", "json"]);
+        assert!(code == 0 || code == 1);
+        let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON document");
+        let cases = v["load_cases"].as_array().expect("load_cases array");
+        assert_eq!(cases.len(), 10);
+        for c in cases {
+            for k in ["name", "regime", "radius_m", "speed_kmh", "yaw_rate_rad_s"] {
+                assert!(!c[k].is_null(), "{k}");
+            }
+            assert!(c["regime"] == "dynamic" || c["regime"] == "steady");
+            for side in ["outer", "inner"] {
+                for k in ["motor_torque_nm", "motor_speed_rpm", "motor_power_kw"] {
+                    assert!(c[side][k].is_number(), "{side}.{k}");
+                }
+                let m = &c[side]["coupling"]["mode"];
+                assert!(m == "none" || m == "torque" || m == "power");
+                for k in ["steering_motor_torque_nm", "steering_motor_speed_rpm", "steering_motor_power_kw"] {
+                    assert!(c[side]["coupling"][k].is_number(), "{side}.coupling.{k}");
+                }
+            }
+        }
+        assert!(v["r0_m"].is_number());
+        for d in ["clutch_1", "clutch_2", "brake_1"] {
+            assert!(v["devices"][d]["required_torque_nm"].is_number(), "{d}");
+        }
+        // Signed power: the 2 B inner motor brakes (Table 3: −13.7 kW).
+        assert!(cases[6]["inner"]["motor_power_kw"].as_f64().unwrap() < 0.0);
+        assert!(!out.contains("NaN") && !out.contains("inf"));
+    }
+}
