@@ -4,6 +4,15 @@
 //! The pipeline runs one way: design file → validated [`design::Design`] → load cases
 //! ([`vehicle::steering`]) → coupling judgement and device torques ([`vehicle::coupling`]) →
 //! verdict → report. [`analyse`] runs it; nothing here prints.
+//!
+//! ```
+//! // The paper's design: Table 3's steady pivot turn needs 192 N·m per motor.
+//! let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml")).unwrap();
+//! let design = coupler_design::design::parse("designs/ngw.toml", &text).unwrap();
+//! let analysis = coupler_design::analyse(design);
+//! let pivot = analysis.load_cases.iter().find(|c| c.name == "0 B steady").unwrap();
+//! assert!((pivot.outer.motor_torque_nm - 192.0).abs() < 0.5);
+//! ```
 
 pub mod design;
 pub mod error;

@@ -34,6 +34,12 @@ pub fn rad_s_to_rpm(omega_rad_s: f64) -> f64 {
 
 /// Mechanical power in kW of a torque in N·m at a speed in 1/min: P = T·ω (the paper's
 /// Eq. (5), P = T·n / 9549).
+///
+/// ```
+/// // Table 6, 0 B "without": the propulsion motor at 150 N·m and 344 1/min gives 5.4 kW.
+/// let p = coupler_design::units::power_kw(150.0, 344.0);
+/// assert!((p - 5.4).abs() < 0.05);
+/// ```
 pub fn power_kw(torque_nm: f64, speed_rpm: f64) -> f64 {
     torque_nm * rpm_to_rad_s(speed_rpm) / W_PER_KW
 }
