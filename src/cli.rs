@@ -34,6 +34,29 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Ranked NGW tooth counts for a ratio (concentricity, assembly, adjacency, undercut, ...).
+    Teeth {
+        /// The design file (TOML).
+        design: PathBuf,
+        /// Target ratio (overrides planetary.target_ratio).
+        #[arg(long)]
+        ratio: Option<f64>,
+        /// Number of planets, or the smallest of a range with --planets-max.
+        #[arg(long)]
+        planets: Option<u32>,
+        /// Largest number of planets searched.
+        #[arg(long)]
+        planets_max: Option<u32>,
+        /// Ratio tolerance in percent (overrides planetary.ratio_tolerance_pct).
+        #[arg(long)]
+        tolerance_pct: Option<f64>,
+        /// How many candidates to list.
+        #[arg(long, default_value_t = 10)]
+        top: usize,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
     /// Runs every stage and prints the verdict; exit 0 pass, 1 a check fails, 2 bad input.
     Check {
         /// The design file (TOML).

@@ -16,13 +16,16 @@
 
 pub mod design;
 pub mod error;
+pub mod gears;
 pub mod report;
+pub mod standards;
 pub mod units;
 pub mod vehicle;
 
 use serde::Serialize;
 
 use design::Design;
+use gears::teeth::{self, GearStage, SunLoad};
 use vehicle::coupling::{self, CaseCoupling, Devices};
 use vehicle::steering::{self, LoadCase};
 
@@ -50,6 +53,8 @@ pub struct Analysis {
     pub couplings: Vec<CaseCoupling>,
     /// Device torques (section 3.4).
     pub devices: Devices,
+    /// Tooth counts, module sizing (Eq. (8)) and geometry (Table 7).
+    pub gear_stage: GearStage,
     /// Every check of the verdict.
     pub checks: Vec<Check>,
     /// Notes: limits applied, methods outside their range, differences from the paper.
@@ -61,6 +66,31 @@ impl Analysis {
     pub fn pass(&self) -> bool {
         self.checks.iter().all(|c| c.pass)
     }
+}
+
+/// The largest sun torque over all load cases and sides: Eq. (8) sizes the module for it.
+pub fn sun_load(couplings: &[CaseCoupling]) -> SunLoad {
+    let mut best = SunLoad { torque_nm: 0.0, load_case: "-".into(), reason: "no load case".into() };
+    for c in couplings {
+        for (side, s) in [("outer", &c.outer), ("inner", &c.inner)] {
+            if s.sun_torque_nm.abs() > best.torque_nm {
+                best = SunLoad {
+                    torque_nm: s.sun_torque_nm.abs(),
+                    load_case: c.name.clone(),
+                    reason: format!("largest sun torque of all cases ({side} side, {} coupling)", s.mode.as_str()),
+                };
+            }
+        }
+    }
+    best
+}
+
+/// The tooth-count search of `coupler-design teeth`: load cases and coupling give the sun load,
+/// then every candidate is sized and judged.
+pub fn teeth_search(design: &Design) -> GearStage {
+    let load_cases = steering::load_cases(design);
+    let couplings = coupling::couple(design, &load_cases);
+    teeth::select(design, sun_load(&couplings))
 }
 
 /// Runs the whole pipeline on a validated design.
@@ -89,6 +119,25 @@ pub fn analyse(design: Design) -> Analysis {
         };
         checks.push(Check { name: format!("traction demand met: {}", c.name), pass: c.met(), detail });
     }
+    let gear_stage = teeth::select(&design, sun_load(&couplings));
+    match &gear_stage.chosen {
+        Some(c) => {
+            checks.push(Check { name: "gear set: built".into(), pass: c.gear_set.is_some(), detail: c.reason.clone() });
+            if let Some(g) = &c.gear_set {
+                for cond in &g.conditions {
+                    checks.push(Check {
+                        name: format!("gear set: {}", cond.name),
+                        pass: cond.pass,
+                        detail: cond.detail.clone(),
+                    });
+                }
+                notes.extend(g.notes.iter().cloned());
+            }
+        }
+        None => {
+            checks.push(Check { name: "gear set: tooth counts".into(), pass: false, detail: gear_stage.choice.clone() })
+        }
+    }
     let r0_m = steering::r0_m(&design);
-    Analysis { design, r0_m, load_cases, couplings, devices, checks, notes }
+    Analysis { design, r0_m, load_cases, couplings, devices, gear_stage, checks, notes }
 }

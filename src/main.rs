@@ -10,7 +10,8 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use cli::{Cli, Command, Format};
-use coupler_design::{analyse, design, error::Error, report};
+use coupler_design::error::{Error, UsageError};
+use coupler_design::{analyse, design, report};
 
 fn run(cli: Cli) -> Result<ExitCode, Error> {
     match cli.command {
@@ -23,6 +24,16 @@ fn run(cli: Cli) -> Result<ExitCode, Error> {
             }
             Ok(ExitCode::SUCCESS)
         }
+        Command::Teeth { design: path, ratio, planets, planets_max, tolerance_pct, top, format } => {
+            let mut d = design::load(&path)?;
+            apply_teeth_flags(&mut d, ratio, planets, planets_max, tolerance_pct)?;
+            let stage = coupler_design::teeth_search(&d);
+            match format {
+                Format::Text => emit(&report::terminal::teeth(&stage, top)),
+                Format::Json => emit(&json_text(&report::json::teeth_document(&stage, top))),
+            }
+            Ok(if stage.chosen.is_some() { ExitCode::SUCCESS } else { ExitCode::from(1) })
+        }
         Command::Check { design: path, format } => {
             let a = analyse(design::load(&path)?);
             let shown = path.display().to_string();
@@ -33,6 +44,51 @@ fn run(cli: Cli) -> Result<ExitCode, Error> {
             Ok(if a.pass() { ExitCode::SUCCESS } else { ExitCode::from(1) })
         }
     }
+}
+
+fn apply_teeth_flags(
+    d: &mut coupler_design::design::Design,
+    ratio: Option<f64>,
+    planets: Option<u32>,
+    planets_max: Option<u32>,
+    tolerance_pct: Option<f64>,
+) -> Result<(), UsageError> {
+    let bad = |flag: &str, value: String, message: &str| UsageError::BadFlag {
+        flag: flag.into(),
+        value,
+        message: message.into(),
+    };
+    if let Some(r) = ratio {
+        if !(r.is_finite() && r > 2.0 && r <= 20.0) {
+            return Err(bad("--ratio", r.to_string(), "allowed (2, 20]"));
+        }
+        d.planetary.target_ratio = r;
+    }
+    if let Some(n) = planets {
+        if !(1..=12).contains(&n) {
+            return Err(bad("--planets", n.to_string(), "allowed 1 to 12"));
+        }
+        d.planetary.planets = n;
+        d.planetary.planets_max = d.planetary.planets_max.max(n);
+        if planets_max.is_none() {
+            d.planetary.planets_max = n;
+        }
+    }
+    if let Some(n) = planets_max {
+        if !(d.planetary.planets..=12).contains(&n) {
+            return Err(bad("--planets-max", n.to_string(), &format!("allowed {} to 12", d.planetary.planets)));
+        }
+        d.planetary.planets_max = n;
+    }
+    if let Some(t) = tolerance_pct {
+        if !(t.is_finite() && t > 0.0 && t <= 20.0) {
+            return Err(bad("--tolerance-pct", t.to_string(), "allowed (0, 20]"));
+        }
+        d.planetary.ratio_tolerance_pct = t;
+    }
+    // The search lists candidates; fixed tooth counts would end it at once.
+    d.planetary.teeth = None;
+    Ok(())
 }
 
 fn json_text(v: &serde_json::Value) -> String {

@@ -27,8 +27,19 @@ fn design_text(b: f64, l: f64, m: f64, f: f64, eta: f64, radius_b: f64, omega: f
 fn walk_finite(v: &serde_json::Value, path: &str) -> Result<(), String> {
     match v {
         serde_json::Value::Null => {
-            let optional = ["r0_m", "governing_load_case", "governing_side"];
-            if optional.iter().any(|k| path.ends_with(k)) {
+            // Keys that are null by design when they do not apply (documented in docs/json.md).
+            let optional = [
+                "r0_m",
+                "governing_load_case",
+                "governing_side",
+                "base_tangent_length_mm",
+                "span_teeth",
+                "undercut_limit_shift",
+                "root_form_diameter_mm",
+                "unequal_spacing_deg",
+                "tip_overlap_g_s",
+            ];
+            if path.contains(".contact_on_involute[") || optional.iter().any(|k| path.ends_with(k)) {
                 Ok(())
             } else {
                 Err(format!("null (NaN or infinity) at {path}"))

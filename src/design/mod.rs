@@ -35,6 +35,10 @@ pub struct Design {
     pub load_cases: Vec<LoadCaseSpec>,
     /// The NGW stage (section 3.3).
     pub planetary: PlanetarySpec,
+    /// The tool's basic rack.
+    pub basic_rack: BasicRack,
+    /// Eq. (8) inputs.
+    pub module_sizing: ModuleSizing,
     /// Keys that were absent and took their documented defaults, as `key = value`.
     pub defaulted: Vec<String>,
     /// Remarks on the inputs that are not errors (inconsistent motor data, ...).
@@ -174,15 +178,82 @@ pub struct Teeth {
     pub ring: u32,
 }
 
+/// How the ring's tip diameter is set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RingTip {
+    /// d_a = d + 2 m_n (h_a + x − Δh_a), Δh_a = h_a² / (|z| tan² α_t): the Chinese Mechanical
+    /// Design Handbook's correction of an internal gear's addendum against involute interference.
+    Handbook,
+    /// d_a = d + 2 m_n (h_a + x), no correction.
+    None,
+}
+
+/// Which module series the size is rounded up to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SeriesChoice {
+    /// ISO 54 series I only.
+    First,
+    /// ISO 54 series I and II.
+    FirstAndSecond,
+}
+
 /// The NGW stage as designed or to be designed (section 3.3).
 #[derive(Debug, Clone, Serialize)]
 pub struct PlanetarySpec {
     /// Ratio sun / carrier with the ring held, i = 1 + z_ring / z_sun.
     pub target_ratio: f64,
-    /// Number of planets.
+    /// Allowed ratio error for the tooth-count search.
+    pub ratio_tolerance_pct: f64,
+    /// Number of planets (the smallest of the range searched).
     pub planets: u32,
+    /// The largest number of planets searched.
+    pub planets_max: u32,
     /// Fixed tooth counts, when the design gives them.
     pub teeth: Option<Teeth>,
+    /// Smallest sun tooth count searched.
+    pub min_sun_teeth: u32,
+    /// Largest sun tooth count searched.
+    pub max_sun_teeth: u32,
+    /// Largest ring reference diameter allowed.
+    pub max_ring_reference_diameter_mm: Option<f64>,
+    /// Smallest gap between neighbouring planets' tip circles.
+    pub min_planet_tip_gap_mm: f64,
+    /// Fixed normal module; None sizes it by Eq. (8).
+    pub normal_module_mm: Option<f64>,
+    /// Series the Eq. (8) size is rounded up to.
+    pub module_series: SeriesChoice,
+    /// Helix angle; None derives it from the centre distance (or 0 when neither is given).
+    pub helix_angle_deg: Option<f64>,
+    /// Centre distance of both meshes; None takes it from the geometry.
+    pub center_distance_mm: Option<f64>,
+    /// Largest helix angle a centre distance may call for.
+    pub max_helix_angle_deg: f64,
+    /// α_n.
+    pub normal_pressure_angle_deg: f64,
+    /// x of the sun (None: 0, or distributed to meet the centre distance).
+    pub profile_shift_sun: Option<f64>,
+    /// x of the planet.
+    pub profile_shift_planet: f64,
+    /// x of the ring (ISO 21771 convention; None: 0, or distributed).
+    pub profile_shift_ring: Option<f64>,
+    /// Largest |x| the search and the distribution accept.
+    pub max_profile_shift: f64,
+    /// Face widths; None takes φ_d · d_sun.
+    pub face_width_sun_mm: Option<f64>,
+    /// Planet face width.
+    pub face_width_planet_mm: Option<f64>,
+    /// Ring face width.
+    pub face_width_ring_mm: Option<f64>,
+    /// How the ring's tip diameter is set.
+    pub ring_tip: RingTip,
+    /// Teeth of the pinion-type cutter that cuts the ring (for its root form diameter).
+    pub ring_cutter_teeth: Option<u32>,
+    /// Profile shift of that cutter.
+    pub ring_cutter_shift: f64,
+    /// Smallest normal tooth thickness at the tip, in modules.
+    pub min_tip_thickness_modules: f64,
 }
 
 impl PlanetarySpec {
@@ -193,6 +264,36 @@ impl PlanetarySpec {
             None => self.target_ratio - 1.0,
         }
     }
+}
+
+/// The basic rack of the tool (ISO 53:1998), in modules.
+#[derive(Debug, Clone, Serialize)]
+pub struct BasicRack {
+    /// h_aP* (tooth addendum of the gear).
+    pub addendum_coefficient: f64,
+    /// h_fP* (tooth dedendum of the gear).
+    pub dedendum_coefficient: f64,
+    /// ρ_fP* (root radius of the rack).
+    pub root_radius_coefficient: f64,
+}
+
+/// Inputs of the preliminary module formula, the paper's Eq. (8).
+#[derive(Debug, Clone, Serialize)]
+pub struct ModuleSizing {
+    /// K_m, the formula coefficient.
+    pub k_m: f64,
+    /// K_A.
+    pub application_factor: f64,
+    /// K_FΣ, the comprehensive factor.
+    pub k_f_sigma: f64,
+    /// K_Fp, the load-sharing factor for bending.
+    pub k_fp: f64,
+    /// Y_Fa1 given; None interpolates the sun's from `standards/tooth_form_factor.toml`.
+    pub y_fa1: Option<f64>,
+    /// φ_d = b / d_sun given; None takes the design's face width over d_sun (0.8 without one).
+    pub phi_d: Option<f64>,
+    /// σ_Flim of the sun's material.
+    pub sigma_flim_mpa: f64,
 }
 
 /// Reads and validates a design file.
@@ -235,6 +336,8 @@ fn read_design(root: &Section) -> Option<Design> {
     let model = read_model(&root.table("model"));
     let load_cases = read_load_cases(root, vehicle.as_ref());
     let planetary = read_planetary(&root.table("planetary"));
+    let basic_rack = read_basic_rack(&root.table("basic_rack"));
+    let module_sizing = read_module_sizing(&root.table("module_sizing"));
 
     let mut notes = Vec::new();
     for (name, m) in [("propulsion_motor", &propulsion_motor), ("steering_motor", &steering_motor)] {
@@ -252,6 +355,8 @@ fn read_design(root: &Section) -> Option<Design> {
         model,
         load_cases: load_cases?,
         planetary: planetary?,
+        basic_rack,
+        module_sizing: module_sizing?,
         defaulted: Vec::new(),
         notes,
     })
@@ -502,7 +607,16 @@ fn read_load_case(s: &Section, vehicle: Option<&Vehicle>) -> Option<LoadCaseSpec
 
 fn read_planetary(s: &Section) -> Option<PlanetarySpec> {
     let target_ratio = s.f64_req("target_ratio", Range::gt_le(2.0, 20.0));
+    let ratio_tolerance_pct = s.f64_or("ratio_tolerance_pct", 1.0, Range::gt_le(0.0, 20.0));
     let planets = s.u32_or("planets", 3, 1, 12);
+    let planets_max = s.u32_opt("planets_max", 1, 12).unwrap_or(planets);
+    if planets_max < planets {
+        s.reader().problem(
+            s.key("planets_max"),
+            s.raw("planets_max"),
+            format!("must be >= {} = {planets}", s.key("planets")),
+        );
+    }
     let t = s.table("teeth");
     let teeth = if t.present() {
         let sun = t.u32_opt("sun", 3, 500);
@@ -515,10 +629,13 @@ fn read_planetary(s: &Section) -> Option<PlanetarySpec> {
         }
         t.finish();
         match (sun, planet, ring) {
-            (Some(sun), Some(planet), Some(ring)) if ring > sun => Some(Some(Teeth { sun, planet, ring })),
-            (Some(sun), Some(_), Some(ring)) => {
-                t.reader().problem(t.key("ring"), t.raw("ring"), format!("must exceed {} = {sun}", t.key("sun")));
-                let _ = ring;
+            (Some(sun), Some(planet), Some(ring)) if ring > sun + 2 => Some(Some(Teeth { sun, planet, ring })),
+            (Some(sun), Some(_), Some(_)) => {
+                t.reader().problem(
+                    t.key("ring"),
+                    t.raw("ring"),
+                    format!("must exceed {} = {sun} by more than 2", t.key("sun")),
+                );
                 None
             }
             _ => None,
@@ -527,8 +644,116 @@ fn read_planetary(s: &Section) -> Option<PlanetarySpec> {
         t.finish();
         Some(None)
     };
+    let min_sun_teeth = s.u32_or("min_sun_teeth", 12, 3, 500);
+    let max_sun_teeth = s.u32_or("max_sun_teeth", 60, 3, 500);
+    if max_sun_teeth < min_sun_teeth {
+        s.reader().problem(
+            s.key("max_sun_teeth"),
+            s.raw("max_sun_teeth"),
+            format!("must be >= {} = {min_sun_teeth}", s.key("min_sun_teeth")),
+        );
+    }
+    let max_ring = s.f64_opt("max_ring_reference_diameter_mm", Range::gt(0.0));
+    let min_gap = s.f64_or("min_planet_tip_gap_mm", 2.0, Range::ge(0.0));
+    let module = s.f64_opt("normal_module_mm", Range::gt_le(0.05, 100.0));
+    let series = match s.choice("module_series", &["first", "first_and_second"], Some("first")) {
+        Some("first_and_second") => SeriesChoice::FirstAndSecond,
+        _ => SeriesChoice::First,
+    };
+    let helix = s.f64_opt("helix_angle_deg", Range::ge_lt(0.0, 45.0));
+    let center = s.f64_opt("center_distance_mm", Range::gt(0.0));
+    let max_helix = s.f64_or("max_helix_angle_deg", 30.0, Range::ge_lt(0.0, 45.0));
+    let alpha = s.f64_or("normal_pressure_angle_deg", 20.0, Range::ge_le(10.0, 35.0));
+    let xs = s.f64_opt("profile_shift_sun", Range::ge_le(-2.0, 3.0));
+    let xp = s.f64_or("profile_shift_planet", 0.0, Range::ge_le(-2.0, 3.0));
+    let xr = s.f64_opt("profile_shift_ring", Range::ge_le(-2.0, 3.0));
+    let max_shift = s.f64_or("max_profile_shift", 1.0, Range::gt_le(0.0, 3.0));
+    if helix.is_some() && center.is_some() {
+        for key in ["profile_shift_sun", "profile_shift_ring"] {
+            if s.has(key) {
+                s.reader().problem(
+                    s.key(key),
+                    s.raw(key),
+                    format!("with both {} and {} given, the sun and ring shifts are distributed to meet the centre distance; remove this key (the planet's shift stays yours)", s.key("helix_angle_deg"), s.key("center_distance_mm")),
+                );
+            }
+        }
+    }
+    let b_s = s.f64_opt("face_width_sun_mm", Range::gt(0.0));
+    let b_p = s.f64_opt("face_width_planet_mm", Range::gt(0.0));
+    let b_r = s.f64_opt("face_width_ring_mm", Range::gt(0.0));
+    let ring_tip = match s.choice("ring_tip_correction", &["handbook", "none"], Some("handbook")) {
+        Some("none") => RingTip::None,
+        _ => RingTip::Handbook,
+    };
+    let cutter = s.u32_opt("ring_cutter_teeth", 8, 200);
+    let cutter_shift = s.f64_or("ring_cutter_shift", 0.0, Range::ge_le(-1.0, 1.5));
+    let min_tip = s.f64_or("min_tip_thickness_modules", 0.25, Range::ge_le(0.0, 1.0));
     s.finish();
-    Some(PlanetarySpec { target_ratio: target_ratio?, planets, teeth: teeth? })
+    Some(PlanetarySpec {
+        target_ratio: target_ratio?,
+        ratio_tolerance_pct,
+        planets,
+        planets_max: planets_max.max(planets),
+        teeth: teeth?,
+        min_sun_teeth,
+        max_sun_teeth: max_sun_teeth.max(min_sun_teeth),
+        max_ring_reference_diameter_mm: max_ring,
+        min_planet_tip_gap_mm: min_gap,
+        normal_module_mm: module,
+        module_series: series,
+        helix_angle_deg: helix,
+        center_distance_mm: center,
+        max_helix_angle_deg: max_helix,
+        normal_pressure_angle_deg: alpha,
+        profile_shift_sun: xs,
+        profile_shift_planet: xp,
+        profile_shift_ring: xr,
+        max_profile_shift: max_shift,
+        face_width_sun_mm: b_s,
+        face_width_planet_mm: b_p,
+        face_width_ring_mm: b_r,
+        ring_tip,
+        ring_cutter_teeth: cutter,
+        ring_cutter_shift: cutter_shift,
+        min_tip_thickness_modules: min_tip,
+    })
+}
+
+fn read_basic_rack(s: &Section) -> BasicRack {
+    let r = BasicRack {
+        addendum_coefficient: s.f64_or("addendum_coefficient", 1.0, Range::gt_le(0.0, 2.0)),
+        dedendum_coefficient: s.f64_or("dedendum_coefficient", 1.25, Range::gt_le(0.0, 2.5)),
+        root_radius_coefficient: s.f64_or("root_radius_coefficient", 0.38, Range::ge_le(0.0, 1.0)),
+    };
+    if r.dedendum_coefficient <= r.addendum_coefficient {
+        s.reader().problem(
+            s.key("dedendum_coefficient"),
+            s.raw("dedendum_coefficient"),
+            format!(
+                "must exceed {} = {} to leave tip clearance",
+                s.key("addendum_coefficient"),
+                r.addendum_coefficient
+            ),
+        );
+    }
+    s.finish();
+    r
+}
+
+fn read_module_sizing(s: &Section) -> Option<ModuleSizing> {
+    let sigma = s.f64_req("sigma_flim_mpa", Range::gt_le(0.0, 2000.0));
+    let m = ModuleSizing {
+        k_m: s.f64_or("k_m", 12.1, Range::gt_le(0.0, 50.0)),
+        application_factor: s.f64_or("application_factor", 1.0, Range::ge_le(1.0, 4.0)),
+        k_f_sigma: s.f64_or("k_f_sigma", 1.8, Range::ge_le(1.0, 4.0)),
+        k_fp: s.f64_or("k_fp", 1.15, Range::ge_le(1.0, 3.0)),
+        y_fa1: s.f64_opt("y_fa1", Range::gt_le(1.0, 5.0)),
+        phi_d: s.f64_opt("phi_d", Range::gt_le(0.0, 3.0)),
+        sigma_flim_mpa: sigma.unwrap_or(f64::NAN),
+    };
+    s.finish();
+    sigma.map(|_| m)
 }
 
 /// Whether `path` names a file that exists, for commands that must not overwrite it.

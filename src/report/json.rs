@@ -5,6 +5,7 @@
 use serde_json::{Value, json};
 
 use crate::Analysis;
+use crate::gears::teeth::{Candidate, GearStage};
 use crate::vehicle::coupling::{CaseCoupling, DeviceDuty, OperatingPoint, SideCoupling};
 use crate::vehicle::steering::{LoadCase, TrackLoad};
 
@@ -85,6 +86,81 @@ fn device(d: &DeviceDuty) -> Value {
     })
 }
 
+fn gear_stage(a: &Analysis) -> Value {
+    let st = &a.gear_stage;
+    let set = st.chosen.as_ref().and_then(|c| c.gear_set.as_ref().map(|g| (c, g)));
+    let Some((c, g)) = set else {
+        return json!({ "chosen": null, "choice": st.choice, "alternatives": st.alternatives.iter().map(candidate_row).collect::<Vec<_>>() });
+    };
+    json!({
+        "teeth": { "sun": g.teeth.sun, "planet": g.teeth.planet, "ring": g.teeth.ring },
+        "planets": g.planets,
+        "ratio": g.ratio,
+        "ratio_error_pct": g.ratio_error_pct,
+        "normal_module_mm": g.normal_module_mm,
+        "transverse_module_mm": g.transverse_module_mm,
+        "normal_pressure_angle_deg": g.normal_pressure_angle_deg,
+        "transverse_pressure_angle_deg": g.transverse_pressure_angle_deg,
+        "helix_angle_deg": g.helix_angle_deg,
+        "helix_source": g.helix_source,
+        "center_distance_mm": g.center_distance_mm,
+        "tip_alteration_modules": g.tip_alteration_modules,
+        "ring_tip_correction_modules": g.ring_tip_correction_modules,
+        "module_sizing": c.sizing.as_ref().map(|s| json!({
+            "calculated_mm": s.calculated_mm,
+            "chosen_mm": s.chosen_mm,
+            "chosen_from": s.chosen_from,
+            "next_smaller_mm": s.next_smaller_mm,
+            "governing_load_case": st.sun_load.load_case,
+            "governing_reason": st.sun_load.reason,
+            "sun_torque_nm": st.sun_load.torque_nm,
+            "inputs": serde_json::to_value(&s.inputs).unwrap_or(Value::Null),
+            "ranges_for_chosen": serde_json::to_value(&s.ranges).unwrap_or(Value::Null),
+        })),
+        "gears": {
+            "sun": serde_json::to_value(&g.sun).unwrap_or(Value::Null),
+            "planet": serde_json::to_value(&g.planet).unwrap_or(Value::Null),
+            "ring": serde_json::to_value(&g.ring).unwrap_or(Value::Null),
+        },
+        "meshes": {
+            "sun_planet": serde_json::to_value(&g.sun_planet).unwrap_or(Value::Null),
+            "planet_ring": serde_json::to_value(&g.planet_ring).unwrap_or(Value::Null),
+        },
+        "phasing": g.phasing,
+        "unequal_spacing_deg": g.unequal_spacing_deg,
+        "conditions": serde_json::to_value(&g.conditions).unwrap_or(Value::Null),
+        "choice": st.choice,
+    })
+}
+
+/// One row of a ranked tooth-count list.
+pub fn candidate_row(c: &Candidate) -> Value {
+    json!({
+        "teeth": { "sun": c.teeth.sun, "planet": c.teeth.planet, "ring": c.teeth.ring },
+        "planets": c.planets,
+        "ratio": c.ratio,
+        "ratio_error_pct": c.ratio_error_pct,
+        "normal_module_mm": c.sizing.as_ref().map(|s| s.chosen_mm),
+        "helix_angle_deg": c.gear_set.as_ref().map(|g| g.helix_angle_deg),
+        "ring_reference_diameter_mm": c.gear_set.as_ref().map(|g| g.ring.reference_diameter_mm),
+        "feasible": c.feasible,
+        "reason": c.reason,
+        "conditions": c.gear_set.as_ref().map(|g| serde_json::to_value(&g.conditions).unwrap_or(Value::Null)),
+    })
+}
+
+/// The ranked list of `coupler-design teeth`.
+pub fn teeth_document(stage: &GearStage, top: usize) -> Value {
+    json!({
+        "sun_load": serde_json::to_value(&stage.sun_load).unwrap_or(Value::Null),
+        "candidates": stage.candidates.iter().take(top).map(candidate_row).collect::<Vec<_>>(),
+        "candidates_total": stage.candidates.len(),
+        "feasible_total": stage.candidates.iter().filter(|c| c.feasible).count(),
+        "alternatives": stage.alternatives.iter().map(candidate_row).collect::<Vec<_>>(),
+        "choice": stage.choice,
+    })
+}
+
 /// The whole analysis as one JSON document.
 pub fn document(a: &Analysis, design_file: &str) -> Value {
     json!({
@@ -96,6 +172,7 @@ pub fn document(a: &Analysis, design_file: &str) -> Value {
             "clutch_2": device(&a.devices.clutch_2),
             "brake_1": device(&a.devices.brake_1),
         },
+        "gear_set": gear_stage(a),
         "checks": serde_json::to_value(&a.checks).unwrap_or(Value::Null),
         "pass": a.pass(),
         "notes": a.notes,

@@ -171,6 +171,168 @@ pub fn devices_table(a: &Analysis) -> Table {
     t
 }
 
+/// The gear-set summary, sizing, geometry (analogue of Table 7) and mesh tables.
+pub fn gear_stage(a: &Analysis) -> String {
+    let st = &a.gear_stage;
+    let mut out = String::new();
+    let Some(c) = &st.chosen else {
+        out.push_str(&format!("\ngear set: {}\n", st.choice));
+        return out;
+    };
+    let Some(g) = &c.gear_set else {
+        out.push_str(&format!(
+            "\ngear set {}/{}/{}: cannot be built: {}\n",
+            c.teeth.sun, c.teeth.planet, c.teeth.ring, c.reason
+        ));
+        return out;
+    };
+    out.push_str(&format!(
+        "\ngear set ({}): z = {}/{}/{} (sun/planet/ring), {} planets, i = {:.4} ({:+.3} %), m_n = {} mm, β = {:.4}° ({}), a_w = {:.3} mm\n",
+        st.choice,
+        g.teeth.sun,
+        g.teeth.planet,
+        g.teeth.ring,
+        g.planets,
+        g.ratio,
+        g.ratio_error_pct,
+        g.normal_module_mm,
+        g.helix_angle_deg,
+        g.helix_source,
+        g.center_distance_mm
+    ));
+    if let Some(s) = &c.sizing {
+        out.push_str(&format!(
+            "\nmodule sizing (the paper's Eq. (8)): m = {:.3} mm → {} mm ({}); T = {:.1} N·m / {} planets from \"{}\" ({})\n",
+            s.calculated_mm,
+            s.chosen_mm,
+            s.chosen_from,
+            st.sun_load.torque_nm,
+            g.planets,
+            st.sun_load.load_case,
+            st.sun_load.reason
+        ));
+        let mut t = table(&["factor", "value", &format!("range giving m = {} mm", s.chosen_mm)]);
+        t.add_row(vec!["K_m".to_string(), num(s.inputs.k_m, 2), "-".into()]);
+        for r in &s.ranges {
+            let hi = if r.high >= f64::MAX / 2.0 { "∞".to_string() } else { num(r.high, 3) };
+            t.add_row(vec![r.factor.to_string(), num(r.value, 4), format!("({}, {hi}]", num(r.low, 3))]);
+        }
+        t.add_row(vec!["z_sun".to_string(), g.teeth.sun.to_string(), "-".into()]);
+        right_align(&mut t, 1);
+        out.push_str(&format!("{t}\n"));
+    }
+    let mut t = table(&[
+        "gear",
+        "z",
+        "x",
+        "d [mm]",
+        "d_b [mm]",
+        "d_a [mm]",
+        "d_f [mm]",
+        "d_Ff [mm]",
+        "b [mm]",
+        "z_n",
+        "s_an [mm]",
+        "k",
+        "W_k [mm]",
+    ]);
+    for (name, r) in [("sun", &g.sun), ("planet", &g.planet), ("ring (internal)", &g.ring)] {
+        t.add_row(vec![
+            name.to_string(),
+            r.teeth.to_string(),
+            num(r.profile_shift, 4),
+            num(r.reference_diameter_mm, 3),
+            num(r.base_diameter_mm, 3),
+            num(r.tip_diameter_mm, 3),
+            num(r.root_diameter_mm, 3),
+            r.root_form_diameter_mm.map_or("-".into(), |v| num(v, 3)),
+            num(r.face_width_mm, 1),
+            num(r.virtual_teeth, 2),
+            num(r.tip_normal_thickness_mm, 3),
+            r.span_teeth.map_or("-".into(), |k| k.to_string()),
+            r.base_tangent_length_mm.map_or("-".into(), |v| num(v, 3)),
+        ]);
+    }
+    right_align(&mut t, 1);
+    out.push_str(&format!("\ngeometry (ISO 21771, analogue of Table 7)\n{t}\n"));
+    let mut t = table(&[
+        "mesh",
+        "a_w [mm]",
+        "α_wt [deg]",
+        "ε_α",
+        "ε_β",
+        "ε_γ",
+        "tip clearances [mm]",
+        "interference margin [mm]",
+        "G_s",
+    ]);
+    for (name, m) in [("sun–planet", &g.sun_planet), ("planet–ring", &g.planet_ring)] {
+        t.add_row(vec![
+            name.to_string(),
+            num(m.working_center_distance_mm, 3),
+            num(m.working_pressure_angle_deg, 4),
+            num(m.contact_ratio_alpha, 3),
+            num(m.contact_ratio_beta, 3),
+            num(m.contact_ratio_gamma, 3),
+            format!("{} / {}", num(m.tip_clearances_mm[0], 3), num(m.tip_clearances_mm[1], 3)),
+            num(m.involute_interference_margin_mm, 3),
+            m.tip_overlap_g_s.map_or("-".into(), |v| num(v, 4)),
+        ]);
+    }
+    right_align(&mut t, 1);
+    out.push_str(&format!("\nmeshes\n{t}\n"));
+    out.push_str(&format!("planet phasing: {}\n", g.phasing));
+    out
+}
+
+/// The ranked list of `coupler-design teeth`.
+pub fn teeth(stage: &crate::gears::teeth::GearStage, top: usize) -> String {
+    let mut t = table(&[
+        "#",
+        "z_sun/z_planet/z_ring",
+        "planets",
+        "i",
+        "error [%]",
+        "m_n [mm]",
+        "β [deg]",
+        "d_ring [mm]",
+        "feasible",
+        "first failing condition",
+    ]);
+    for (i, c) in stage.candidates.iter().take(top).enumerate() {
+        t.add_row(vec![
+            (i + 1).to_string(),
+            format!("{}/{}/{}", c.teeth.sun, c.teeth.planet, c.teeth.ring),
+            c.planets.to_string(),
+            num(c.ratio, 4),
+            format!("{:+.3}", c.ratio_error_pct),
+            c.sizing.as_ref().map_or("-".into(), |s| num(s.chosen_mm, 3)),
+            c.gear_set.as_ref().map_or("-".into(), |g| num(g.helix_angle_deg, 4)),
+            c.gear_set.as_ref().map_or("-".into(), |g| num(g.ring.reference_diameter_mm, 3)),
+            if c.feasible { "yes".into() } else { "no".into() },
+            if c.feasible { "-".into() } else { c.reason.clone() },
+        ]);
+    }
+    right_align(&mut t, 2);
+    for col in [8, 9] {
+        if let Some(c) = t.column_mut(col) {
+            c.set_cell_alignment(CellAlignment::Left);
+        }
+    }
+    let feasible = stage.candidates.iter().filter(|c| c.feasible).count();
+    let mut out = format!(
+        "sun torque for Eq. (8): {:.1} N·m from \"{}\" ({})\n{} candidates, {} feasible; top {}:\n{t}\n",
+        stage.sun_load.torque_nm,
+        stage.sun_load.load_case,
+        stage.sun_load.reason,
+        stage.candidates.len(),
+        feasible,
+        top.min(stage.candidates.len())
+    );
+    out.push_str(&format!("{}\n", stage.choice));
+    out
+}
+
 fn header(a: &Analysis, file: &str) -> String {
     format!("{}\n{}\n", a.design.name, file)
 }
@@ -205,6 +367,7 @@ pub fn loads(a: &Analysis, file: &str) -> String {
 /// `coupler-design check`: everything, then the verdict.
 pub fn check(a: &Analysis, file: &str) -> String {
     let mut out = loads(a, file);
+    out.push_str(&gear_stage(a));
     let mut t = table(&["check", "result", "detail"]);
     for c in &a.checks {
         t.add_row(vec![c.name.clone(), if c.pass { "pass".into() } else { "FAIL".into() }, c.detail.clone()]);

@@ -1,0 +1,8 @@
+//! NGW gear set: involute geometry (ISO 21771), meshes, tooth counts, module sizing (Eq. (8)).
+
+pub mod involute;
+pub mod kinematics;
+pub mod mesh;
+pub mod sizing;
+pub mod stage;
+pub mod teeth;

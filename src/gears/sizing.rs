@@ -1,0 +1,205 @@
+//! Preliminary module by bending fatigue, the paper's Eq. (8):
+//! m = K_m ∛(T K_A K_FΣ K_Fp Y_Fa1 / (φ_d z_a² σ_Flim)), T the sun torque per planet in N·m,
+//! σ_Flim in N/mm², m in mm (the planetary-gear handbook form the paper quotes; K_m = 12.1 for
+//! spur and 11.5 for helical gears there). The result is rounded up to ISO 54:1996.
+
+use serde::Serialize;
+
+use crate::design::{ModuleSizing, SeriesChoice};
+use crate::standards;
+
+/// The Eq. (8) inputs of one evaluation.
+#[derive(Debug, Clone, Serialize)]
+pub struct SizingInputs {
+    /// T: the sun torque per planet.
+    pub torque_per_planet_nm: f64,
+    /// K_m.
+    pub k_m: f64,
+    /// K_A.
+    pub application_factor: f64,
+    /// K_FΣ.
+    pub k_f_sigma: f64,
+    /// K_Fp.
+    pub k_fp: f64,
+    /// Y_Fa1.
+    pub y_fa1: f64,
+    /// φ_d.
+    pub phi_d: f64,
+    /// z_a.
+    pub z_sun: u32,
+    /// σ_Flim.
+    pub sigma_flim_mpa: f64,
+}
+
+/// The interval of one factor, the others held, that still gives the chosen module.
+#[derive(Debug, Clone, Serialize)]
+pub struct FactorRange {
+    /// The factor's name (snake_case symbol).
+    pub factor: &'static str,
+    /// Its value in this evaluation.
+    pub value: f64,
+    /// Lower end (exclusive).
+    pub low: f64,
+    /// Upper end (inclusive).
+    pub high: f64,
+}
+
+/// Result of Eq. (8).
+#[derive(Debug, Clone, Serialize)]
+pub struct Sizing {
+    /// The inputs.
+    pub inputs: SizingInputs,
+    /// m from Eq. (8).
+    pub calculated_mm: f64,
+    /// The module used (rounded up, or fixed by the design).
+    pub chosen_mm: f64,
+    /// `series I`, `series II` or `fixed by the design`.
+    pub chosen_from: &'static str,
+    /// The next smaller module of the series (the lower end of the interval that gives the
+    /// chosen one).
+    pub next_smaller_mm: f64,
+    /// Each factor's interval for the chosen module.
+    pub ranges: Vec<FactorRange>,
+}
+
+/// m = K_m ∛(T K_A K_FΣ K_Fp Y_Fa1 / (φ_d z_a² σ_Flim)) (the paper's Eq. (8)).
+pub fn eq8(i: &SizingInputs) -> f64 {
+    let x = i.torque_per_planet_nm * i.application_factor * i.k_f_sigma * i.k_fp * i.y_fa1
+        / (i.phi_d * f64::from(i.z_sun).powi(2) * i.sigma_flim_mpa);
+    i.k_m * x.cbrt() // Eq. (8)
+}
+
+/// The series values in use, ascending, each with its series name.
+pub fn series(choice: SeriesChoice) -> Vec<(f64, &'static str)> {
+    let s = standards::module_series();
+    let mut v: Vec<(f64, &'static str)> = s.first_mm.iter().map(|m| (*m, "series I")).collect();
+    if choice == SeriesChoice::FirstAndSecond {
+        v.extend(s.second_mm.iter().map(|m| (*m, "series II")));
+    }
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+/// Sizes the module; `fixed` overrides the rounding. None when Eq. (8) exceeds the series.
+pub fn size(inputs: SizingInputs, choice: SeriesChoice, fixed: Option<f64>) -> Option<Sizing> {
+    let m = eq8(&inputs);
+    if !m.is_finite() {
+        return None;
+    }
+    let series = series(choice);
+    let (chosen, from) = match fixed {
+        Some(f) => (f, "fixed by the design"),
+        None => {
+            let hit = series.iter().find(|(v, _)| *v >= m * (1.0 - 1e-12))?;
+            (hit.0, hit.1)
+        }
+    };
+    let smaller = series.iter().rev().find(|(v, _)| *v < chosen * (1.0 - 1e-12)).map_or(0.0, |s| s.0);
+    // m ∝ f^(1/3) for numerator factors and f^(−1/3) for denominator ones: the chosen module
+    // holds while m_calc lies in (smaller, chosen].
+    let lo = (smaller / m).powi(3);
+    let hi = (chosen / m).powi(3);
+    let num = |factor, value: f64| FactorRange { factor, value, low: value * lo, high: value * hi };
+    let den = |factor, value: f64| FactorRange {
+        factor,
+        value,
+        low: value / hi,
+        high: if lo > 0.0 { value / lo } else { f64::MAX },
+    };
+    let ranges = vec![
+        num("torque_per_planet_nm", inputs.torque_per_planet_nm),
+        num("application_factor", inputs.application_factor),
+        num("k_f_sigma", inputs.k_f_sigma),
+        num("k_fp", inputs.k_fp),
+        num("y_fa1", inputs.y_fa1),
+        den("phi_d", inputs.phi_d),
+        den("sigma_flim_mpa", inputs.sigma_flim_mpa),
+    ];
+    Some(Sizing { inputs, calculated_mm: m, chosen_mm: chosen, chosen_from: from, next_smaller_mm: smaller, ranges })
+}
+
+/// Y_Fa1 and φ_d as the design gives them or as derived: Y_Fa1 from the sun's virtual number of
+/// teeth in `standards/tooth_form_factor.toml`, φ_d from the sun's face width and reference
+/// diameter. Returns (y_fa1, its source, phi_d, its source), or an error text when z_v lies
+/// outside the table.
+pub fn derived_factors(
+    ms: &ModuleSizing,
+    z_v_sun: f64,
+    face_width_sun_mm: Option<f64>,
+    d_sun_mm: f64,
+) -> Result<(f64, String, f64, String), String> {
+    let (y, ys) = match ms.y_fa1 {
+        Some(y) => (y, "module_sizing.y_fa1".to_string()),
+        None => {
+            let t = standards::tooth_form();
+            match standards::interpolate(&t.z_v, &t.y_fa, z_v_sun) {
+                Some(y) => (y, format!("interpolated at z_v = {z_v_sun:.2} in {}", t.source)),
+                None => {
+                    return Err(format!(
+                        "the sun's virtual number of teeth z_v = {z_v_sun:.2} lies below the Y_Fa table ({} to {}); give module_sizing.y_fa1",
+                        t.z_v.first().copied().unwrap_or(0.0),
+                        t.z_v.last().copied().unwrap_or(0.0)
+                    ));
+                }
+            }
+        }
+    };
+    let (phi, ps) = match (ms.phi_d, face_width_sun_mm) {
+        (Some(p), _) => (p, "module_sizing.phi_d".to_string()),
+        (None, Some(b)) => (b / d_sun_mm, format!("b_sun / d_sun = {b} / {d_sun_mm:.3}")),
+        (None, None) => (0.8, "default 0.8 (no sun face width given)".to_string()),
+    };
+    Ok((y, ys, phi, ps))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn inputs() -> SizingInputs {
+        SizingInputs {
+            torque_per_planet_nm: 100.0,
+            k_m: 11.5,
+            application_factor: 1.5,
+            k_f_sigma: 1.8,
+            k_fp: 1.15,
+            y_fa1: 2.854,
+            phi_d: 1.0,
+            z_sun: 17,
+            sigma_flim_mpa: 500.0,
+        }
+    }
+
+    #[test]
+    fn eq8_by_hand() {
+        // X = 100 · 1.5 · 1.8 · 1.15 · 2.854 / (1.0 · 289 · 500) = 886.17 / 144 500 = 0.0061327;
+        // ∛X = 0.183041; m = 11.5 · 0.183041 = 2.10498 mm.
+        assert_relative_eq!(eq8(&inputs()), 2.10498, epsilon = 1e-5);
+    }
+
+    #[test]
+    fn rounds_up_to_the_series_and_reports_the_interval() {
+        // 2.105 → series I: 2.5 (next smaller 2.0); series I and II: 2.25.
+        let s = size(inputs(), SeriesChoice::First, None).unwrap();
+        assert_eq!(s.chosen_mm, 2.5);
+        assert_eq!(s.next_smaller_mm, 2.0);
+        let ka = s.ranges.iter().find(|r| r.factor == "application_factor").unwrap();
+        // K_A may range over 1.5 · (2/2.10498)³ = 1.2866 to 1.5 · (2.5/2.10498)³ = 2.5128.
+        assert_relative_eq!(ka.low, 1.2866, max_relative = 1e-4);
+        assert_relative_eq!(ka.high, 2.5128, max_relative = 1e-4);
+        let s2 = size(inputs(), SeriesChoice::FirstAndSecond, None).unwrap();
+        assert_eq!(s2.chosen_mm, 2.25);
+        assert_eq!(s2.chosen_from, "series II");
+    }
+
+    #[test]
+    fn larger_torque_never_gives_a_smaller_module() {
+        let mut last = 0.0;
+        for t in [10.0, 50.0, 100.0, 500.0, 2000.0] {
+            let s = size(SizingInputs { torque_per_planet_nm: t, ..inputs() }, SeriesChoice::First, None).unwrap();
+            assert!(s.chosen_mm >= last);
+            last = s.chosen_mm;
+        }
+    }
+}

@@ -1,0 +1,481 @@
+//! The NGW stage's geometry: three gears (ISO 21771:2007) and two meshes, with the conditions a
+//! planetary stage must meet: ratio, concentricity (equal working centre distances), assembly
+//! for equal spacing, adjacency of the planets, undercut, tip thickness, contact ratio,
+//! clearances, and the internal mesh's interference checks.
+
+use serde::Serialize;
+
+use crate::design::{BasicRack, PlanetarySpec, RingTip, Teeth};
+use crate::gears::involute::{GearSpec, Involute};
+use crate::gears::mesh::{
+    CutGear, Mesh, rack_root_form_diameter_mm, shaper_root_form_diameter_mm, shift_sum_for_center_distance,
+    working_pressure_angle,
+};
+use crate::units::DEG_PER_RAD;
+
+/// One judged condition.
+#[derive(Debug, Clone, Serialize)]
+pub struct Condition {
+    /// What is checked.
+    pub name: String,
+    /// Whether it holds.
+    pub pass: bool,
+    /// The figures behind it.
+    pub detail: String,
+}
+
+fn cond(name: impl Into<String>, pass: bool, detail: impl Into<String>) -> Condition {
+    Condition { name: name.into(), pass, detail: detail.into() }
+}
+
+/// One gear as reported (diameters as magnitudes).
+#[derive(Debug, Clone, Serialize)]
+pub struct GearReport {
+    /// Number of teeth.
+    pub teeth: u32,
+    /// `external` or `internal`.
+    pub kind: &'static str,
+    /// d.
+    pub reference_diameter_mm: f64,
+    /// d_b.
+    pub base_diameter_mm: f64,
+    /// d_a.
+    pub tip_diameter_mm: f64,
+    /// d_f.
+    pub root_diameter_mm: f64,
+    /// d_Ff, where known.
+    pub root_form_diameter_mm: Option<f64>,
+    /// b.
+    pub face_width_mm: f64,
+    /// x (ISO 21771 convention).
+    pub profile_shift: f64,
+    /// z_n.
+    pub virtual_teeth: f64,
+    /// s_an, normal tooth thickness at the tip.
+    pub tip_normal_thickness_mm: f64,
+    /// x_min for no undercut (external gears).
+    pub undercut_limit_shift: Option<f64>,
+    /// Span count k of the base tangent length (external gears).
+    pub span_teeth: Option<u32>,
+    /// W_k (external gears).
+    pub base_tangent_length_mm: Option<f64>,
+    /// The signed gear, for the rating stage.
+    #[serde(skip)]
+    pub cut: CutGear,
+}
+
+/// The stage's geometry and conditions.
+#[derive(Debug, Clone, Serialize)]
+pub struct GearSet {
+    /// Tooth counts.
+    pub teeth: Teeth,
+    /// Number of planets.
+    pub planets: u32,
+    /// i = 1 + z_ring / z_sun.
+    pub ratio: f64,
+    /// (i / target − 1) · 100.
+    pub ratio_error_pct: f64,
+    /// m_n.
+    pub normal_module_mm: f64,
+    /// m_t.
+    pub transverse_module_mm: f64,
+    /// α_n.
+    pub normal_pressure_angle_deg: f64,
+    /// α_t.
+    pub transverse_pressure_angle_deg: f64,
+    /// β.
+    pub helix_angle_deg: f64,
+    /// Where β comes from.
+    pub helix_source: String,
+    /// Working centre distance of both meshes (the sun–planet value).
+    pub center_distance_mm: f64,
+    /// Tip alteration of sun and planet, in modules (negative shortens; ISO 21771 5.2.4).
+    pub tip_alteration_modules: f64,
+    /// Δh_a of the ring's tip correction, in modules.
+    pub ring_tip_correction_modules: f64,
+    /// The sun.
+    pub sun: GearReport,
+    /// A planet.
+    pub planet: GearReport,
+    /// The ring.
+    pub ring: GearReport,
+    /// Sun–planet mesh (external).
+    pub sun_planet: Mesh,
+    /// Planet–ring mesh (internal).
+    pub planet_ring: Mesh,
+    /// Planet positions (deg) when equal spacing does not assemble; None when it does.
+    pub unequal_spacing_deg: Option<Vec<f64>>,
+    /// How the planets' meshes are phased.
+    pub phasing: String,
+    /// Every condition.
+    pub conditions: Vec<Condition>,
+    /// Notes (methods, limits).
+    pub notes: Vec<String>,
+}
+
+impl GearSet {
+    /// Whether every condition holds.
+    pub fn pass(&self) -> bool {
+        self.conditions.iter().all(|c| c.pass)
+    }
+
+    /// The first failing condition, for ranking tables.
+    pub fn first_failure(&self) -> Option<&Condition> {
+        self.conditions.iter().find(|c| !c.pass)
+    }
+}
+
+/// The resolved face widths of sun, planet and ring.
+#[derive(Debug, Clone, Copy)]
+pub struct FaceWidths {
+    /// Sun.
+    pub sun_mm: f64,
+    /// Planet.
+    pub planet_mm: f64,
+    /// Ring.
+    pub ring_mm: f64,
+}
+
+fn external_center_distance(p: &PlanetarySpec, t: Teeth, m_n: f64, beta_deg: f64, xs: f64) -> f64 {
+    let g = Involute::new(GearSpec {
+        teeth: t.sun as i32,
+        normal_module_mm: m_n,
+        normal_pressure_angle_deg: p.normal_pressure_angle_deg,
+        helix_angle_deg: beta_deg,
+        profile_shift: xs,
+    });
+    let alpha_n = p.normal_pressure_angle_deg / DEG_PER_RAD;
+    let aw = working_pressure_angle(t.sun as i32, t.planet as i32, g.alpha_t(), alpha_n, xs + p.profile_shift_planet);
+    0.5 * g.transverse_module_mm * f64::from(t.sun + t.planet) * g.alpha_t().cos() / aw.cos()
+}
+
+/// β (deg) at which the sun–planet working centre distance equals `a` (bisection; a_w rises
+/// with β).
+fn helix_for_center_distance(p: &PlanetarySpec, t: Teeth, m_n: f64, xs: f64, a: f64) -> Result<f64, String> {
+    let (mut lo, mut hi) = (0.0, p.max_helix_angle_deg);
+    let (a_lo, a_hi) = (external_center_distance(p, t, m_n, lo, xs), external_center_distance(p, t, m_n, hi, xs));
+    if a < a_lo - 1e-9 {
+        return Err(format!(
+            "centre distance {a} mm is below the spur value {a_lo:.3} mm of {} + {} teeth at m_n = {m_n} mm",
+            t.sun, t.planet
+        ));
+    }
+    if a > a_hi {
+        return Err(format!(
+            "centre distance {a} mm needs a helix angle above planetary.max_helix_angle_deg = {}° at m_n = {m_n} mm",
+            p.max_helix_angle_deg
+        ));
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if external_center_distance(p, t, m_n, mid, xs) < a {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(0.5 * (lo + hi))
+}
+
+/// Builds the stage for fixed teeth, planets and normal module.
+pub fn build(
+    p: &PlanetarySpec,
+    rack: &BasicRack,
+    t: Teeth,
+    planets: u32,
+    m_n: f64,
+    widths: FaceWidths,
+) -> Result<GearSet, String> {
+    let mut notes = Vec::new();
+    let xp = p.profile_shift_planet;
+    let alpha_n = p.normal_pressure_angle_deg / DEG_PER_RAD;
+    let (zs, zp, zr) = (t.sun as i32, t.planet as i32, -(t.ring as i32));
+    let spec = |z: i32, x: f64, beta: f64| GearSpec {
+        teeth: z,
+        normal_module_mm: m_n,
+        normal_pressure_angle_deg: p.normal_pressure_angle_deg,
+        helix_angle_deg: beta,
+        profile_shift: x,
+    };
+
+    // Helix angle and profile shifts (ISO 21771 Eqs. (112), (113) solved for β or Σx).
+    let (beta, helix_source, xs) = match (p.helix_angle_deg, p.center_distance_mm) {
+        (Some(b), None) => (b, "given".to_string(), p.profile_shift_sun.unwrap_or(0.0)),
+        (None, Some(a)) => {
+            let xs = p.profile_shift_sun.unwrap_or(0.0);
+            let b = helix_for_center_distance(p, t, m_n, xs, a)?;
+            (b, format!("from centre distance {a} mm"), xs)
+        }
+        (Some(b), Some(a)) => {
+            let g = Involute::new(spec(zs, 0.0, b));
+            let sum = shift_sum_for_center_distance(zs, zp, g.transverse_module_mm, g.alpha_t(), alpha_n, a)
+                .ok_or_else(|| format!("centre distance {a} mm cannot be met by the sun–planet mesh at β = {b}°"))?;
+            notes.push(format!(
+                "sun profile shift distributed to meet the centre distance {a} mm: x_sun + x_planet = {sum:.4}"
+            ));
+            (b, "given".to_string(), sum - xp)
+        }
+        (None, None) => {
+            (0.0, "spur (no helix angle or centre distance given)".to_string(), p.profile_shift_sun.unwrap_or(0.0))
+        }
+    };
+    let sun_i = Involute::new(spec(zs, xs, beta));
+    let m_t = sun_i.transverse_module_mm;
+    let alpha_t = sun_i.alpha_t();
+    let aw_ext = external_center_distance(p, t, m_n, beta, xs);
+    let xr = match p.profile_shift_ring {
+        Some(x) => x,
+        None => {
+            let sum = shift_sum_for_center_distance(zp, zr, m_t, alpha_t, alpha_n, -aw_ext)
+                .ok_or_else(|| format!("the planet–ring mesh cannot reach the centre distance {aw_ext:.3} mm"))?;
+            sum - xp
+        }
+    };
+    let planet_i = Involute::new(spec(zp, xp, beta));
+    let ring_i = Involute::new(spec(zr, xr, beta));
+
+    // Tip alteration of the external pair: k m_n = a_w − a − (x_s + x_p) m_n (ISO 21771 5.2.4);
+    // only a shortening is applied, to keep the bottom clearance of the basic rack.
+    let a_ext = 0.5 * m_t * f64::from(zs + zp);
+    let k = ((aw_ext - a_ext) / m_n - (xs + xp)).min(0.0);
+    let ha = rack.addendum_coefficient;
+    let hf = rack.dedendum_coefficient;
+    let delta_ha = match p.ring_tip {
+        RingTip::Handbook => ha * ha / (f64::from(t.ring) * alpha_t.tan().powi(2)),
+        RingTip::None => 0.0,
+    };
+    let tip = |g: &Involute, x: f64, alt: f64| g.reference_diameter_mm + 2.0 * m_n * (ha + x + alt);
+    let root = |g: &Involute, x: f64| g.reference_diameter_mm - 2.0 * m_n * (hf - x);
+    let rack_ff = |g: &Involute| rack_root_form_diameter_mm(g, hf * m_n, rack.root_radius_coefficient * m_n);
+    let ring_ff = p
+        .ring_cutter_teeth
+        .and_then(|z0| shaper_root_form_diameter_mm(&ring_i, z0 as i32, p.ring_cutter_shift, (hf) * m_n));
+    if p.ring_cutter_teeth.is_none() {
+        notes.push(
+            "ring root form diameter unknown (planetary.ring_cutter_teeth not given): contact on the ring's involute near its root is not checked".into(),
+        );
+    }
+    let sun = CutGear {
+        involute: sun_i,
+        tip_diameter_mm: tip(&sun_i, xs, k),
+        root_diameter_mm: root(&sun_i, xs),
+        root_form_diameter_mm: Some(rack_ff(&sun_i)),
+        face_width_mm: widths.sun_mm,
+    };
+    let planet = CutGear {
+        involute: planet_i,
+        tip_diameter_mm: tip(&planet_i, xp, k),
+        root_diameter_mm: root(&planet_i, xp),
+        root_form_diameter_mm: Some(rack_ff(&planet_i)),
+        face_width_mm: widths.planet_mm,
+    };
+    let ring = CutGear {
+        involute: ring_i,
+        tip_diameter_mm: tip(&ring_i, xr, -delta_ha),
+        root_diameter_mm: root(&ring_i, xr),
+        root_form_diameter_mm: ring_ff.map(|d| -d),
+        face_width_mm: widths.ring_mm,
+    };
+    let sun_planet = Mesh::new(&sun, &planet);
+    let planet_ring = Mesh::new(&planet, &ring);
+
+    let report = |g: &CutGear, kind: &'static str| {
+        let i = &g.involute;
+        let at_tip = i.at(g.tip_diameter_mm);
+        let beta_a = (i.beta().tan() * g.tip_diameter_mm / i.reference_diameter_mm).atan();
+        let external = i.spec.teeth > 0;
+        let undercut = external.then(|| {
+            // x_min = h_fP* − ρ_fP* (1 − sin α_n) − z sin² α_t / (2 cos β) (ISO 21771 5.3.5)
+            hf - rack.root_radius_coefficient * (1.0 - alpha_n.sin())
+                - f64::from(i.spec.teeth) * i.alpha_t().sin().powi(2) / (2.0 * i.beta().cos())
+        });
+        let w = i.base_tangent_length();
+        GearReport {
+            teeth: i.spec.teeth.unsigned_abs(),
+            kind,
+            reference_diameter_mm: i.reference_diameter_mm.abs(),
+            base_diameter_mm: i.base_diameter_mm.abs(),
+            tip_diameter_mm: g.tip_diameter_mm.abs(),
+            root_diameter_mm: g.root_diameter_mm.abs(),
+            root_form_diameter_mm: g.root_form_diameter_mm.map(f64::abs),
+            face_width_mm: g.face_width_mm,
+            profile_shift: i.spec.profile_shift,
+            virtual_teeth: i.virtual_teeth().abs(),
+            tip_normal_thickness_mm: at_tip.transverse_thickness_mm * beta_a.cos(),
+            undercut_limit_shift: undercut,
+            span_teeth: w.map(|w| w.0),
+            base_tangent_length_mm: w.map(|w| w.1),
+            cut: *g,
+        }
+    };
+    let sun_r = report(&sun, "external");
+    let planet_r = report(&planet, "external");
+    let ring_r = report(&ring, "internal");
+
+    let mut c = Vec::new();
+    let ratio = 1.0 + f64::from(t.ring) / f64::from(t.sun);
+    let err = (ratio / p.target_ratio - 1.0) * 100.0;
+    c.push(cond(
+        "ratio",
+        err.abs() <= p.ratio_tolerance_pct + 1e-12,
+        format!("i = 1 + {}/{} = {ratio:.4}, error {err:+.3} % (allowed ±{} %)", t.ring, t.sun, p.ratio_tolerance_pct),
+    ));
+    let gap_a = (sun_planet.working_center_distance_mm - planet_ring.working_center_distance_mm).abs();
+    let standard = t.ring == t.sun + 2 * t.planet;
+    c.push(cond(
+        "concentricity",
+        gap_a <= 1e-6,
+        format!(
+            "a_w sun–planet {:.4} mm, planet–ring {:.4} mm{}",
+            sun_planet.working_center_distance_mm,
+            planet_ring.working_center_distance_mm,
+            if standard {
+                format!("; z_ring = z_sun + 2 z_planet ({} = {} + 2·{})", t.ring, t.sun, t.planet)
+            } else {
+                "; reached by profile shift".into()
+            }
+        ),
+    ));
+    for (name, x) in [("sun", xs), ("planet", xp), ("ring", xr)] {
+        if x.abs() > p.max_profile_shift + 1e-12 {
+            c.push(cond(
+                format!("profile shift {name}"),
+                false,
+                format!("x = {x:.4} exceeds ±{} (planetary.max_profile_shift)", p.max_profile_shift),
+            ));
+        }
+    }
+    let assembly = (t.sun + t.ring).is_multiple_of(planets);
+    let unequal = (!assembly).then(|| {
+        let n = f64::from(t.sun + t.ring);
+        (0..planets).map(|j| (f64::from(j) * n / f64::from(planets)).round() * 360.0 / n).collect::<Vec<f64>>()
+    });
+    c.push(cond(
+        "assembly (equal spacing)",
+        assembly,
+        match &unequal {
+            None => format!(
+                "(z_sun + z_ring)/planets = ({} + {})/{planets} = {}",
+                t.sun,
+                t.ring,
+                (t.sun + t.ring) / planets
+            ),
+            Some(angles) => format!(
+                "({} + {})/{planets} is not whole; unequal spacing assembles at {} deg",
+                t.sun,
+                t.ring,
+                angles.iter().map(|a| format!("{a:.2}")).collect::<Vec<_>>().join(", ")
+            ),
+        },
+    ));
+    let span = 2.0 * sun_planet.working_center_distance_mm * (std::f64::consts::PI / f64::from(planets)).sin();
+    let gap = span - planet_r.tip_diameter_mm;
+    c.push(cond(
+        "adjacency",
+        planets < 2 || gap >= p.min_planet_tip_gap_mm,
+        format!(
+            "2 a_w sin(π/{planets}) − d_a,planet = {span:.3} − {:.3} = {gap:.3} mm (min {} mm)",
+            planet_r.tip_diameter_mm, p.min_planet_tip_gap_mm
+        ),
+    ));
+    for g in [("sun", &sun_r), ("planet", &planet_r)] {
+        if let Some(xmin) = g.1.undercut_limit_shift {
+            c.push(cond(
+                format!("undercut {}", g.0),
+                g.1.profile_shift >= xmin - 1e-12,
+                format!("x = {:.4} >= x_min = {xmin:.4}", g.1.profile_shift),
+            ));
+        }
+    }
+    if t.sun < p.min_sun_teeth {
+        c.push(cond("sun teeth", false, format!("z_sun = {} < planetary.min_sun_teeth = {}", t.sun, p.min_sun_teeth)));
+    }
+    if let Some(max) = p.max_ring_reference_diameter_mm {
+        c.push(cond(
+            "ring diameter",
+            ring_r.reference_diameter_mm <= max,
+            format!("d_ring = {:.3} mm (max {max} mm)", ring_r.reference_diameter_mm),
+        ));
+    }
+    for (name, g) in [("sun", &sun_r), ("planet", &planet_r), ("ring", &ring_r)] {
+        let min = p.min_tip_thickness_modules * m_n;
+        c.push(cond(
+            format!("tip thickness {name}"),
+            g.tip_normal_thickness_mm >= min,
+            format!(
+                "s_an = {:.3} mm (min {:.3} mm = {} m_n)",
+                g.tip_normal_thickness_mm, min, p.min_tip_thickness_modules
+            ),
+        ));
+    }
+    c.push(cond(
+        "ring tip outside its base circle",
+        ring_r.tip_diameter_mm > ring_r.base_diameter_mm,
+        format!("d_a,ring = {:.3} mm > d_b,ring = {:.3} mm", ring_r.tip_diameter_mm, ring_r.base_diameter_mm),
+    ));
+    for (name, m) in [("sun–planet", &sun_planet), ("planet–ring", &planet_ring)] {
+        let eps = if beta > 0.0 { m.contact_ratio_gamma } else { m.contact_ratio_alpha };
+        c.push(cond(
+            format!("contact ratio {name}"),
+            m.contact_ratio_alpha >= 1.0 || (beta > 0.0 && eps >= 1.2),
+            format!(
+                "ε_α = {:.3}, ε_β = {:.3}, ε_γ = {:.3} (ε_α >= 1, or ε_γ >= 1.2 for helical)",
+                m.contact_ratio_alpha, m.contact_ratio_beta, m.contact_ratio_gamma
+            ),
+        ));
+        c.push(cond(
+            format!("tip clearance {name}"),
+            m.tip_clearances_mm.iter().all(|c| *c > 0.0),
+            format!("{:.3} mm and {:.3} mm (> 0)", m.tip_clearances_mm[0], m.tip_clearances_mm[1]),
+        ));
+        c.push(cond(
+            format!("involute interference {name}"),
+            m.involute_interference_margin_mm >= -1e-9,
+            format!("margin {:.3} mm along the line of action (>= 0)", m.involute_interference_margin_mm),
+        ));
+        for (gi, gname) in [
+            (0usize, if name == "sun–planet" { "sun" } else { "planet" }),
+            (1, if name == "sun–planet" { "planet" } else { "ring" }),
+        ] {
+            if let Some(ok) = m.contact_on_involute[gi] {
+                c.push(cond(
+                    format!("contact on the involute: {gname} in {name}"),
+                    ok,
+                    format!("active root diameter {:.3} mm against root form diameter", m.active_root_diameters_mm[gi]),
+                ));
+            }
+        }
+    }
+    if let Some(gs) = planet_ring.tip_overlap_g_s {
+        c.push(cond("tip overlap interference planet–ring", gs >= 0.0, format!("G_s = {gs:.4} (>= 0)")));
+    }
+    let phasing = if t.sun.is_multiple_of(planets) {
+        "in phase: every planet meshes at the same phase".to_string()
+    } else {
+        format!("sequential: sun meshes step by {}/{planets} of a tooth from planet to planet", t.sun % planets)
+    };
+    Ok(GearSet {
+        teeth: t,
+        planets,
+        ratio,
+        ratio_error_pct: err,
+        normal_module_mm: m_n,
+        transverse_module_mm: m_t,
+        normal_pressure_angle_deg: p.normal_pressure_angle_deg,
+        transverse_pressure_angle_deg: alpha_t * DEG_PER_RAD,
+        helix_angle_deg: beta,
+        helix_source,
+        center_distance_mm: sun_planet.working_center_distance_mm,
+        tip_alteration_modules: k,
+        ring_tip_correction_modules: delta_ha,
+        sun: sun_r,
+        planet: planet_r,
+        ring: ring_r,
+        sun_planet,
+        planet_ring,
+        unequal_spacing_deg: unequal,
+        phasing,
+        conditions: c,
+        notes,
+    })
+}

@@ -1,0 +1,268 @@
+//! NGW tooth-count selection and the sized stage: every (z_sun, z_planet, z_ring, planets) near
+//! the target ratio, each sized by Eq. (8), built (ISO 21771) and judged, ranked by ratio error.
+
+use serde::Serialize;
+
+use crate::design::{Design, Teeth};
+use crate::gears::sizing::{self, Sizing, SizingInputs};
+use crate::gears::stage::{self, FaceWidths, GearSet};
+
+/// The torque the sun must carry and the load case that sets it.
+#[derive(Debug, Clone, Serialize)]
+pub struct SunLoad {
+    /// Largest sun torque over all load cases and both sides.
+    pub torque_nm: f64,
+    /// The load case that sets it.
+    pub load_case: String,
+    /// Why it governs.
+    pub reason: String,
+}
+
+/// One tooth-count candidate.
+#[derive(Debug, Clone, Serialize)]
+pub struct Candidate {
+    /// Tooth counts.
+    pub teeth: Teeth,
+    /// Number of planets.
+    pub planets: u32,
+    /// i = 1 + z_ring / z_sun.
+    pub ratio: f64,
+    /// (i / target − 1) · 100.
+    pub ratio_error_pct: f64,
+    /// Eq. (8) for this candidate (None when it could not be evaluated).
+    pub sizing: Option<Sizing>,
+    /// The built stage (None when it could not be built; see `reason`).
+    pub gear_set: Option<GearSet>,
+    /// Whether every condition holds.
+    pub feasible: bool,
+    /// The first failing condition, or why the stage could not be built.
+    pub reason: String,
+}
+
+/// Sizes and builds one candidate. Y_Fa1, φ_d and (with a given centre distance) the helix
+/// angle depend on the module, so Eq. (8) is evaluated at each series module in turn: the
+/// chosen module is the smallest whose own geometry builds and satisfies m >= m_calc(m).
+pub fn evaluate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Result<(Sizing, GearSet), String> {
+    let p = &d.planetary;
+    let trial: Vec<f64> = match p.normal_module_mm {
+        Some(m) => vec![m],
+        None => sizing::series(p.module_series).into_iter().map(|s| s.0).collect(),
+    };
+    let mut skipped: Vec<String> = Vec::new();
+    for m in trial {
+        let b_guess = |phi_d: f64, d_sun: f64| phi_d * d_sun;
+        // The geometry at this module with provisional face widths (φ_d · d_sun when not given).
+        let provisional = FaceWidths {
+            sun_mm: p.face_width_sun_mm.unwrap_or(1.0),
+            planet_mm: p.face_width_planet_mm.unwrap_or(1.0),
+            ring_mm: p.face_width_ring_mm.unwrap_or(1.0),
+        };
+        let probe = match stage::build(p, &d.basic_rack, t, planets, m, provisional) {
+            Ok(g) => g,
+            Err(e) => {
+                skipped.push(format!("m_n = {m} mm: {e}"));
+                continue;
+            }
+        };
+        let beta = probe.helix_angle_deg;
+        let d_sun = probe.sun.reference_diameter_mm;
+        let z_v = f64::from(t.sun) / beta.to_radians().cos().powi(3);
+        let (y_fa1, _ys, phi_d, _ps) = sizing::derived_factors(&d.module_sizing, z_v, p.face_width_sun_mm, d_sun)?;
+        let ms = &d.module_sizing;
+        let inputs = SizingInputs {
+            torque_per_planet_nm: sun.torque_nm / f64::from(planets),
+            k_m: ms.k_m,
+            application_factor: ms.application_factor,
+            k_f_sigma: ms.k_f_sigma,
+            k_fp: ms.k_fp,
+            y_fa1,
+            phi_d,
+            z_sun: t.sun,
+            sigma_flim_mpa: ms.sigma_flim_mpa,
+        };
+        let calc = sizing::eq8(&inputs);
+        if p.normal_module_mm.is_none() && m < calc * (1.0 - 1e-12) {
+            continue;
+        }
+        let s = sizing::size(inputs, p.module_series, Some(m))
+            .ok_or_else(|| "Eq. (8) could not be evaluated".to_string())?;
+        let s = Sizing {
+            chosen_from: if p.normal_module_mm.is_some() { "fixed by the design" } else { series_name(p, m) },
+            ..s
+        };
+        let widths = FaceWidths {
+            sun_mm: p.face_width_sun_mm.unwrap_or(b_guess(phi_d, d_sun)),
+            planet_mm: p.face_width_planet_mm.unwrap_or(b_guess(phi_d, d_sun)),
+            ring_mm: p.face_width_ring_mm.unwrap_or(b_guess(phi_d, d_sun)),
+        };
+        let mut set = stage::build(p, &d.basic_rack, t, planets, m, widths)?;
+        if let Some(fixed) = p.normal_module_mm
+            && fixed < calc
+        {
+            set.notes.push(format!("the design fixes m_n = {fixed} mm below Eq. (8)'s {calc:.3} mm"));
+        }
+        if !skipped.is_empty() {
+            set.notes.push(format!("smaller modules meeting Eq. (8) could not be built: {}", skipped.join("; ")));
+        }
+        return Ok((s, set));
+    }
+    Err(match skipped.last() {
+        Some(last) => format!("no series module builds a stage: {last}"),
+        None => "Eq. (8) gives a module beyond the largest of the series (50 mm)".to_string(),
+    })
+}
+
+fn series_name(p: &crate::design::PlanetarySpec, m: f64) -> &'static str {
+    sizing::series(p.module_series).into_iter().find(|s| (s.0 - m).abs() < 1e-12).map_or("series I", |s| s.1)
+}
+
+/// Every candidate within the ratio tolerance for planets in `planets`, ranked: feasible ones
+/// first, then by |ratio error|, ring diameter and sun teeth.
+pub fn candidates(d: &Design, planets: std::ops::RangeInclusive<u32>, sun: &SunLoad) -> Vec<Candidate> {
+    let p = &d.planetary;
+    let i = p.target_ratio;
+    let tol = p.ratio_tolerance_pct / 100.0;
+    let mut out = Vec::new();
+    for n in planets {
+        for zs in p.min_sun_teeth..=p.max_sun_teeth {
+            let zsf = f64::from(zs);
+            let lo = (zsf * (i * (1.0 - tol) - 1.0)).ceil().max(f64::from(zs + 6)) as u32;
+            let hi = (zsf * (i * (1.0 + tol) - 1.0)).floor() as u32;
+            for zr in lo..=hi {
+                let diff = zr - zs;
+                let planets_teeth: Vec<u32> =
+                    if diff % 2 == 0 { vec![diff / 2] } else { vec![(diff - 1) / 2, diff.div_ceil(2)] };
+                for zp in planets_teeth.into_iter().filter(|z| *z >= 3) {
+                    out.push(candidate(d, Teeth { sun: zs, planet: zp, ring: zr }, n, sun));
+                }
+            }
+        }
+    }
+    out.sort_by(|a, b| {
+        b.feasible
+            .cmp(&a.feasible)
+            .then(a.ratio_error_pct.abs().total_cmp(&b.ratio_error_pct.abs()))
+            .then(ring_d(a).total_cmp(&ring_d(b)))
+            .then(a.teeth.sun.cmp(&b.teeth.sun))
+            .then(a.planets.cmp(&b.planets))
+    });
+    out
+}
+
+fn ring_d(c: &Candidate) -> f64 {
+    c.gear_set.as_ref().map_or(f64::MAX, |g| g.ring.reference_diameter_mm)
+}
+
+/// Evaluates one tooth-count set.
+pub fn candidate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Candidate {
+    let ratio = 1.0 + f64::from(t.ring) / f64::from(t.sun);
+    let err = (ratio / d.planetary.target_ratio - 1.0) * 100.0;
+    match evaluate(d, t, planets, sun) {
+        Ok((s, g)) => {
+            let feasible = g.pass();
+            let reason = g
+                .first_failure()
+                .map_or_else(|| "every condition holds".to_string(), |c| format!("{}: {}", c.name, c.detail));
+            Candidate {
+                teeth: t,
+                planets,
+                ratio,
+                ratio_error_pct: err,
+                sizing: Some(s),
+                gear_set: Some(g),
+                feasible,
+                reason,
+            }
+        }
+        Err(e) => Candidate {
+            teeth: t,
+            planets,
+            ratio,
+            ratio_error_pct: err,
+            sizing: None,
+            gear_set: None,
+            feasible: false,
+            reason: e,
+        },
+    }
+}
+
+/// Feasible alternatives when the requested planets give none: other numbers of planets
+/// (2 to 8), then the requested ones with five times the ratio tolerance.
+pub fn alternatives(d: &Design, sun: &SunLoad) -> Vec<Candidate> {
+    let p = &d.planetary;
+    let mut found: Vec<Candidate> = Vec::new();
+    for n in (2..=8).filter(|n| *n < p.planets || *n > p.planets_max) {
+        found.extend(candidates(d, n..=n, sun).into_iter().filter(|c| c.feasible).take(1));
+    }
+    let mut wide = d.clone();
+    wide.planetary.ratio_tolerance_pct = (p.ratio_tolerance_pct * 5.0).min(20.0);
+    found.extend(candidates(&wide, p.planets..=p.planets_max, sun).into_iter().filter(|c| c.feasible).take(2));
+    found.sort_by(|a, b| a.ratio_error_pct.abs().total_cmp(&b.ratio_error_pct.abs()));
+    found.truncate(3);
+    found
+}
+
+/// The gear stage of a design: the ranked search, and the set used downstream.
+#[derive(Debug, Clone, Serialize)]
+pub struct GearStage {
+    /// The sun load that sizes the module.
+    pub sun_load: SunLoad,
+    /// Candidates, ranked (only when the design does not fix the teeth).
+    pub candidates: Vec<Candidate>,
+    /// The set used: the design's fixed teeth, or the best feasible candidate.
+    pub chosen: Option<Candidate>,
+    /// When nothing feasible was found: the nearest feasible alternatives.
+    pub alternatives: Vec<Candidate>,
+    /// Why the chosen set was chosen, or why none was.
+    pub choice: String,
+}
+
+/// Runs the gear stage.
+pub fn select(d: &Design, sun: SunLoad) -> GearStage {
+    let p = &d.planetary;
+    if let Some(t) = p.teeth {
+        let c = candidate(d, t, p.planets, &sun);
+        let choice =
+            format!("tooth counts fixed by the design ({}/{}/{}, {} planets)", t.sun, t.planet, t.ring, p.planets);
+        return GearStage { sun_load: sun, candidates: Vec::new(), chosen: Some(c), alternatives: Vec::new(), choice };
+    }
+    let all = candidates(d, p.planets..=p.planets_max, &sun);
+    match all.iter().find(|c| c.feasible).cloned() {
+        Some(best) => {
+            let choice = format!(
+                "best of {} candidates: the smallest ratio error among those meeting every condition",
+                all.len()
+            );
+            GearStage { sun_load: sun, candidates: all, chosen: Some(best), alternatives: Vec::new(), choice }
+        }
+        None => {
+            let alt = alternatives(d, &sun);
+            let names = if alt.is_empty() {
+                "none found with 2 to 8 planets or five times the tolerance".to_string()
+            } else {
+                alt.iter()
+                    .map(|c| {
+                        format!(
+                            "{}/{}/{} with {} planets (i = {:.4}, {:+.3} %)",
+                            c.teeth.sun, c.teeth.planet, c.teeth.ring, c.planets, c.ratio, c.ratio_error_pct
+                        )
+                    })
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            };
+            let choice = format!(
+                "no {} set meets every condition for i = {} ± {} % ({} candidates tried); nearest feasible: {names}",
+                if p.planets == p.planets_max {
+                    format!("{}-planet", p.planets)
+                } else {
+                    format!("{}- to {}-planet", p.planets, p.planets_max)
+                },
+                p.target_ratio,
+                p.ratio_tolerance_pct,
+                all.len()
+            );
+            GearStage { sun_load: sun, candidates: all, chosen: None, alternatives: alt, choice }
+        }
+    }
+}

@@ -1,0 +1,95 @@
+//! Data tables of `standards/`, embedded with `include_str!` so the binary needs no data folder.
+//! Each file names its source; tests check that every file parses and its axes are monotonic.
+
+use serde::Deserialize;
+
+/// ISO 54:1996 normal module series.
+#[derive(Debug, Clone, Deserialize)]
+pub struct ModuleSeries {
+    /// Where the values come from.
+    pub source: String,
+    /// Series I (preferred), mm.
+    pub first_mm: Vec<f64>,
+    /// Series II, mm.
+    pub second_mm: Vec<f64>,
+}
+
+/// Y_Fa and Y_Sa against z_v.
+#[derive(Debug, Clone, Deserialize)]
+pub struct ToothFormTable {
+    /// Where the values come from.
+    pub source: String,
+    /// Virtual number of teeth (increasing).
+    pub z_v: Vec<f64>,
+    /// Tooth form factor.
+    pub y_fa: Vec<f64>,
+    /// Stress correction factor.
+    pub y_sa: Vec<f64>,
+}
+
+/// The bundled module series.
+pub const MODULE_SERIES_TOML: &str = include_str!("../standards/module_series.toml");
+/// The bundled tooth form factor table.
+pub const TOOTH_FORM_TOML: &str = include_str!("../standards/tooth_form_factor.toml");
+
+/// The module series (the bundled file is checked by a test, so parsing cannot fail at run time
+/// unless the binary was built from a broken file).
+pub fn module_series() -> ModuleSeries {
+    toml::from_str(MODULE_SERIES_TOML).unwrap_or_else(|_| ModuleSeries {
+        source: "unavailable".into(),
+        first_mm: Vec::new(),
+        second_mm: Vec::new(),
+    })
+}
+
+/// The Y_Fa / Y_Sa table.
+pub fn tooth_form() -> ToothFormTable {
+    toml::from_str(TOOTH_FORM_TOML).unwrap_or_else(|_| ToothFormTable {
+        source: "unavailable".into(),
+        z_v: Vec::new(),
+        y_fa: Vec::new(),
+        y_sa: Vec::new(),
+    })
+}
+
+/// Linear interpolation in a monotonic table; None outside its range.
+pub fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
+    if xs.len() < 2 || xs.len() != ys.len() || x < xs[0] || x > xs[xs.len() - 1] {
+        return None;
+    }
+    let i = xs.windows(2).position(|w| x <= w[1])?;
+    let t = (x - xs[i]) / (xs[i + 1] - xs[i]);
+    Some(ys[i] + t * (ys[i + 1] - ys[i]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn increasing(v: &[f64]) -> bool {
+        v.windows(2).all(|w| w[1] > w[0])
+    }
+
+    #[test]
+    fn every_table_parses_and_is_monotonic() {
+        let m: ModuleSeries = toml::from_str(MODULE_SERIES_TOML).unwrap();
+        assert!(increasing(&m.first_mm) && increasing(&m.second_mm));
+        assert!(m.source.contains("ISO 54"));
+        let t: ToothFormTable = toml::from_str(TOOTH_FORM_TOML).unwrap();
+        assert!(increasing(&t.z_v));
+        assert_eq!(t.z_v.len(), t.y_fa.len());
+        assert_eq!(t.z_v.len(), t.y_sa.len());
+        // Y_Fa falls and Y_Sa rises with the number of teeth.
+        assert!(t.y_fa.windows(2).all(|w| w[1] < w[0]));
+        assert!(t.y_sa.windows(2).all(|w| w[1] > w[0]));
+    }
+
+    #[test]
+    fn interpolation_by_hand() {
+        // Between z_v = 18 (2.91) and 19 (2.85): at 18.93, 2.91 − 0.93 · 0.06 = 2.8542.
+        let t = tooth_form();
+        let y = interpolate(&t.z_v, &t.y_fa, 18.93).unwrap();
+        assert!((y - 2.8542).abs() < 1e-9);
+        assert!(interpolate(&t.z_v, &t.y_fa, 16.0).is_none());
+    }
+}
