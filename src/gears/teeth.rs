@@ -42,7 +42,7 @@ pub struct Candidate {
 /// Sizes and builds one candidate. Y_Fa1, φ_d and (with a given centre distance) the helix
 /// angle depend on the module, so Eq. (8) is evaluated at each series module in turn: the
 /// chosen module is the smallest whose own geometry builds and satisfies m >= m_calc(m).
-pub fn evaluate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Result<(Sizing, GearSet), String> {
+pub fn evaluate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Result<(Option<Sizing>, GearSet), String> {
     let p = &d.planetary;
     let trial: Vec<f64> = match p.normal_module_mm {
         Some(m) => vec![m],
@@ -67,7 +67,22 @@ pub fn evaluate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Result<(Si
         let beta = probe.helix_angle_deg;
         let d_sun = probe.sun.reference_diameter_mm;
         let z_v = f64::from(t.sun) / beta.to_radians().cos().powi(3);
-        let (y_fa1, _ys, phi_d, _ps) = sizing::derived_factors(&d.module_sizing, z_v, p.face_width_sun_mm, d_sun)?;
+        let (y_fa1, _ys, phi_d, _ps) = match sizing::derived_factors(&d.module_sizing, z_v, p.face_width_sun_mm, d_sun)
+        {
+            Ok(f) => f,
+            Err(e) if p.normal_module_mm.is_some() => {
+                // The module is the design's: the geometry stands without Eq. (8).
+                let widths = FaceWidths {
+                    sun_mm: p.face_width_sun_mm.unwrap_or(0.8 * d_sun),
+                    planet_mm: p.face_width_planet_mm.unwrap_or(0.8 * d_sun),
+                    ring_mm: p.face_width_ring_mm.unwrap_or(0.8 * d_sun),
+                };
+                let mut set = stage::build(p, &d.basic_rack, t, planets, m, widths)?;
+                set.notes.push(format!("Eq. (8) not evaluated: {e}"));
+                return Ok((None, set));
+            }
+            Err(e) => return Err(e),
+        };
         let ms = &d.module_sizing;
         let inputs = SizingInputs {
             torque_per_planet_nm: sun.torque_nm / f64::from(planets),
@@ -104,7 +119,7 @@ pub fn evaluate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Result<(Si
         if !skipped.is_empty() {
             set.notes.push(format!("smaller modules meeting Eq. (8) could not be built: {}", skipped.join("; ")));
         }
-        return Ok((s, set));
+        return Ok((Some(s), set));
     }
     Err(match skipped.last() {
         Some(last) => format!("no series module builds a stage: {last}"),
@@ -163,16 +178,7 @@ pub fn candidate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Candidate
             let reason = g
                 .first_failure()
                 .map_or_else(|| "every condition holds".to_string(), |c| format!("{}: {}", c.name, c.detail));
-            Candidate {
-                teeth: t,
-                planets,
-                ratio,
-                ratio_error_pct: err,
-                sizing: Some(s),
-                gear_set: Some(g),
-                feasible,
-                reason,
-            }
+            Candidate { teeth: t, planets, ratio, ratio_error_pct: err, sizing: s, gear_set: Some(g), feasible, reason }
         }
         Err(e) => Candidate {
             teeth: t,
