@@ -17,6 +17,7 @@
 pub mod design;
 pub mod error;
 pub mod gears;
+pub mod rating;
 pub mod report;
 pub mod standards;
 pub mod units;
@@ -55,6 +56,8 @@ pub struct Analysis {
     pub devices: Devices,
     /// Tooth counts, module sizing (Eq. (8)) and geometry (Table 7).
     pub gear_stage: GearStage,
+    /// ISO 6336 rating of both meshes over every load case (Table 8); None without a gear set.
+    pub rating: Option<rating::planetary::StageRating>,
     /// Every check of the verdict.
     pub checks: Vec<Check>,
     /// Notes: limits applied, methods outside their range, differences from the paper.
@@ -138,6 +141,33 @@ pub fn analyse(design: Design) -> Analysis {
             checks.push(Check { name: "gear set: tooth counts".into(), pass: false, detail: gear_stage.choice.clone() })
         }
     }
+    let rating = gear_stage
+        .chosen
+        .as_ref()
+        .and_then(|c| c.gear_set.as_ref())
+        .map(|g| rating::planetary::rate(&design, g, &couplings));
+    if let Some(r) = &rating {
+        for g in &r.governing {
+            let mesh = if g.mesh == "sun_planet" { "sun–planet" } else { "planet–ring" };
+            checks.push(Check {
+                name: format!("contact: {} in {mesh}", g.gear),
+                pass: g.s_h >= r.min_safety.0,
+                detail: format!(
+                    "S_H = {:.3} >= {} ({}; σ_H = {:.1}, σ_HP = {:.1} N/mm²)",
+                    g.s_h, r.min_safety.0, g.s_h_case, g.sigma_h_mpa, g.sigma_hp_mpa
+                ),
+            });
+            checks.push(Check {
+                name: format!("bending: {} in {mesh}", g.gear),
+                pass: g.s_f >= r.min_safety.1,
+                detail: format!(
+                    "S_F = {:.3} >= {} ({}; σ_F = {:.1}, σ_FP = {:.1} N/mm²)",
+                    g.s_f, r.min_safety.1, g.s_f_case, g.sigma_f_mpa, g.sigma_fp_mpa
+                ),
+            });
+        }
+        notes.extend(r.notes.iter().cloned());
+    }
     let r0_m = steering::r0_m(&design);
-    Analysis { design, r0_m, load_cases, couplings, devices, gear_stage, checks, notes }
+    Analysis { design, r0_m, load_cases, couplings, devices, gear_stage, rating, checks, notes }
 }

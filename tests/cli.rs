@@ -216,6 +216,6 @@ fn json_contract_of_loads_and_check() {
         }
         // Signed power: the 2 B inner motor brakes (Table 3: −13.7 kW).
         assert!(cases[6]["inner"]["motor_power_kw"].as_f64().unwrap() < 0.0);
-        assert!(!out.contains("NaN") && !out.contains("inf"));
+        assert!(!out.split(|c: char| !c.is_alphanumeric()).any(|w| w == "NaN" || w == "inf"));
     }
 }

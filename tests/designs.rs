@@ -20,9 +20,11 @@ fn every_bundled_design_runs() {
             let (code, out, err) = common::run_in(&common::root(), &args);
             assert!(code == 0 || code == 1, "{args:?}: exit {code}: {err}");
             assert_eq!(err, "", "{args:?}");
-            for bad in ["NaN", "nan", "inf"] {
-                assert!(!out.contains(bad), "{args:?} prints {bad}");
-            }
+            // Tokens, not substrings: "resonance" holds "nan".
+            let bad = out
+                .split(|c: char| !c.is_alphanumeric())
+                .find(|w| matches!(w.to_lowercase().as_str(), "nan" | "inf" | "infinity"));
+            assert!(bad.is_none(), "{args:?} prints {bad:?}");
         }
     }
     assert!(n >= 1);

@@ -39,6 +39,10 @@ pub struct Design {
     pub basic_rack: BasicRack,
     /// Eq. (8) inputs.
     pub module_sizing: ModuleSizing,
+    /// Materials of the three gears.
+    pub materials: MaterialChoice,
+    /// ISO 6336 rating settings.
+    pub rating: RatingSettings,
     /// Keys that were absent and took their documented defaults, as `key = value`.
     pub defaulted: Vec<String>,
     /// Remarks on the inputs that are not errors (inconsistent motor data, ...).
@@ -165,6 +169,8 @@ pub struct LoadCaseSpec {
     pub yaw_rate_rad_s: f64,
     /// dω/dt, yaw acceleration (zero for steady cases).
     pub yaw_acceleration_rad_s2: f64,
+    /// Share of the service life spent in this manoeuvre (0: a peak, rated statically).
+    pub life_share_pct: f64,
 }
 
 /// Fixed tooth counts of the NGW stage.
@@ -296,20 +302,97 @@ pub struct ModuleSizing {
     pub sigma_flim_mpa: f64,
 }
 
+/// Materials chosen by name (`standards/materials.toml`, or the user's `extra_file`).
+#[derive(Debug, Clone, Serialize)]
+pub struct MaterialChoice {
+    /// Sun material.
+    pub sun: crate::rating::materials::Material,
+    /// Planet material.
+    pub planet: crate::rating::materials::Material,
+    /// Ring material.
+    pub ring: crate::rating::materials::Material,
+    /// ISO 6336-5 quality.
+    pub quality: crate::rating::materials::Quality,
+}
+
+/// ISO 6336 rating settings.
+#[derive(Debug, Clone, Serialize)]
+pub struct RatingSettings {
+    /// Service life.
+    pub life_h: f64,
+    /// K_A.
+    pub application_factor: f64,
+    /// K_γ.
+    pub load_sharing_factor: f64,
+    /// S_Hmin.
+    pub min_safety_contact: f64,
+    /// S_Fmin.
+    pub min_safety_bending: f64,
+    /// ν40.
+    pub lubricant_viscosity_40c_mm2_s: f64,
+    /// Flank R_z.
+    pub flank_roughness_rz_um: f64,
+    /// Root R_z.
+    pub root_roughness_rz_um: f64,
+    /// ISO 1328 grades of sun, planet, ring.
+    pub accuracy_grades: [u32; 3],
+    /// C_a; None takes C_ay.
+    pub tip_relief_um: Option<f64>,
+    /// F_βx; None takes F_β of ISO 1328.
+    pub misalignment_um: Option<f64>,
+    /// Beyond the endurance knee.
+    pub beyond_endurance: crate::rating::life::BeyondEndurance,
+    /// Mean-stress factor of the planet's alternating bending.
+    pub idler_bending_factor: f64,
+    /// Overrides by scope (`sun_planet`, `planet_ring`, `sun`, `planet`, `ring`) and symbol.
+    pub overrides: std::collections::BTreeMap<String, crate::rating::Factors>,
+}
+
+/// Mesh-level factor symbols that `rating.overrides.sun_planet` / `.planet_ring` accept.
+pub const MESH_FACTORS: &[&str] = &[
+    "k_a",
+    "k_gamma",
+    "k_v",
+    "k_h_beta",
+    "k_f_beta",
+    "k_h_alpha",
+    "k_f_alpha",
+    "z_h",
+    "z_e",
+    "z_eps",
+    "z_beta",
+    "z_b",
+    "z_d",
+    "z_l",
+    "z_v",
+    "z_r",
+    "y_beta",
+    "y_eps",
+];
+/// Gear-level factor symbols that `rating.overrides.sun` / `.planet` / `.ring` accept.
+pub const GEAR_FACTORS: &[&str] =
+    &["z_w", "z_x", "z_nt", "y_f", "y_s", "y_delta_rel_t", "y_r_rel_t", "y_x", "y_nt", "y_st", "y_m"];
+
 /// Reads and validates a design file.
 pub fn load(path: &Path) -> Result<Design, DesignError> {
     let shown = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| DesignError::Io { path: shown.clone(), source })?;
-    parse(&shown, &text)
+    parse_in(&shown, &text, path.parent().unwrap_or(Path::new(".")))
 }
 
-/// Parses and validates design text; `path` names it in messages.
+/// Parses and validates design text; `path` names it in messages; files it names are looked up
+/// relative to the current directory.
 pub fn parse(path: &str, text: &str) -> Result<Design, DesignError> {
+    parse_in(path, text, Path::new("."))
+}
+
+/// Parses design text whose relative file names resolve against `base`.
+pub fn parse_in(path: &str, text: &str, base: &Path) -> Result<Design, DesignError> {
     let table: toml::Table = text.parse().map_err(|e: toml::de::Error| DesignError::Syntax {
         path: path.to_string(),
         message: e.to_string().trim_end().to_string(),
     })?;
-    let reader = Reader::default();
+    let reader = Reader::with_base(base);
     let root = reader.section("", Some(&table));
     let design = read_design(&root);
     root.finish();
@@ -338,6 +421,8 @@ fn read_design(root: &Section) -> Option<Design> {
     let planetary = read_planetary(&root.table("planetary"));
     let basic_rack = read_basic_rack(&root.table("basic_rack"));
     let module_sizing = read_module_sizing(&root.table("module_sizing"));
+    let materials = read_materials(&root.table("materials"));
+    let rating = read_rating(&root.table("rating"), planetary.as_ref().map_or(3, |p| p.planets));
 
     let mut notes = Vec::new();
     for (name, m) in [("propulsion_motor", &propulsion_motor), ("steering_motor", &steering_motor)] {
@@ -357,6 +442,8 @@ fn read_design(root: &Section) -> Option<Design> {
         planetary: planetary?,
         basic_rack,
         module_sizing: module_sizing?,
+        materials: materials?,
+        rating: rating?,
         defaulted: Vec::new(),
         notes,
     })
@@ -503,6 +590,15 @@ fn read_load_cases(root: &Section, vehicle: Option<&Vehicle>) -> Option<Vec<Load
         }
         s.finish();
     }
+    let total: f64 = cases.iter().map(|c| c.life_share_pct).sum();
+    if total > 100.0 + 1e-9 {
+        root.reader().problem(
+            "load_cases",
+            None,
+            format!("life_share_pct adds up to {total} %; at most 100 % is allowed"),
+        );
+        ok = false;
+    }
     (ok && !cases.is_empty()).then_some(cases)
 }
 
@@ -596,7 +692,9 @@ fn read_load_case(s: &Section, vehicle: Option<&Vehicle>) -> Option<LoadCaseSpec
         (Some(Regime::Steady), false) => Some(0.0),
         (_, _) => acc,
     };
+    let life_share_pct = s.f64_or("life_share_pct", 0.0, Range::ge_le(0.0, 100.0));
     Some(LoadCaseSpec {
+        life_share_pct,
         name: name?,
         regime: regime?,
         radius_m: radius_m?,
@@ -718,6 +816,135 @@ fn read_planetary(s: &Section) -> Option<PlanetarySpec> {
         ring_cutter_shift: cutter_shift,
         min_tip_thickness_modules: min_tip,
     })
+}
+
+fn read_materials(s: &Section) -> Option<MaterialChoice> {
+    use crate::rating::materials::{Quality, catalogue, parse};
+    let extra = match s.string_opt("extra_file") {
+        Some(f) => {
+            let path = s.reader().base_dir().join(&f);
+            match std::fs::read_to_string(&path) {
+                Ok(text) => match parse(&text) {
+                    Ok(m) => m,
+                    Err(e) => {
+                        s.reader().problem(
+                            s.key("extra_file"),
+                            s.raw("extra_file"),
+                            format!("{}: {e}", path.display()),
+                        );
+                        Vec::new()
+                    }
+                },
+                Err(e) => {
+                    s.reader().problem(
+                        s.key("extra_file"),
+                        s.raw("extra_file"),
+                        format!("cannot read {}: {e}", path.display()),
+                    );
+                    Vec::new()
+                }
+            }
+        }
+        None => Vec::new(),
+    };
+    let all = catalogue(&extra);
+    let names: Vec<&str> = all.iter().map(|m| m.name.as_str()).collect();
+    let pick = |key: &str| {
+        let Some(name) = s.string_opt(key) else {
+            if !s.has(key) {
+                s.reader().problem(s.key(key), None, format!("missing; one of {} is required", names.join(", ")));
+            }
+            return None;
+        };
+        match all.iter().find(|m| m.name == name) {
+            Some(m) => Some(m.clone()),
+            None => {
+                let hint = reader::nearest(&name, names.iter().copied())
+                    .map(|n| format!("did you mean \"{n}\"? "))
+                    .unwrap_or_default();
+                s.reader().problem(
+                    s.key(key),
+                    s.raw(key),
+                    format!("unknown material; {hint}known: {}", names.join(", ")),
+                );
+                None
+            }
+        }
+    };
+    let sun = pick("sun");
+    let planet = pick("planet");
+    let ring = pick("ring");
+    let quality = match s.choice("quality", &["ML", "MQ", "ME"], Some("MQ")) {
+        Some("ML") => Quality::ML,
+        Some("ME") => Quality::ME,
+        _ => Quality::MQ,
+    };
+    s.finish();
+    Some(MaterialChoice { sun: sun?, planet: planet?, ring: ring?, quality })
+}
+
+fn read_rating(s: &Section, planets: u32) -> Option<RatingSettings> {
+    use crate::rating::life::BeyondEndurance;
+    // K_γ by the number of planets: AGMA 6123-B06 Table 5 (application level 1, typical
+    // values); with three planets and a floating member the load divides statically.
+    let k_gamma_default = match planets {
+        0..=3 => 1.0,
+        4 => 1.25,
+        5 => 1.35,
+        6 => 1.44,
+        7 => 1.47,
+        _ => 1.5,
+    };
+    let r = RatingSettings {
+        life_h: s.f64_or("life_h", 10000.0, Range::ge(0.0)),
+        application_factor: s.f64_or("application_factor", 1.0, Range::ge_le(1.0, 4.0)),
+        load_sharing_factor: s.f64_or("load_sharing_factor", k_gamma_default, Range::ge_le(1.0, 3.0)),
+        min_safety_contact: s.f64_or("min_safety_contact", 1.0, Range::gt_le(0.0, 5.0)),
+        min_safety_bending: s.f64_or("min_safety_bending", 1.4, Range::gt_le(0.0, 5.0)),
+        lubricant_viscosity_40c_mm2_s: s.f64_or("lubricant_viscosity_40c_mm2_s", 220.0, Range::ge_le(10.0, 3200.0)),
+        flank_roughness_rz_um: s.f64_or("flank_roughness_rz_um", 3.0, Range::gt_le(0.0, 40.0)),
+        root_roughness_rz_um: s.f64_or("root_roughness_rz_um", 10.0, Range::gt_le(0.0, 40.0)),
+        accuracy_grades: [
+            s.u32_or("accuracy_grade_sun", 6, 1, 12),
+            s.u32_or("accuracy_grade_planet", 6, 1, 12),
+            s.u32_or("accuracy_grade_ring", 7, 1, 12),
+        ],
+        tip_relief_um: s.f64_opt("tip_relief_um", Range::ge_le(0.0, 500.0)),
+        misalignment_um: s.f64_opt("misalignment_um", Range::ge_le(0.0, 500.0)),
+        beyond_endurance: match s.choice("beyond_endurance", &["descending", "flat"], Some("descending")) {
+            Some("flat") => BeyondEndurance::Flat,
+            _ => BeyondEndurance::Descending,
+        },
+        idler_bending_factor: s.f64_or("idler_bending_factor", 0.7, Range::gt_le(0.0, 1.0)),
+        overrides: read_overrides(&s.table("overrides")),
+    };
+    s.finish();
+    Some(r)
+}
+
+fn read_overrides(s: &Section) -> std::collections::BTreeMap<String, crate::rating::Factors> {
+    let mut out = std::collections::BTreeMap::new();
+    for (scope, allowed) in [
+        ("sun_planet", MESH_FACTORS),
+        ("planet_ring", MESH_FACTORS),
+        ("sun", GEAR_FACTORS),
+        ("planet", GEAR_FACTORS),
+        ("ring", GEAR_FACTORS),
+    ] {
+        let t = s.table(scope);
+        let mut f = crate::rating::Factors::new();
+        for k in allowed {
+            if let Some(v) = t.f64_opt(k, Range::gt_le(0.0, 10.0)) {
+                f.insert((*k).to_string(), v);
+            }
+        }
+        t.finish();
+        if !f.is_empty() {
+            out.insert(scope.to_string(), f);
+        }
+    }
+    s.finish();
+    out
 }
 
 fn read_basic_rack(s: &Section) -> BasicRack {

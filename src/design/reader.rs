@@ -97,9 +97,20 @@ impl fmt::Display for Range {
 pub struct Reader {
     problems: RefCell<Vec<Problem>>,
     defaulted: RefCell<Vec<String>>,
+    base: std::path::PathBuf,
 }
 
 impl Reader {
+    /// A reader whose relative file names resolve against `base` (the design file's folder).
+    pub fn with_base(base: &std::path::Path) -> Self {
+        Reader { base: base.to_path_buf(), ..Default::default() }
+    }
+
+    /// The folder relative file names resolve against.
+    pub fn base_dir(&self) -> &std::path::Path {
+        &self.base
+    }
+
     /// Files a problem.
     pub fn problem(&self, key: impl Into<String>, value: Option<&Value>, message: impl Into<String>) {
         self.problems.borrow_mut().push(Problem {

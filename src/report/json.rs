@@ -173,6 +173,8 @@ pub fn document(a: &Analysis, design_file: &str) -> Value {
             "brake_1": device(&a.devices.brake_1),
         },
         "gear_set": gear_stage(a),
+        "ratings": a.rating.as_ref().map_or(Value::Array(Vec::new()), |r| serde_json::to_value(&r.rows).unwrap_or(Value::Null)),
+        "rating_governing": a.rating.as_ref().map(|r| serde_json::to_value(&r.governing).unwrap_or(Value::Null)),
         "checks": serde_json::to_value(&a.checks).unwrap_or(Value::Null),
         "pass": a.pass(),
         "notes": a.notes,

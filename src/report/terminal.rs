@@ -333,6 +333,114 @@ pub fn teeth(stage: &crate::gears::teeth::GearStage, top: usize) -> String {
     out
 }
 
+/// The governing ratings (analogue of Table 8) and the factors behind them.
+pub fn ratings(a: &Analysis) -> String {
+    let Some(r) = &a.rating else { return String::new() };
+    let mut out = String::new();
+    let mut t = table(&[
+        "mesh",
+        "gear",
+        "σ_H [MPa]",
+        "σ_HP [MPa]",
+        "S_H",
+        "governing (contact)",
+        "σ_F [MPa]",
+        "σ_FP [MPa]",
+        "S_F",
+        "governing (bending)",
+        "result",
+    ]);
+    for g in &r.governing {
+        let pass = g.s_h >= r.min_safety.0 && g.s_f >= r.min_safety.1;
+        t.add_row(vec![
+            g.mesh.replace('_', "–"),
+            g.gear.to_string(),
+            num(g.sigma_h_mpa, 1),
+            num(g.sigma_hp_mpa, 1),
+            num(g.s_h, 3),
+            g.s_h_case.clone(),
+            num(g.sigma_f_mpa, 1),
+            num(g.sigma_fp_mpa, 1),
+            num(g.s_f, 3),
+            g.s_f_case.clone(),
+            if pass { "pass".into() } else { "FAIL".into() },
+        ]);
+    }
+    right_align(&mut t, 2);
+    for col in [5, 9, 10] {
+        if let Some(c) = t.column_mut(col) {
+            c.set_cell_alignment(CellAlignment::Left);
+        }
+    }
+    out.push_str(&format!(
+        "\nratings (ISO 6336-2/-3:2006 method B, analogue of Table 8); S_Hmin = {}, S_Fmin = {}; σ_HP, σ_FP include S_min\n{t}\n",
+        r.min_safety.0, r.min_safety.1
+    ));
+    // The factors of each governing contact case, gear by gear.
+    let keys = [
+        "f_t_n",
+        "v_m_s",
+        "k_a",
+        "k_gamma",
+        "k_v",
+        "k_h_beta",
+        "k_f_beta",
+        "k_h_alpha",
+        "k_f_alpha",
+        "z_h",
+        "z_e",
+        "z_eps",
+        "z_beta",
+        "z_b",
+        "z_d",
+        "z_l",
+        "z_v",
+        "z_r",
+        "z_w",
+        "z_x",
+        "z_nt",
+        "load_cycles",
+        "y_f",
+        "y_s",
+        "y_beta",
+        "y_eps",
+        "y_delta_rel_t",
+        "y_r_rel_t",
+        "y_x",
+        "y_nt",
+        "y_st",
+        "y_m",
+        "c_gamma_alpha",
+        "resonance_ratio_n",
+    ];
+    let mut header = vec!["factor".to_string()];
+    let mut cols: Vec<&crate::rating::planetary::RatingRow> = Vec::new();
+    for g in &r.governing {
+        if let Some(row) = r.rows.iter().find(|row| {
+            row.mesh == g.mesh && row.gear == g.gear && format!("{} ({})", row.load_case, row.side) == g.s_h_case
+        }) {
+            header.push(format!("{} / {} ({})", g.mesh.replace('_', "–"), g.gear, row.load_case));
+            cols.push(row);
+        }
+    }
+    let mut t = Table::new();
+    t.load_style(UTF8_FULL_CONDENSED).set_content_arrangement(ContentArrangement::Disabled).set_header(header);
+    for k in keys {
+        let mut row = vec![k.to_string()];
+        for c in &cols {
+            row.push(
+                c.factors
+                    .get(k)
+                    .map_or("-".into(), |v| if k == "load_cycles" { format!("{v:.3e}") } else { num(*v, 4) }),
+            );
+        }
+        t.add_row(row);
+    }
+    right_align(&mut t, 1);
+    out.push_str(&format!("\nfactors of the governing contact cases (ISO 6336-1/-2/-3:2006)\n{t}\n"));
+    out
+}
+
 fn header(a: &Analysis, file: &str) -> String {
     format!("{}\n{}\n", a.design.name, file)
 }
@@ -368,6 +476,7 @@ pub fn loads(a: &Analysis, file: &str) -> String {
 pub fn check(a: &Analysis, file: &str) -> String {
     let mut out = loads(a, file);
     out.push_str(&gear_stage(a));
+    out.push_str(&ratings(a));
     let mut t = table(&["check", "result", "detail"]);
     for c in &a.checks {
         t.add_row(vec![c.name.clone(), if c.pass { "pass".into() } else { "FAIL".into() }, c.detail.clone()]);

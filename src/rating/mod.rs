@@ -1,0 +1,520 @@
+//! Strength rating of a mesh to ISO 6336 method B, 2006 edition (ISO 6336-1:2006,
+//! ISO 6336-2:2006, ISO 6336-3:2006, with ISO 6336-5:2016 material data and ISO 1328-1:1995
+//! tolerances): contact and bending stresses, permissible stresses and safety factors for both
+//! gears, every factor kept. The core rates one external or internal pair; `planetary` drives it
+//! over the load cases of a planetary stage.
+
+pub mod iso6336_1;
+pub mod iso6336_2;
+pub mod iso6336_3;
+pub mod life;
+pub mod materials;
+pub mod planetary;
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use crate::gears::mesh::{CutGear, Mesh};
+use crate::units::DEG_PER_RAD;
+use life::BeyondEndurance;
+use materials::{IsoClass, Material};
+
+/// Factors by their snake_case symbol.
+pub type Factors = BTreeMap<String, f64>;
+
+/// One gear of a pair to rate.
+#[derive(Debug, Clone)]
+pub struct GearInput {
+    /// The cut gear (signed, ISO 21771).
+    pub gear: CutGear,
+    /// Its material.
+    pub material: Material,
+    /// σ_Hlim of the chosen quality.
+    pub sigma_hlim_mpa: f64,
+    /// σ_Flim of the chosen quality.
+    pub sigma_flim_mpa: f64,
+    /// ISO 1328 accuracy grade.
+    pub accuracy_grade: u32,
+    /// Flank roughness R_z, µm.
+    pub flank_rz_um: f64,
+    /// Root roughness R_z, µm.
+    pub root_rz_um: f64,
+    /// Load cycles of this gear in this mesh.
+    pub load_cycles: f64,
+    /// Bending alternates (an idler such as a planet): σ_FP takes the mean-stress factor.
+    pub alternating_bending: bool,
+    /// Overrides of this gear's factors.
+    pub overrides: Factors,
+}
+
+/// The dynamic system a mesh belongs to, for the reduced mass of K_v.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Dynamics {
+    /// Two gears on their own shafts.
+    Parallel,
+    /// Sun with `planets` planets: m_red = m_s m_p / (m_s + n_p m_p).
+    SunPlanet {
+        /// Number of planets.
+        planets: u32,
+    },
+    /// Planet on a (much heavier) ring: m_red = m_p.
+    PlanetRing,
+}
+
+/// Everything one pair's rating needs.
+#[derive(Debug, Clone)]
+pub struct PairInput {
+    /// Pinion (external).
+    pub g1: GearInput,
+    /// Wheel (external, or internal with negative teeth).
+    pub g2: GearInput,
+    /// The mesh geometry.
+    pub mesh: Mesh,
+    /// Nominal tangential force per mesh at the reference circle, F_t, N.
+    pub f_t_n: f64,
+    /// Pinion speed (relative to the carrier in a planetary stage), 1/min.
+    pub n1_rpm: f64,
+    /// K_A.
+    pub k_a: f64,
+    /// K_γ.
+    pub k_gamma: f64,
+    /// For K_v.
+    pub dynamics: Dynamics,
+    /// ν40 of the lubricant, mm²/s.
+    pub nu40_mm2_s: f64,
+    /// Tip relief C_a, µm; None takes C_ay of running-in.
+    pub tip_relief_um: Option<f64>,
+    /// F_βx, µm; None takes F_β of ISO 1328 at the pinion's grade.
+    pub misalignment_um: Option<f64>,
+    /// Tool dedendum h_fP / m_n and tip radius ρ_fP / m_n.
+    pub rack: (f64, f64),
+    /// Minimum safety factors (contact, bending).
+    pub s_min: (f64, f64),
+    /// Beyond the endurance knee.
+    pub beyond: BeyondEndurance,
+    /// Mean-stress factor of alternating bending.
+    pub alternating_factor: f64,
+    /// Overrides of mesh factors.
+    pub overrides: Factors,
+}
+
+/// One gear's result.
+#[derive(Debug, Clone, Serialize)]
+pub struct GearRating {
+    /// σ_H.
+    pub sigma_h_mpa: f64,
+    /// σ_HP.
+    pub sigma_hp_mpa: f64,
+    /// S_H = σ_Hlim Z_NT Z_L Z_v Z_R Z_W Z_X / σ_H.
+    pub s_h: f64,
+    /// σ_F.
+    pub sigma_f_mpa: f64,
+    /// σ_FP.
+    pub sigma_fp_mpa: f64,
+    /// S_F = σ_Flim Y_ST Y_NT Y_δrelT Y_RrelT Y_X (Y_M) / σ_F.
+    pub s_f: f64,
+    /// Every factor of this gear (mesh factors included).
+    pub factors: Factors,
+}
+
+/// A pair's result.
+#[derive(Debug, Clone, Serialize)]
+pub struct PairRating {
+    /// Mesh-level factors and intermediate values.
+    pub mesh_factors: Factors,
+    /// Pinion and wheel.
+    pub gears: [GearRating; 2],
+    /// Limits applied and methods used outside their range.
+    pub notes: Vec<String>,
+}
+
+struct Ctx<'a> {
+    overrides: &'a Factors,
+    notes: Vec<String>,
+    factors: Factors,
+}
+
+impl Ctx<'_> {
+    /// Records a factor, taking the design's override when there is one.
+    fn put(&mut self, name: &str, computed: f64) -> f64 {
+        let v = match self.overrides.get(name) {
+            Some(o) => {
+                self.notes.push(format!("{name} = {o} given (computed {computed:.5})"));
+                *o
+            }
+            None => computed,
+        };
+        self.factors.insert(name.to_string(), v);
+        v
+    }
+}
+
+fn gear_put(
+    name: &str,
+    computed: f64,
+    overrides: &Factors,
+    factors: &mut Factors,
+    notes: &mut Vec<String>,
+    which: &str,
+) -> f64 {
+    let v = match overrides.get(name) {
+        Some(o) => {
+            notes.push(format!("{which}: {name} = {o} given (computed {computed:.5})"));
+            *o
+        }
+        None => computed,
+    };
+    factors.insert(name.to_string(), v);
+    v
+}
+
+/// Rates one pair (ISO 6336-1/-2/-3:2006, method B).
+pub fn rate_pair(p: &PairInput) -> PairRating {
+    let mut c = Ctx { overrides: &p.overrides, notes: Vec::new(), factors: Factors::new() };
+    let i1 = &p.g1.gear.involute;
+    let i2 = &p.g2.gear.involute;
+    let internal = i2.spec.teeth < 0;
+    let m_n = i1.spec.normal_module_mm;
+    let alpha_n = i1.spec.normal_pressure_angle_deg / DEG_PER_RAD;
+    let alpha_t = i1.alpha_t();
+    let beta = i1.beta();
+    let beta_b = i1.base_helix_angle_deg / DEG_PER_RAD;
+    let alpha_wt = p.mesh.working_pressure_angle_deg / DEG_PER_RAD;
+    let (z1, z2) = (f64::from(i1.spec.teeth), f64::from(i2.spec.teeth));
+    let u = z2 / z1; // negative for an internal wheel (ISO 6336-2: (u + 1)/u)
+    let d1 = i1.reference_diameter_mm;
+    let b = p.mesh.face_width_mm;
+    let eps_a = p.mesh.contact_ratio_alpha;
+    let eps_b = p.mesh.contact_ratio_beta;
+    let eps_g = p.mesh.contact_ratio_gamma;
+    let v = std::f64::consts::PI * d1 * p.n1_rpm.abs() / 60_000.0; // pitch line velocity, m/s
+    let f_t = p.f_t_n;
+    c.factors.insert("f_t_n".into(), f_t);
+    c.factors.insert("v_m_s".into(), v);
+    let k_a = c.put("k_a", p.k_a);
+    let k_gamma = c.put("k_gamma", p.k_gamma);
+    let sigma_hlim_low = p.g1.sigma_hlim_mpa.min(p.g2.sigma_hlim_mpa);
+
+    // Stiffness (ISO 6336-1:2006 clause 9).
+    let z_n1 = i1.virtual_teeth();
+    let z_n2 = if internal { None } else { Some(i2.virtual_teeth()) };
+    let c_th = iso6336_1::c_th(z_n1, z_n2, i1.spec.profile_shift, i2.spec.profile_shift);
+    let c_b = iso6336_1::c_b(p.rack.0, i1.spec.normal_pressure_angle_deg);
+    let line = f_t * k_a * k_gamma / b;
+    let mut c_prime = c_th * 0.8 * 1.0 * c_b * beta.cos(); // Eq. (63), C_M = 0.8, C_R = 1 (solid blanks)
+    if line < 100.0 {
+        c_prime *= (line / 100.0).powf(0.25); // Eq. (63) for F_t K_A / b < 100 N/mm
+        c.notes.push(format!("line load F_t K_A K_γ / b = {line:.1} N/mm < 100: c' reduced by (w/100)^0.25"));
+    }
+    let c_ga = c_prime * (0.75 * eps_a + 0.25); // Eq. (65)
+    let c_gb = 0.85 * c_ga; // Eq. (66)
+    c.factors.insert("c_th".into(), c_th);
+    c.factors.insert("c_prime".into(), c_prime);
+    c.factors.insert("c_gamma_alpha".into(), c_ga);
+    c.factors.insert("c_gamma_beta".into(), c_gb);
+    c.factors.insert("z_n1".into(), z_n1);
+    if let Some(z) = z_n2 {
+        c.factors.insert("z_n2".into(), z);
+    }
+
+    // Tolerances and running-in (ISO 1328-1:1995; ISO 6336-1:2006 Table 8).
+    let f_pb = iso6336_1::f_pt_um(m_n, d1, p.g1.accuracy_grade).max(iso6336_1::f_pt_um(
+        m_n,
+        i2.reference_diameter_mm,
+        p.g2.accuracy_grade,
+    )) * alpha_t.cos();
+    let f_fa = iso6336_1::f_f_alpha_um(m_n, d1, p.g1.accuracy_grade).max(iso6336_1::f_f_alpha_um(
+        m_n,
+        i2.reference_diameter_mm,
+        p.g2.accuracy_grade,
+    ));
+    let y_a = 0.5
+        * (iso6336_1::running_in_alpha_um(&p.g1.material, p.g1.sigma_hlim_mpa, f_pb, v)
+            + iso6336_1::running_in_alpha_um(&p.g2.material, p.g2.sigma_hlim_mpa, f_pb, v));
+    let y_f_run = 0.5
+        * (iso6336_1::running_in_alpha_um(&p.g1.material, p.g1.sigma_hlim_mpa, f_fa, v)
+            + iso6336_1::running_in_alpha_um(&p.g2.material, p.g2.sigma_hlim_mpa, f_fa, v));
+    c.factors.insert("f_pb_um".into(), f_pb);
+    c.factors.insert("f_f_alpha_um".into(), f_fa);
+    c.factors.insert("y_alpha_um".into(), y_a);
+
+    // K_v, method B (ISO 6336-1:2006 6.5).
+    let rho = |m: &Material| m.density_kg_m3 * 1e-9; // kg/mm³
+    let mass = |g: &CutGear, m: &Material| {
+        let d_m = 0.5 * (g.tip_diameter_mm.abs() + g.root_diameter_mm.abs());
+        let d_b = g.involute.base_diameter_mm.abs();
+        std::f64::consts::PI / 8.0 * (d_m / d_b).powi(2) * d_m * d_m * rho(m) // Eq. (30), per mm of face
+    };
+    let m1 = mass(&p.g1.gear, &p.g1.material);
+    let m_red = match (p.dynamics, internal) {
+        (Dynamics::PlanetRing, _) | (Dynamics::Parallel, true) => m1,
+        (Dynamics::SunPlanet { planets }, _) => {
+            let mp = mass(&p.g2.gear, &p.g2.material);
+            m1 * mp / (m1 + f64::from(planets) * mp)
+        }
+        (Dynamics::Parallel, false) => {
+            // Eq. (30) with the wheel's equivalent mass reduced by u².
+            let m2 = mass(&p.g2.gear, &p.g2.material) / (u * u);
+            m1 * m2 / (m1 + m2)
+        }
+    };
+    let n_e1 = 30_000.0 / (std::f64::consts::PI * z1) * (c_ga / m_red).sqrt(); // Eq. (6)
+    let n_ratio = p.n1_rpm.abs() / n_e1; // Eq. (9)
+    let n_s = if line < 100.0 { 0.5 + 0.35 * (line / 100.0).sqrt() } else { 0.85 }; // Eqs. (11), (12)
+    let c_a = p.tip_relief_um.unwrap_or_else(|| {
+        let s = 0.5 * (p.g1.sigma_hlim_mpa + p.g2.sigma_hlim_mpa);
+        (1.0 / 18.0) * (s / 97.0 - 18.45).powi(2) + 1.5 // C_ay, Table 8
+    });
+    let b_p = c_prime * (f_pb - y_a) / line; // Eq. (15)
+    let b_f = c_prime * (f_fa - y_f_run) / line; // Eq. (16)
+    let b_k = (1.0 - c_prime * c_a / line).abs(); // Eq. (17)
+    let (kv, range) = iso6336_1::k_v(n_ratio, n_s, b_p, b_f, b_k, eps_g);
+    if range == "main resonance" || range == "intermediate" {
+        c.notes.push(format!("resonance ratio N = {n_ratio:.3} lies in the {range} range of ISO 6336-1 (N_S = {n_s:.3} to 1.5): avoid this speed"));
+    }
+    c.factors.insert("resonance_ratio_n".into(), n_ratio);
+    c.factors.insert("m_red_kg_mm".into(), m_red);
+    c.factors.insert("tip_relief_um".into(), c_a);
+    let k_v = c.put("k_v", kv);
+
+    // K_Hβ, K_Fβ (ISO 6336-1:2006 7.6, 7.8).
+    let f_m_b = f_t * k_a * k_gamma * k_v / b;
+    let f_bx = p.misalignment_um.unwrap_or_else(|| iso6336_1::f_beta_um(d1, b, p.g1.accuracy_grade));
+    let y_b = 0.5
+        * (iso6336_1::running_in_beta_um(&p.g1.material, p.g1.sigma_hlim_mpa, f_bx, v)
+            + iso6336_1::running_in_beta_um(&p.g2.material, p.g2.sigma_hlim_mpa, f_bx, v));
+    let f_by = (f_bx - y_b).max(0.0);
+    c.factors.insert("f_beta_x_um".into(), f_bx);
+    c.factors.insert("f_beta_y_um".into(), f_by);
+    let k_hb = c.put("k_h_beta", iso6336_1::k_h_beta(c_gb, f_by, f_m_b));
+    let h1 = 0.5 * (p.g1.gear.tip_diameter_mm.abs() - p.g1.gear.root_diameter_mm.abs()).abs();
+    let h2 = 0.5 * (p.g2.gear.tip_diameter_mm.abs() - p.g2.gear.root_diameter_mm.abs()).abs();
+    let mut bh = (b / h1).min(b / h2);
+    if bh < 3.0 {
+        c.notes.push(format!("b/h = {bh:.2} < 3: taken as 3 for K_Fβ (ISO 6336-1:2006 7.8)"));
+        bh = 3.0;
+    }
+    let k_fb = c.put("k_f_beta", k_hb.powf(iso6336_1::n_f(bh))); // Eq. (57)
+
+    // K_Hα, K_Fα (ISO 6336-1:2006 8.3) with their limits.
+    let z_eps_val = iso6336_2::z_eps(eps_a, eps_b);
+    let f_th = f_t * k_a * k_gamma * k_v * k_hb;
+    let term = c_ga * (f_pb - y_a) / (f_th / b);
+    let raw = iso6336_1::k_alpha_raw(eps_g, term);
+    let h_max = eps_g / (eps_a * z_eps_val * z_eps_val);
+    let f_max = eps_g / (0.25 * eps_a + 0.75);
+    let k_ha_v = raw.clamp(1.0, h_max.max(1.0));
+    let k_fa_v = raw.clamp(1.0, f_max.max(1.0));
+    if raw < 1.0 {
+        c.notes.push(format!("K_Hα = K_Fα = {raw:.4} < 1 from Eq. (75): taken as 1 (ISO 6336-1:2006 8.3.4)"));
+    }
+    if raw > h_max {
+        c.notes.push(format!("K_Hα = {raw:.4} limited to ε_γ/(ε_α Z_ε²) = {h_max:.4} (ISO 6336-1:2006 Eq. (77))"));
+    }
+    if raw > f_max {
+        c.notes
+            .push(format!("K_Fα = {raw:.4} limited to ε_γ/(0.25 ε_α + 0.75) = {f_max:.4} (ISO 6336-1:2006 Eq. (78))"));
+    }
+    let k_ha = c.put("k_h_alpha", k_ha_v);
+    let k_fa = c.put("k_f_alpha", k_fa_v);
+
+    // Pitting (ISO 6336-2:2006).
+    let z_h = c.put("z_h", iso6336_2::z_h(beta_b, alpha_t, alpha_wt));
+    let m1m = &p.g1.material;
+    let m2m = &p.g2.material;
+    let z_e = c
+        .put("z_e", iso6336_2::z_e(m1m.young_modulus_mpa, m1m.poisson_ratio, m2m.young_modulus_mpa, m2m.poisson_ratio));
+    let z_eps = c.put("z_eps", z_eps_val);
+    let z_beta = c.put("z_beta", iso6336_2::z_beta(beta));
+    // Radii of curvature at the pitch point C and at the inner single-contact points B, D.
+    let (rb1, rb2) = (0.5 * i1.base_diameter_mm, 0.5 * i2.base_diameter_mm.abs());
+    let (ra1, ra2) = (0.5 * p.g1.gear.tip_diameter_mm, 0.5 * p.g2.gear.tip_diameter_mm.abs());
+    let aw = p.mesh.working_center_distance_mm;
+    let line_len = aw * alpha_wt.sin();
+    let p_bt = std::f64::consts::PI * i1.transverse_module_mm * alpha_t.cos();
+    let g1 = (ra1 * ra1 - rb1 * rb1).max(0.0).sqrt();
+    let g2 = (ra2 * ra2 - rb2 * rb2).max(0.0).sqrt();
+    let rho1c = rb1 * alpha_wt.tan();
+    let rho2c = rb2 * alpha_wt.tan();
+    let (m_b, m_d) = if internal {
+        let rho1a = g2 - line_len;
+        let rho1b = rho1a + p_bt;
+        let rho2b = rho1b + line_len;
+        ((rho1c * rho2c / (rho1b * rho2b)).sqrt(), 1.0)
+    } else {
+        let rho1a = line_len - g2;
+        let rho1b = rho1a + p_bt;
+        let rho2b = line_len - rho1b;
+        let rho2e = line_len - g1;
+        let rho2d = rho2e + p_bt;
+        let rho1d = line_len - rho2d;
+        ((rho1c * rho2c / (rho1b * rho2b)).sqrt(), (rho1c * rho2c / (rho1d * rho2d)).sqrt())
+    };
+    let z_b = c.put("z_b", iso6336_2::z_bd(m_b, eps_b));
+    let z_d = c.put("z_d", if internal { 1.0 } else { iso6336_2::z_bd(m_d, eps_b) });
+    if internal {
+        c.notes.push("Z_D = 1 for the internal wheel (ISO 6336-2:2006 6.2)".into());
+    }
+    let (c_zl, zl_limited) = iso6336_2::c_zl(sigma_hlim_low);
+    if zl_limited {
+        c.notes.push(format!(
+            "σ_Hlim = {sigma_hlim_low} limited to 850..1200 N/mm² for C_ZL, C_Zv, C_ZR (ISO 6336-2:2006 Eq. (32))"
+        ));
+    }
+    let rho_red = if internal { rho1c * rho2c / (rho2c - rho1c) } else { rho1c * rho2c / (rho1c + rho2c) };
+    c.factors.insert("rho_red_mm".into(), rho_red);
+    let rz = 0.5 * (p.g1.flank_rz_um + p.g2.flank_rz_um);
+    let z_l_ref = iso6336_2::z_l(c_zl, p.nu40_mm2_s);
+    let z_v_ref = iso6336_2::z_v(c_zl, v);
+    let z_r_ref = iso6336_2::z_r(rz, rho_red, sigma_hlim_low);
+    let z_l = c.put("z_l", z_l_ref);
+    let z_v = c.put("z_v", z_v_ref);
+    let z_r = c.put("z_r", z_r_ref);
+    let sigma_h0 = z_h * z_e * z_eps * z_beta * (f_t / (d1 * b) * (u + 1.0) / u).sqrt(); // ISO 6336-2 Eq. (2)
+    c.factors.insert("sigma_h0_mpa".into(), sigma_h0);
+
+    // Bending geometry (ISO 6336-3:2006).
+    let y_beta = c.put("y_beta", iso6336_3::y_beta(eps_b, beta * DEG_PER_RAD));
+    let y_eps = c.put("y_eps", iso6336_3::y_eps(eps_a, beta_b));
+    let rack_h = p.rack.0 * m_n;
+    let rack_rho = p.rack.1 * m_n;
+
+    let mut gears = Vec::new();
+    for (idx, g) in [&p.g1, &p.g2].into_iter().enumerate() {
+        let which = if idx == 0 { "pinion" } else { "wheel" };
+        let mut f = c.factors.clone();
+        let mut notes = Vec::new();
+        let inv_g = &g.gear.involute;
+        let class = g.material.iso_class;
+        // Work hardening: a through-hardened gear against a surface-hardened mate.
+        let mate = if idx == 0 { &p.g2 } else { &p.g1 };
+        let zw_raw = if class == IsoClass::V && mate.material.iso_class != IsoClass::V {
+            let (zw, lim) = iso6336_2::z_w_through_hardened(g.material.core_hardness_hb);
+            if lim {
+                notes.push(format!("{which}: HB limited to 130..470 for Z_W"));
+            }
+            notes.push(format!(
+                "{which}: Z_W = 1.2 − (HB − 130)/1700 without the 2006 edition's (3/R_zH)^0.15 term (conservative for R_zH < 3 µm)"
+            ));
+            zw
+        } else {
+            1.0
+        };
+        let z_w = gear_put("z_w", zw_raw, &g.overrides, &mut f, &mut notes, which);
+        let z_x = gear_put("z_x", iso6336_2::z_x(class, m_n), &g.overrides, &mut f, &mut notes, which);
+        let curve_h = life::contact_curve(class);
+        let z_nt =
+            gear_put("z_nt", life::factor(&curve_h, g.load_cycles, p.beyond), &g.overrides, &mut f, &mut notes, which);
+        // Limited life: Z_L Z_v Z_R (and Z_X) run from 1 at the static limb to their reference
+        // values at the knee, log-linearly (ISO 6336-2:2006 clause 10).
+        let t_h = life::position(&curve_h, g.load_cycles);
+        let lvr = (z_l * z_v * z_r).powf(t_h);
+        let zx_eff = z_x.powf(t_h);
+        let zbd = if idx == 0 { z_b } else { z_d };
+        let sigma_h = zbd * sigma_h0 * (k_a * k_gamma * k_v * k_hb * k_ha).sqrt(); // ISO 6336-2 Eqs. (3), (4)
+        let sigma_h_lim_part = g.sigma_hlim_mpa * z_nt * lvr * z_w * zx_eff;
+        let s_h = sigma_h_lim_part / sigma_h;
+        let sigma_hp = sigma_h_lim_part / p.s_min.0; // ISO 6336-2 Eq. (5)
+        f.insert("lubrication_life_product".into(), lvr);
+        f.insert("load_cycles".into(), g.load_cycles);
+
+        // Tooth form.
+        let form = if inv_g.spec.teeth > 0 {
+            iso6336_3::external(&iso6336_3::ExternalInput {
+                z: f64::from(inv_g.spec.teeth),
+                z_n: inv_g.virtual_teeth(),
+                m_n,
+                alpha_n,
+                beta,
+                beta_b,
+                x: inv_g.spec.profile_shift,
+                d: inv_g.reference_diameter_mm,
+                d_a: g.gear.tip_diameter_mm,
+                eps_alpha: eps_a,
+                h_fp: rack_h,
+                rho_fp: rack_rho,
+            })
+        } else {
+            // The ring's outer point of single contact: from its tip contact, (ε_α − 1) base
+            // pitches towards its root, on the transverse line of action.
+            let s_d = g2 + (eps_a - 1.0) * p_bt;
+            let r_d = (rb2 * rb2 + s_d * s_d).sqrt();
+            let r_f = 0.5 * g.gear.root_diameter_mm.abs();
+            let h_f = 0.5 * (g.gear.root_diameter_mm.abs() - inv_g.reference_diameter_mm.abs());
+            notes.push(format!(
+                "{which}: Y_F, Y_S of the internal gear by the rack approximation with the 60° tangent (ISO 6336-3:2006 6.3), root radius ρ_fP = {rack_rho:.3} mm of the cutter"
+            ));
+            iso6336_3::internal_rack(m_n, alpha_n, inv_g.normal_tooth_thickness_mm, h_f, rack_rho, r_f - r_d)
+        };
+        if !(1.0..8.0).contains(&form.q_s) {
+            notes.push(format!("{which}: notch parameter q_s = {:.3} outside 1 <= q_s < 8, the range of Y_S (ISO 6336-3:2006 Eq. (15))", form.q_s));
+        }
+        f.insert("s_fn_mm".into(), form.s_fn_mm);
+        f.insert("h_fe_mm".into(), form.h_fe_mm);
+        f.insert("rho_f_mm".into(), form.rho_f_mm);
+        f.insert("q_s".into(), form.q_s);
+        let y_f = gear_put("y_f", form.y_f, &g.overrides, &mut f, &mut notes, which);
+        let y_s = gear_put("y_s", form.y_s, &g.overrides, &mut f, &mut notes, which);
+        let rho_p = iso6336_3::slip_layer_mm(class, g.material.yield_strength_mpa);
+        let curve_f = life::bending_curve(class);
+        let t_f = life::position(&curve_f, g.load_cycles);
+        let yd_ref = iso6336_3::y_delta_rel_t(rho_p, form.q_s);
+        let yd_st = iso6336_3::y_delta_rel_t_static(class, y_s, g.material.yield_strength_mpa);
+        // Limited life: each of Y_δrelT, Y_RrelT, Y_X runs log-linearly from its static to its
+        // reference value (ISO 6336-3:2006 clause 10).
+        let interp = |st: f64, rf: f64| st * (rf / st).powf(t_f);
+        let y_delta = gear_put("y_delta_rel_t", interp(yd_st, yd_ref), &g.overrides, &mut f, &mut notes, which);
+        let y_r = gear_put(
+            "y_r_rel_t",
+            interp(1.0, iso6336_3::y_r_rel_t(class, g.root_rz_um)),
+            &g.overrides,
+            &mut f,
+            &mut notes,
+            which,
+        );
+        let y_x = gear_put("y_x", interp(1.0, iso6336_3::y_x(class, m_n)), &g.overrides, &mut f, &mut notes, which);
+        let y_nt =
+            gear_put("y_nt", life::factor(&curve_f, g.load_cycles, p.beyond), &g.overrides, &mut f, &mut notes, which);
+        let y_st = gear_put("y_st", 2.0, &g.overrides, &mut f, &mut notes, which);
+        let y_m = gear_put(
+            "y_m",
+            if g.alternating_bending { p.alternating_factor } else { 1.0 },
+            &g.overrides,
+            &mut f,
+            &mut notes,
+            which,
+        );
+        let sigma_f0 = f_t / (b * m_n) * y_f * y_s * y_beta * y_eps; // ISO 6336-3:2006 Eq. (2)
+        let sigma_f = sigma_f0 * k_a * k_gamma * k_v * k_fb * k_fa; // Eq. (1)
+        let sigma_f_lim_part = g.sigma_flim_mpa * y_st * y_nt * y_delta * y_r * y_x * y_m;
+        let s_f = sigma_f_lim_part / sigma_f;
+        let sigma_fp = sigma_f_lim_part / p.s_min.1; // Eq. (3)
+        f.insert("sigma_f0_mpa".into(), sigma_f0);
+        c.notes.extend(notes);
+        gears.push(GearRating {
+            sigma_h_mpa: sigma_h,
+            sigma_hp_mpa: sigma_hp,
+            s_h,
+            sigma_f_mpa: sigma_f,
+            sigma_fp_mpa: sigma_fp,
+            s_f,
+            factors: f,
+        });
+    }
+    let g2r = gears.pop().unwrap_or_else(empty);
+    let g1r = gears.pop().unwrap_or_else(empty);
+    PairRating { mesh_factors: c.factors, gears: [g1r, g2r], notes: c.notes }
+}
+
+fn empty() -> GearRating {
+    GearRating {
+        sigma_h_mpa: 0.0,
+        sigma_hp_mpa: 0.0,
+        s_h: 0.0,
+        sigma_f_mpa: 0.0,
+        sigma_fp_mpa: 0.0,
+        s_f: 0.0,
+        factors: Factors::new(),
+    }
+}

@@ -1,0 +1,221 @@
+//! The planetary stage rated over every load case and side: the sun–planet mesh (external) and
+//! the planet–ring mesh (internal), each gear's contact and bending safety, and the case that
+//! governs each gear. Loads: F_t = 2000 T_sun / (d_sun n_p) per planet mesh with K_γ; speeds
+//! relative to the carrier from the Willis equation; load cycles
+//! N = 60 n_rel t (times n_p for sun and ring, which meet every planet each revolution).
+//! A load case's hours are the life times its share; a stage spends half of them as the outer
+//! side and half as the inner (turns to either side equally often). A case with no share is
+//! a peak: its cycles are zero and it is rated on the static limb of the life curves.
+
+use serde::Serialize;
+
+use crate::design::Design;
+use crate::gears::kinematics;
+use crate::gears::stage::GearSet;
+use crate::rating::{Dynamics, Factors, GearInput, PairInput, PairRating, rate_pair};
+use crate::vehicle::coupling::CaseCoupling;
+
+/// One gear of one mesh in one load case and side.
+#[derive(Debug, Clone, Serialize)]
+pub struct RatingRow {
+    /// `sun_planet` or `planet_ring`.
+    pub mesh: &'static str,
+    /// The load case.
+    pub load_case: String,
+    /// `outer` or `inner`.
+    pub side: &'static str,
+    /// `sun`, `planet` or `ring`.
+    pub gear: &'static str,
+    /// σ_H.
+    pub sigma_h_mpa: f64,
+    /// σ_HP.
+    pub sigma_hp_mpa: f64,
+    /// S_H.
+    pub s_h: f64,
+    /// σ_F.
+    pub sigma_f_mpa: f64,
+    /// σ_FP.
+    pub sigma_fp_mpa: f64,
+    /// S_F.
+    pub s_f: f64,
+    /// Every factor.
+    pub factors: Factors,
+}
+
+/// The lowest safety of one gear in one mesh over all cases.
+#[derive(Debug, Clone, Serialize)]
+pub struct Governing {
+    /// Mesh.
+    pub mesh: &'static str,
+    /// Gear.
+    pub gear: &'static str,
+    /// Lowest S_H and where.
+    pub s_h: f64,
+    /// The case and side of the lowest S_H.
+    pub s_h_case: String,
+    /// σ_H and σ_HP there.
+    pub sigma_h_mpa: f64,
+    /// σ_HP there.
+    pub sigma_hp_mpa: f64,
+    /// Lowest S_F.
+    pub s_f: f64,
+    /// The case and side of the lowest S_F.
+    pub s_f_case: String,
+    /// σ_F there.
+    pub sigma_f_mpa: f64,
+    /// σ_FP there.
+    pub sigma_fp_mpa: f64,
+}
+
+/// The stage's rating.
+#[derive(Debug, Clone, Serialize)]
+pub struct StageRating {
+    /// Every row.
+    pub rows: Vec<RatingRow>,
+    /// Per mesh and gear, the governing case.
+    pub governing: Vec<Governing>,
+    /// S_Hmin, S_Fmin.
+    pub min_safety: (f64, f64),
+    /// Notes of every pair rating, without repeats.
+    pub notes: Vec<String>,
+}
+
+/// Rates the stage over the load cases.
+pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating {
+    let r = &d.rating;
+    let mats = &d.materials;
+    let q = mats.quality.index();
+    let n_p = f64::from(g.planets);
+    let rack = (d.basic_rack.dedendum_coefficient, d.basic_rack.root_radius_coefficient);
+    let over = |scope: &str| r.overrides.get(scope).cloned().unwrap_or_default();
+    let mut rows = Vec::new();
+    let mut notes: Vec<String> = Vec::new();
+    for (case, spec) in couplings.iter().zip(&d.load_cases) {
+        let hours = r.life_h * spec.life_share_pct / 100.0 / 2.0;
+        for (side, s) in [("outer", &case.outer), ("inner", &case.inner)] {
+            let t_sun = s.sun_torque_nm.abs();
+            if t_sun <= 0.0 {
+                continue;
+            }
+            let n_sun = s.propulsion.speed_rpm;
+            let n_ring = s.ring_speed_rpm;
+            let sp = kinematics::speeds(g.teeth, n_sun, n_ring);
+            let cyc_sun = 60.0 * sp.sun_relative_rpm.abs() * hours * n_p;
+            let cyc_planet = 60.0 * sp.planet_relative_rpm.abs() * hours;
+            let cyc_ring = 60.0 * sp.ring_relative_rpm.abs() * hours * n_p;
+            let f_t = 2000.0 * t_sun / (g.sun.reference_diameter_mm * n_p);
+            let gi = |cut, m: &crate::rating::materials::Material, grade: u32, cycles: f64, alt: bool, scope: &str| {
+                GearInput {
+                    gear: cut,
+                    material: m.clone(),
+                    sigma_hlim_mpa: m.sigma_hlim_mpa[q],
+                    sigma_flim_mpa: m.sigma_flim_mpa[q],
+                    accuracy_grade: grade,
+                    flank_rz_um: r.flank_roughness_rz_um,
+                    root_rz_um: r.root_roughness_rz_um,
+                    load_cycles: cycles,
+                    alternating_bending: alt,
+                    overrides: over(scope),
+                }
+            };
+            let base = |g1: GearInput, g2: GearInput, mesh, n1: f64, dynamics, scope: &str| PairInput {
+                g1,
+                g2,
+                mesh,
+                f_t_n: f_t,
+                n1_rpm: n1,
+                k_a: r.application_factor,
+                k_gamma: r.load_sharing_factor,
+                dynamics,
+                nu40_mm2_s: r.lubricant_viscosity_40c_mm2_s,
+                tip_relief_um: r.tip_relief_um,
+                misalignment_um: r.misalignment_um,
+                rack,
+                s_min: (r.min_safety_contact, r.min_safety_bending),
+                beyond: r.beyond_endurance,
+                alternating_factor: r.idler_bending_factor,
+                overrides: over(scope),
+            };
+            let sp_in = base(
+                gi(g.sun.cut, &mats.sun, r.accuracy_grades[0], cyc_sun, false, "sun"),
+                gi(g.planet.cut, &mats.planet, r.accuracy_grades[1], cyc_planet, true, "planet"),
+                g.sun_planet.clone(),
+                sp.sun_relative_rpm,
+                Dynamics::SunPlanet { planets: g.planets },
+                "sun_planet",
+            );
+            let pr_in = base(
+                gi(g.planet.cut, &mats.planet, r.accuracy_grades[1], cyc_planet, true, "planet"),
+                gi(g.ring.cut, &mats.ring, r.accuracy_grades[2], cyc_ring, false, "ring"),
+                g.planet_ring.clone(),
+                sp.planet_relative_rpm,
+                Dynamics::PlanetRing,
+                "planet_ring",
+            );
+            for (mesh, names, pr) in [
+                ("sun_planet", ["sun", "planet"], rate_pair(&sp_in)),
+                ("planet_ring", ["planet", "ring"], rate_pair(&pr_in)),
+            ] {
+                push_rows(&mut rows, &mut notes, mesh, names, &case.name, side, pr);
+            }
+        }
+    }
+    let governing = governing(&rows);
+    StageRating { rows, governing, min_safety: (r.min_safety_contact, r.min_safety_bending), notes }
+}
+
+fn push_rows(
+    rows: &mut Vec<RatingRow>,
+    notes: &mut Vec<String>,
+    mesh: &'static str,
+    names: [&'static str; 2],
+    case: &str,
+    side: &'static str,
+    pr: PairRating,
+) {
+    for n in pr.notes {
+        let n = format!("{mesh}: {n}");
+        if !notes.contains(&n) {
+            notes.push(n);
+        }
+    }
+    for (gear, gr) in names.into_iter().zip(pr.gears) {
+        rows.push(RatingRow {
+            mesh,
+            load_case: case.to_string(),
+            side,
+            gear,
+            sigma_h_mpa: gr.sigma_h_mpa,
+            sigma_hp_mpa: gr.sigma_hp_mpa,
+            s_h: gr.s_h,
+            sigma_f_mpa: gr.sigma_f_mpa,
+            sigma_fp_mpa: gr.sigma_fp_mpa,
+            s_f: gr.s_f,
+            factors: gr.factors,
+        });
+    }
+}
+
+fn governing(rows: &[RatingRow]) -> Vec<Governing> {
+    let mut out: Vec<Governing> = Vec::new();
+    for (mesh, gear) in
+        [("sun_planet", "sun"), ("sun_planet", "planet"), ("planet_ring", "planet"), ("planet_ring", "ring")]
+    {
+        let mine: Vec<&RatingRow> = rows.iter().filter(|r| r.mesh == mesh && r.gear == gear).collect();
+        let Some(h) = mine.iter().min_by(|a, b| a.s_h.total_cmp(&b.s_h)) else { continue };
+        let Some(f) = mine.iter().min_by(|a, b| a.s_f.total_cmp(&b.s_f)) else { continue };
+        out.push(Governing {
+            mesh,
+            gear,
+            s_h: h.s_h,
+            s_h_case: format!("{} ({})", h.load_case, h.side),
+            sigma_h_mpa: h.sigma_h_mpa,
+            sigma_hp_mpa: h.sigma_hp_mpa,
+            s_f: f.s_f,
+            s_f_case: format!("{} ({})", f.load_case, f.side),
+            sigma_f_mpa: f.sigma_f_mpa,
+            sigma_fp_mpa: f.sigma_fp_mpa,
+        });
+    }
+    out
+}
