@@ -14,6 +14,7 @@
 //! assert!((pivot.outer.motor_torque_nm - 192.0).abs() < 0.5);
 //! ```
 
+pub mod clutch;
 pub mod design;
 pub mod error;
 pub mod gears;
@@ -58,6 +59,8 @@ pub struct Analysis {
     pub gear_stage: GearStage,
     /// ISO 6336 rating of both meshes over every load case (Table 8); None without a gear set.
     pub rating: Option<rating::planetary::StageRating>,
+    /// EM clutches and brake: duty, pack design, engagement, catalogue (section 3.4).
+    pub device_results: clutch::DeviceResults,
     /// Every check of the verdict.
     pub checks: Vec<Check>,
     /// Notes: limits applied, methods outside their range, differences from the paper.
@@ -168,6 +171,17 @@ pub fn analyse(design: Design) -> Analysis {
         }
         notes.extend(r.notes.iter().cloned());
     }
+    let gear_set = gear_stage.chosen.as_ref().and_then(|c| c.gear_set.as_ref());
+    let device_results = clutch::size_devices(&design, &couplings, gear_set);
+    for (name, r) in [
+        ("EM clutch 1", &device_results.clutch_1),
+        ("EM clutch 2", &device_results.clutch_2),
+        ("brake 1", &device_results.brake_1),
+    ] {
+        for c in &r.checks {
+            checks.push(Check { name: format!("{name}: {}", c.name), pass: c.pass, detail: c.detail.clone() });
+        }
+    }
     let r0_m = steering::r0_m(&design);
-    Analysis { design, r0_m, load_cases, couplings, devices, gear_stage, rating, checks, notes }
+    Analysis { design, r0_m, load_cases, couplings, devices, gear_stage, rating, device_results, checks, notes }
 }

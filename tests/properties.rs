@@ -38,8 +38,12 @@ fn walk_finite(v: &serde_json::Value, path: &str) -> Result<(), String> {
                 "root_form_diameter_mm",
                 "unequal_spacing_deg",
                 "tip_overlap_g_s",
+                "wear_life_engagements",
+                "catalogue_choice",
+                "engagement",
             ];
-            if path.contains(".contact_on_involute[") || optional.iter().any(|k| path.ends_with(k)) {
+            let device_design = path.starts_with(".devices.") && path.ends_with(".design");
+            if device_design || path.contains(".contact_on_involute[") || optional.iter().any(|k| path.ends_with(k)) {
                 Ok(())
             } else {
                 Err(format!("null (NaN or infinity) at {path}"))

@@ -43,6 +43,12 @@ pub struct Design {
     pub materials: MaterialChoice,
     /// ISO 6336 rating settings.
     pub rating: RatingSettings,
+    /// EM clutch 1 (power-coupling path).
+    pub clutch_1: DeviceSpec,
+    /// EM clutch 2 (torque-coupling path).
+    pub clutch_2: DeviceSpec,
+    /// Brake 1 (holds the ring).
+    pub brake_1: DeviceSpec,
     /// Keys that were absent and took their documented defaults, as `key = value`.
     pub defaulted: Vec<String>,
     /// Remarks on the inputs that are not errors (inconsistent motor data, ...).
@@ -348,6 +354,212 @@ pub struct RatingSettings {
     pub overrides: std::collections::BTreeMap<String, crate::rating::Factors>,
 }
 
+/// Which device a `[clutch_1]`, `[clutch_2]` or `[brake_1]` table sets up.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Device {
+    /// EM clutch 1.
+    Clutch1,
+    /// EM clutch 2.
+    Clutch2,
+    /// Brake 1.
+    Brake1,
+}
+
+/// Friction pack arrangement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PackKind {
+    /// Wet multi-plate pack.
+    WetMultiPlate,
+    /// Dry single disc (one or two faces).
+    DrySingleFace,
+}
+
+/// A device's catalogue.
+#[derive(Debug, Clone, Serialize)]
+pub enum CatalogueChoice {
+    /// No catalogue selection.
+    None,
+    /// The bundled generic catalogue of the device's kind.
+    Generic,
+    /// A user file (already parsed).
+    File(crate::clutch::Catalogue),
+}
+
+/// Settings of one EM clutch or brake.
+#[derive(Debug, Clone, Serialize)]
+pub struct DeviceSpec {
+    /// Which device.
+    pub device: Device,
+    /// Pack arrangement.
+    pub kind: PackKind,
+    /// Friction material row.
+    pub friction_material: crate::clutch::FrictionMaterial,
+    /// Factor on the duty torques for the required ratings.
+    pub service_factor: f64,
+    /// Engagements per hour.
+    pub engagements_per_hour: f64,
+    /// r_i / r_o of the friction face.
+    pub inner_outer_ratio: f64,
+    /// Largest friction outer diameter.
+    pub max_friction_diameter_mm: Option<f64>,
+    /// Largest number of friction surfaces.
+    pub max_surfaces: u32,
+    /// Air-gap flux density of the magnet.
+    pub flux_density_t: f64,
+    /// Return-spring force as a share of the pack's axial force.
+    pub spring_force_fraction: f64,
+    /// Thickness of one disc.
+    pub plate_thickness_mm: f64,
+    /// Armature thickness.
+    pub armature_thickness_mm: f64,
+    /// Coil body length.
+    pub coil_length_mm: f64,
+    /// Housing wall.
+    pub housing_wall_mm: f64,
+    /// Temperature of the pack before an engagement.
+    pub ambient_temperature_c: f64,
+    /// Slip speed at engagement; None takes it from the coupling cases.
+    pub slip_speed_rpm: Option<f64>,
+    /// Inertia brought up to speed, reduced to the device shaft; None estimates it.
+    pub driven_inertia_kgm2: Option<f64>,
+    /// Inertia of the driving side; given, the two-free-inertias model applies.
+    pub input_inertia_kgm2: Option<f64>,
+    /// Load torque during slip; None takes the device's holding torque for clutch 1, else 0.
+    pub load_torque_nm: Option<f64>,
+    /// Wear allowed on each friction face.
+    pub allowed_wear_mm: f64,
+    /// Catalogue to choose a size from.
+    pub catalogue: CatalogueChoice,
+    /// A given pack to check instead of designing one: (d_o, d_i, surfaces).
+    pub fixed_pack: Option<(f64, f64, u32)>,
+}
+
+fn read_device(s: &Section, device: Device) -> Option<DeviceSpec> {
+    use crate::clutch::{friction_materials, parse_catalogue};
+    let brake = device == Device::Brake1;
+    let kind = match s.choice(
+        "kind",
+        &["wet_multi_plate", "dry_single_face"],
+        Some(if brake { "dry_single_face" } else { "wet_multi_plate" }),
+    ) {
+        Some("dry_single_face") => PackKind::DrySingleFace,
+        _ => PackKind::WetMultiPlate,
+    };
+    let mats = friction_materials();
+    let names: Vec<&str> = mats.iter().map(|m| m.name.as_str()).collect();
+    let default_mat = if kind == PackKind::WetMultiPlate { "sintered_bronze_wet" } else { "sintered_metal_dry" };
+    let mat_name = s.string_or("friction_material", default_mat);
+    let material = match mats.iter().find(|m| m.name == mat_name) {
+        Some(m) => {
+            let wet = m.lubrication == "wet";
+            if wet != (kind == PackKind::WetMultiPlate) {
+                s.reader().problem(
+                    s.key("friction_material"),
+                    s.raw("friction_material"),
+                    format!(
+                        "a {} material does not suit a {} pack",
+                        m.lubrication,
+                        if kind == PackKind::WetMultiPlate { "wet multi-plate" } else { "dry" }
+                    ),
+                );
+            }
+            Some(m.clone())
+        }
+        None => {
+            s.reader().problem(
+                s.key("friction_material"),
+                s.raw("friction_material"),
+                format!("unknown friction material; known: {}", names.join(", ")),
+            );
+            None
+        }
+    };
+    let catalogue = match s.string_opt("catalogue").as_deref() {
+        None | Some("generic") => CatalogueChoice::Generic,
+        Some("none") => CatalogueChoice::None,
+        Some(f) => {
+            let path = s.reader().base_dir().join(f);
+            match std::fs::read_to_string(&path).map_err(|e| e.to_string()).and_then(|t| parse_catalogue(&t)) {
+                Ok(c) => CatalogueChoice::File(c),
+                Err(e) => {
+                    s.reader().problem(s.key("catalogue"), s.raw("catalogue"), format!("{}: {e}", path.display()));
+                    CatalogueChoice::None
+                }
+            }
+        }
+    };
+    let wet = kind == PackKind::WetMultiPlate;
+    let mut material = material;
+    if let Some(m) = material.as_mut() {
+        if let Some(mu) = s.f64_opt("mu_dynamic", Range::gt_le(0.0, 1.0)) {
+            m.mu_dynamic = mu;
+        }
+        if let Some(mu) = s.f64_opt("mu_static", Range::gt_le(0.0, 1.0)) {
+            m.mu_static = mu;
+        }
+        if m.mu_static < m.mu_dynamic {
+            s.reader().problem(
+                s.key("mu_static"),
+                s.raw("mu_static"),
+                format!("must be >= the dynamic coefficient {}", m.mu_dynamic),
+            );
+        }
+    }
+    let d_o = s.f64_opt("friction_outer_diameter_mm", Range::gt(0.0));
+    let d_i = s.f64_opt("friction_inner_diameter_mm", Range::gt(0.0));
+    let z = s.u32_opt("friction_surfaces", 1, 40);
+    let given = [s.has("friction_outer_diameter_mm"), s.has("friction_inner_diameter_mm"), s.has("friction_surfaces")];
+    let fixed_pack = match (d_o, d_i, z) {
+        (Some(o), Some(i), Some(z)) if i < o => Some((o, i, z)),
+        (Some(o), Some(_), Some(_)) => {
+            s.reader().problem(
+                s.key("friction_inner_diameter_mm"),
+                s.raw("friction_inner_diameter_mm"),
+                format!("must be less than {} = {o} mm", s.key("friction_outer_diameter_mm")),
+            );
+            None
+        }
+        _ => {
+            if given.iter().any(|g| *g) && !given.iter().all(|g| *g) {
+                s.reader().problem(
+                    s.key("friction_outer_diameter_mm"),
+                    s.raw("friction_outer_diameter_mm"),
+                    "give friction_outer_diameter_mm, friction_inner_diameter_mm and friction_surfaces together, or none of them",
+                );
+            }
+            None
+        }
+    };
+    let spec = DeviceSpec {
+        device,
+        kind,
+        friction_material: material.clone().unwrap_or_else(|| mats[0].clone()),
+        service_factor: s.f64_or("service_factor", 1.5, Range::ge_le(1.0, 5.0)),
+        engagements_per_hour: s.f64_or("engagements_per_hour", 60.0, Range::ge_le(0.0, 3600.0)),
+        inner_outer_ratio: s.f64_or("inner_outer_ratio", 0.6, Range::ge_le(0.3, 0.9)),
+        max_friction_diameter_mm: s.f64_opt("max_friction_diameter_mm", Range::gt(0.0)),
+        max_surfaces: s.u32_or("max_surfaces", if wet { 16 } else { 2 }, 1, 40),
+        flux_density_t: s.f64_or("flux_density_t", 1.0, Range::gt_le(0.0, 2.0)),
+        spring_force_fraction: s.f64_or("spring_force_fraction", 0.15, Range::ge_le(0.0, 1.0)),
+        plate_thickness_mm: s.f64_or("plate_thickness_mm", if wet { 1.6 } else { 8.0 }, Range::gt_le(0.0, 50.0)),
+        armature_thickness_mm: s.f64_or("armature_thickness_mm", 8.0, Range::gt_le(0.0, 100.0)),
+        coil_length_mm: s.f64_or("coil_length_mm", 25.0, Range::gt_le(0.0, 200.0)),
+        housing_wall_mm: s.f64_or("housing_wall_mm", 8.0, Range::ge_le(0.0, 100.0)),
+        ambient_temperature_c: s.f64_or("ambient_temperature_c", 80.0, Range::ge_le(-50.0, 300.0)),
+        slip_speed_rpm: s.f64_opt("slip_speed_rpm", Range::ge(0.0)),
+        driven_inertia_kgm2: s.f64_opt("driven_inertia_kgm2", Range::gt(0.0)),
+        input_inertia_kgm2: s.f64_opt("input_inertia_kgm2", Range::gt(0.0)),
+        load_torque_nm: s.f64_opt("load_torque_nm", Range::ge(0.0)),
+        allowed_wear_mm: s.f64_or("allowed_wear_mm", 0.5, Range::gt_le(0.0, 10.0)),
+        catalogue,
+        fixed_pack,
+    };
+    s.finish();
+    material.map(|_| spec)
+}
+
 /// Mesh-level factor symbols that `rating.overrides.sun_planet` / `.planet_ring` accept.
 pub const MESH_FACTORS: &[&str] = &[
     "k_a",
@@ -423,6 +635,9 @@ fn read_design(root: &Section) -> Option<Design> {
     let module_sizing = read_module_sizing(&root.table("module_sizing"));
     let materials = read_materials(&root.table("materials"));
     let rating = read_rating(&root.table("rating"), planetary.as_ref().map_or(3, |p| p.planets));
+    let clutch_1 = read_device(&root.table("clutch_1"), Device::Clutch1);
+    let clutch_2 = read_device(&root.table("clutch_2"), Device::Clutch2);
+    let brake_1 = read_device(&root.table("brake_1"), Device::Brake1);
 
     let mut notes = Vec::new();
     for (name, m) in [("propulsion_motor", &propulsion_motor), ("steering_motor", &steering_motor)] {
@@ -444,6 +659,9 @@ fn read_design(root: &Section) -> Option<Design> {
         module_sizing: module_sizing?,
         materials: materials?,
         rating: rating?,
+        clutch_1: clutch_1?,
+        clutch_2: clutch_2?,
+        brake_1: brake_1?,
         defaulted: Vec::new(),
         notes,
     })

@@ -78,11 +78,23 @@ fn load_case(l: &LoadCase, c: &CaseCoupling) -> Value {
     })
 }
 
-fn device(d: &DeviceDuty) -> Value {
+fn device(d: &DeviceDuty, r: &crate::clutch::DeviceResult) -> Value {
     json!({
         "required_torque_nm": d.required_torque_nm,
         "governing_load_case": d.governing_load_case,
         "governing_side": d.governing_side,
+        "static_torque_nm": r.duty.static_torque_nm,
+        "dynamic_torque_nm": r.duty.dynamic_torque_nm,
+        "service_factor": r.service_factor,
+        "required_dynamic_nm": r.required_dynamic_nm,
+        "required_static_nm": r.required_static_nm,
+        "duty": serde_json::to_value(&r.duty).unwrap_or(Value::Null),
+        "design": r.design.as_ref().map(|p| serde_json::to_value(p).unwrap_or(Value::Null)),
+        "engagement": r.engagement.as_ref().map(|e| serde_json::to_value(e).unwrap_or(Value::Null)),
+        "catalogue_choice": r.catalogue_choice.as_ref().map(|c| serde_json::to_value(c).unwrap_or(Value::Null)),
+        "checks": serde_json::to_value(&r.checks).unwrap_or(Value::Null),
+        "pass": r.pass,
+        "paper": { "torque_nm": r.paper.0, "envelope_diameter_mm": r.paper.1, "envelope_length_mm": r.paper.2 },
     })
 }
 
@@ -168,9 +180,9 @@ pub fn document(a: &Analysis, design_file: &str) -> Value {
         "r0_m": a.r0_m,
         "load_cases": a.load_cases.iter().zip(&a.couplings).map(|(l, c)| load_case(l, c)).collect::<Vec<_>>(),
         "devices": {
-            "clutch_1": device(&a.devices.clutch_1),
-            "clutch_2": device(&a.devices.clutch_2),
-            "brake_1": device(&a.devices.brake_1),
+            "clutch_1": device(&a.devices.clutch_1, &a.device_results.clutch_1),
+            "clutch_2": device(&a.devices.clutch_2, &a.device_results.clutch_2),
+            "brake_1": device(&a.devices.brake_1, &a.device_results.brake_1),
         },
         "gear_set": gear_stage(a),
         "ratings": a.rating.as_ref().map_or(Value::Array(Vec::new()), |r| serde_json::to_value(&r.rows).unwrap_or(Value::Null)),

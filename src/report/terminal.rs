@@ -441,6 +441,77 @@ pub fn ratings(a: &Analysis) -> String {
     out
 }
 
+/// The devices table (section 3.4): duty, pack, engagement, catalogue, beside the paper.
+pub fn device_design(a: &Analysis) -> String {
+    let r = &a.device_results;
+    let mut t = table(&["", "EM clutch 1", "EM clutch 2", "brake 1"]);
+    let all = [&r.clutch_1, &r.clutch_2, &r.brake_1];
+    let row = |label: &str, f: &dyn Fn(&crate::clutch::DeviceResult) -> String| {
+        let mut v = vec![label.to_string()];
+        v.extend(all.iter().map(|d| f(d)));
+        v
+    };
+    let dash = || "-".to_string();
+    t.add_row(row("holding torque [N·m]", &|d| num(d.duty.static_torque_nm, 1)));
+    t.add_row(row("paper, section 3.4 [N·m]", &|d| num(d.paper.0, 0)));
+    t.add_row(row("governing load case", &|d| d.duty.governing_load_case.clone().unwrap_or_else(dash)));
+    t.add_row(row("service factor", &|d| num(d.service_factor, 2)));
+    t.add_row(row("required dynamic / static [N·m]", &|d| {
+        format!("{} / {}", num(d.required_dynamic_nm, 1), num(d.required_static_nm, 1))
+    }));
+    t.add_row(row("slip speed at engagement [1/min]", &|d| num(d.duty.slip_speed_rpm, 0)));
+    t.add_row(row("friction d_o / d_i [mm]", &|d| {
+        d.design
+            .as_ref()
+            .map_or_else(dash, |p| format!("{} / {}", num(p.outer_diameter_mm, 1), num(p.inner_diameter_mm, 1)))
+    }));
+    t.add_row(row("surfaces / discs", &|d| {
+        d.design.as_ref().map_or_else(dash, |p| format!("{} / {}", p.friction_surfaces, p.discs))
+    }));
+    t.add_row(row("axial force [N]", &|d| d.design.as_ref().map_or_else(dash, |p| num(p.axial_force_n, 0))));
+    t.add_row(row("p_max [MPa]", &|d| d.design.as_ref().map_or_else(dash, |p| num(p.max_pressure_mpa, 3))));
+    t.add_row(row("magnet force [N] / pole area [mm²]", &|d| {
+        d.design
+            .as_ref()
+            .map_or_else(dash, |p| format!("{} / {}", num(p.magnet_force_n, 0), num(p.armature_area_mm2, 0)))
+    }));
+    t.add_row(row("envelope Φ × L [mm]", &|d| {
+        d.design
+            .as_ref()
+            .map_or_else(dash, |p| format!("{} × {}", num(p.envelope_diameter_mm, 0), num(p.envelope_length_mm, 0)))
+    }));
+    t.add_row(row("paper envelope Φ × L [mm]", &|d| format!("{} × {}", num(d.paper.1, 0), num(d.paper.2, 0))));
+    t.add_row(row("slip time [s] / energy [J]", &|d| {
+        d.engagement.as_ref().map_or_else(dash, |e| format!("{} / {}", num(e.slip_time_s, 3), num(e.energy_j, 0)))
+    }));
+    t.add_row(row("temperature rise [K]", &|d| {
+        d.engagement.as_ref().map_or_else(dash, |e| num(e.temperature_rise_k, 1))
+    }));
+    t.add_row(row("wear life [engagements]", &|d| {
+        d.engagement.as_ref().and_then(|e| e.wear_life_engagements).map_or_else(dash, |w| format!("{w:.2e}"))
+    }));
+    t.add_row(row("catalogue size", &|d| {
+        d.catalogue_choice
+            .as_ref()
+            .map_or_else(dash, |c| format!("{} ({} × {} mm)", c.size.size, c.size.outer_diameter_mm, c.size.length_mm))
+    }));
+    t.add_row(row("result", &|d| if d.pass { "pass".into() } else { "FAIL".into() }));
+    // The friction material row, filled here to keep the closure simple.
+    let names = [&a.design.clutch_1, &a.design.clutch_2, &a.design.brake_1].map(|s| s.friction_material.name.clone());
+    let mut out = String::new();
+    out.push_str(&format!("\nEM clutches and brake (section 3.4; friction materials: {})\n{t}\n", names.join(", ")));
+    for (n, d) in [("EM clutch 1", &r.clutch_1), ("EM clutch 2", &r.clutch_2), ("brake 1", &r.brake_1)] {
+        out.push_str(&format!("- {n}: {}\n", d.duty.basis));
+        if let Some(c) = &d.catalogue_choice {
+            if !c.smaller_failed.is_empty() {
+                out.push_str(&format!("  smaller sizes failed: {}\n", c.smaller_failed.join("; ")));
+            }
+            out.push_str(&format!("  {}\n", c.why));
+        }
+    }
+    out
+}
+
 fn header(a: &Analysis, file: &str) -> String {
     format!("{}\n{}\n", a.design.name, file)
 }
@@ -477,6 +548,7 @@ pub fn check(a: &Analysis, file: &str) -> String {
     let mut out = loads(a, file);
     out.push_str(&gear_stage(a));
     out.push_str(&ratings(a));
+    out.push_str(&device_design(a));
     let mut t = table(&["check", "result", "detail"]);
     for c in &a.checks {
         t.add_row(vec![c.name.clone(), if c.pass { "pass".into() } else { "FAIL".into() }, c.detail.clone()]);

@@ -1,0 +1,734 @@
+//! EM clutches and brake: duty from the coupling modes (the paper's section 3.4), design of the
+//! friction pack (uniform wear), magnet force and armature area, engagement energy and heat, wear
+//! life, and selection from a catalogue.
+//!
+//! Duty. EM clutch 1 joins the steering motor to gear 1 (the ring) for power coupling; EM clutch
+//! 2 joins it to gear 3 (the sun) for torque coupling; brake 1 holds the ring. The holding
+//! torque of each is the largest the coupling stage puts through it. The engagement is taken at
+//! its worst: clutch 1 engages while the ring stands (held until then) and the steering motor
+//! runs at the speed of the power-coupling case, against the full holding torque; clutch 2 joins
+//! a standing steering motor to the running sun path (no load torque); brake 1 stops the ring from
+//! its fastest power-coupling speed. Each may be overridden in the design file.
+//!
+//! Pack. T = z μ F (r_o + r_i)/2 with F = 2π p r_i (r_o − r_i) (uniform wear), for the required
+//! dynamic torque (duty × service factor), the pressure limited by the material's p_max and by
+//! its p·v limit at the engagement's slip speed. The magnet pulls F (1 + spring share) with
+//! F = B² A / (2 μ0) (Maxwell), which sets the armature area.
+
+pub mod friction;
+
+use serde::{Deserialize, Serialize};
+
+use crate::design::{CatalogueChoice, Design, Device, DeviceSpec, PackKind};
+use crate::gears::stage::GearSet;
+use crate::units::{MM_PER_M, rpm_to_rad_s};
+use crate::vehicle::coupling::{CaseCoupling, Mode};
+
+/// Permeability of vacuum, H/m.
+pub const MU_0: f64 = 4.0e-7 * std::f64::consts::PI;
+/// Density of steel plates, kg/m³.
+pub const STEEL_DENSITY_KG_M3: f64 = 7850.0;
+
+/// A friction material row of `standards/friction_materials.toml`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionMaterial {
+    /// Name.
+    pub name: String,
+    /// `dry` or `wet`.
+    pub lubrication: String,
+    /// μ when slipping.
+    pub mu_dynamic: f64,
+    /// μ when holding.
+    pub mu_static: f64,
+    /// p_max, N/mm².
+    pub max_pressure_mpa: f64,
+    /// Continuous temperature limit, °C.
+    pub max_temperature_c: f64,
+    /// Highest sliding speed, m/s.
+    pub max_sliding_speed_m_s: f64,
+    /// p·v limit at engagement, N/mm² · m/s.
+    pub pv_limit_mpa_m_s: f64,
+    /// Permissible energy of one engagement per mm² of face, J/mm².
+    pub energy_per_area_j_mm2: f64,
+    /// Permissible friction power while slipping, per mm² of all faces, W/mm².
+    pub slip_power_per_area_w_mm2: f64,
+    /// Permissible friction power averaged over an hour, per mm² of all faces, W/mm².
+    pub mean_power_per_area_w_mm2: f64,
+    /// Worn volume per joule, mm³/J (0: unknown).
+    pub wear_rate_mm3_per_j: f64,
+    /// Specific heat of the plates, J/(kg K).
+    pub specific_heat_j_kgk: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MaterialFile {
+    material: Vec<FrictionMaterial>,
+}
+
+/// The bundled friction materials.
+pub const FRICTION_TOML: &str = include_str!("../../standards/friction_materials.toml");
+/// The bundled generic clutch catalogue.
+pub const CLUTCH_CATALOGUE_TOML: &str = include_str!("../../standards/catalogues/em_clutches_generic.toml");
+/// The bundled generic brake catalogue.
+pub const BRAKE_CATALOGUE_TOML: &str = include_str!("../../standards/catalogues/em_brakes_generic.toml");
+
+/// The friction materials (a test checks the bundled file parses).
+pub fn friction_materials() -> Vec<FrictionMaterial> {
+    toml::from_str::<MaterialFile>(FRICTION_TOML).map(|f| f.material).unwrap_or_default()
+}
+
+/// One catalogue size.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CatalogueSize {
+    /// Size name.
+    pub size: String,
+    /// Rated slipping torque.
+    pub dynamic_torque_nm: f64,
+    /// Rated holding torque.
+    pub static_torque_nm: f64,
+    /// Outer diameter.
+    pub outer_diameter_mm: f64,
+    /// Length.
+    pub length_mm: f64,
+    /// Highest speed.
+    pub max_speed_rpm: f64,
+    /// Armature-side inertia.
+    pub inertia_kgm2: f64,
+    /// Permissible energy of one engagement.
+    pub energy_per_engagement_j: f64,
+    /// Permissible energy per hour.
+    pub energy_per_hour_j: f64,
+}
+
+/// A catalogue file.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Catalogue {
+    /// Where the sizes come from.
+    pub source: String,
+    /// `em_multi_plate_clutch` or `em_brake`.
+    pub kind: String,
+    /// Sizes, any order.
+    pub size: Vec<CatalogueSize>,
+}
+
+/// Parses a catalogue; every size must have positive ratings.
+pub fn parse_catalogue(text: &str) -> Result<Catalogue, String> {
+    let c: Catalogue = toml::from_str(text).map_err(|e| e.to_string().trim_end().to_string())?;
+    if c.size.is_empty() {
+        return Err("the catalogue lists no [[size]]".into());
+    }
+    for s in &c.size {
+        let v = [
+            s.dynamic_torque_nm,
+            s.static_torque_nm,
+            s.outer_diameter_mm,
+            s.length_mm,
+            s.max_speed_rpm,
+            s.energy_per_engagement_j,
+            s.energy_per_hour_j,
+        ];
+        if v.iter().any(|x| !(x.is_finite() && *x > 0.0)) || s.inertia_kgm2 < 0.0 {
+            return Err(format!("size \"{}\": every rating must be a number > 0", s.size));
+        }
+    }
+    Ok(c)
+}
+
+/// What a device must carry.
+#[derive(Debug, Clone, Serialize)]
+pub struct Duty {
+    /// Largest holding torque.
+    pub static_torque_nm: f64,
+    /// Torque while slipping at engagement.
+    pub dynamic_torque_nm: f64,
+    /// Load torque on the driven side during slip.
+    pub load_torque_nm: f64,
+    /// Slip speed at engagement.
+    pub slip_speed_rpm: f64,
+    /// Highest speed of the device.
+    pub max_speed_rpm: f64,
+    /// Inertia brought up to (or down from) speed, at the device shaft.
+    pub driven_inertia_kgm2: f64,
+    /// Where the figures come from.
+    pub basis: String,
+    /// The case that sets the holding torque.
+    pub governing_load_case: Option<String>,
+}
+
+/// The friction pack designed for the duty.
+#[derive(Debug, Clone, Serialize)]
+pub struct PackDesign {
+    /// Friction face outer diameter.
+    pub outer_diameter_mm: f64,
+    /// Friction face inner diameter.
+    pub inner_diameter_mm: f64,
+    /// z.
+    pub friction_surfaces: u32,
+    /// Discs in the pack.
+    pub discs: u32,
+    /// F.
+    pub axial_force_n: f64,
+    /// p_max at r_i (uniform wear).
+    pub max_pressure_mpa: f64,
+    /// Mean pressure F / A.
+    pub mean_pressure_mpa: f64,
+    /// Sliding speed at r_m at engagement.
+    pub sliding_speed_m_s: f64,
+    /// p_mean · v.
+    pub pv_mpa_m_s: f64,
+    /// Dynamic torque capacity z μ_d F r_m.
+    pub dynamic_capacity_nm: f64,
+    /// Static capacity z μ_s F r_m.
+    pub static_capacity_nm: f64,
+    /// Magnet force F (1 + spring share).
+    pub magnet_force_n: f64,
+    /// Armature pole area at the design flux density.
+    pub armature_area_mm2: f64,
+    /// Envelope diameter.
+    pub envelope_diameter_mm: f64,
+    /// Envelope length.
+    pub envelope_length_mm: f64,
+    /// How the envelope was estimated.
+    pub envelope_basis: String,
+    /// Whether the friction diameter meets `max_friction_diameter_mm`.
+    pub fits_diameter: bool,
+}
+
+/// One engagement.
+#[derive(Debug, Clone, Serialize)]
+pub struct Engagement {
+    /// Slip time.
+    pub slip_time_s: f64,
+    /// Friction work.
+    pub energy_j: f64,
+    /// Temperature rise of the discs (adiabatic).
+    pub temperature_rise_k: f64,
+    /// Disc temperature after the engagement.
+    pub peak_temperature_c: f64,
+    /// Energy per mm² of friction face.
+    pub energy_per_area_j_mm2: f64,
+    /// Friction power at the start of slip, T_c ω.
+    pub slip_power_w: f64,
+    /// Its permissible value.
+    pub permissible_slip_power_w: f64,
+    /// Mean friction power at the engagement rate.
+    pub mean_power_w: f64,
+    /// Permissible mean friction power.
+    pub permissible_power_w: f64,
+    /// Engagements until the allowed wear (None when the material has no wear rate).
+    pub wear_life_engagements: Option<f64>,
+    /// `driven` or `free_inertias`.
+    pub model: &'static str,
+}
+
+/// The catalogue choice.
+#[derive(Debug, Clone, Serialize)]
+pub struct CatalogueChoiceResult {
+    /// The catalogue's source.
+    pub source: String,
+    /// The chosen size.
+    pub size: CatalogueSize,
+    /// Why each smaller size failed.
+    pub smaller_failed: Vec<String>,
+    /// Why no larger size is needed.
+    pub why: String,
+}
+
+/// One check of a device.
+#[derive(Debug, Clone, Serialize)]
+pub struct DeviceCheck {
+    /// What is checked.
+    pub name: String,
+    /// Whether it holds.
+    pub pass: bool,
+    /// The figures.
+    pub detail: String,
+}
+
+/// One device's result.
+#[derive(Debug, Clone, Serialize)]
+pub struct DeviceResult {
+    /// Which device.
+    pub device: Device,
+    /// Duty.
+    pub duty: Duty,
+    /// Service factor.
+    pub service_factor: f64,
+    /// Required dynamic rating (duty × service factor).
+    pub required_dynamic_nm: f64,
+    /// Required static rating.
+    pub required_static_nm: f64,
+    /// The pack, when one could be designed.
+    pub design: Option<PackDesign>,
+    /// The engagement, when the pack exists.
+    pub engagement: Option<Engagement>,
+    /// The catalogue size, when a catalogue is used and one fits.
+    pub catalogue_choice: Option<CatalogueChoiceResult>,
+    /// Every check.
+    pub checks: Vec<DeviceCheck>,
+    /// Whether every check holds.
+    pub pass: bool,
+    /// The paper's section 3.4 figures for comparison (torque, diameter, length).
+    pub paper: (f64, f64, f64),
+}
+
+/// Results for the three devices.
+#[derive(Debug, Clone, Serialize)]
+pub struct DeviceResults {
+    /// EM clutch 1.
+    pub clutch_1: DeviceResult,
+    /// EM clutch 2.
+    pub clutch_2: DeviceResult,
+    /// Brake 1.
+    pub brake_1: DeviceResult,
+}
+
+fn ring_inertia_kgm2(g: &GearSet) -> f64 {
+    // The ring as an annulus from its tip circle to a rim of 3.5 m_n beyond its root (common
+    // minimum rim thickness), face width b (J = ρ π b (D⁴ − d⁴)/32).
+    let d_i = g.ring.tip_diameter_mm / MM_PER_M;
+    let d_o = (g.ring.root_diameter_mm + 2.0 * 3.5 * g.normal_module_mm) / MM_PER_M;
+    STEEL_DENSITY_KG_M3 * std::f64::consts::PI * (g.ring.face_width_mm / MM_PER_M) * (d_o.powi(4) - d_i.powi(4)) / 32.0
+}
+
+fn duty(d: &Design, spec: &DeviceSpec, couplings: &[CaseCoupling], g: Option<&GearSet>) -> Duty {
+    let mut best: (f64, Option<String>) = (0.0, None);
+    let mut slip: f64 = 0.0;
+    let mut ring_max: f64 = 0.0;
+    for c in couplings {
+        for s in [&c.outer, &c.inner] {
+            let t = match spec.device {
+                Device::Clutch1 => s.clutch_1_torque_nm,
+                Device::Clutch2 => s.clutch_2_torque_nm,
+                Device::Brake1 => s.brake_torque_nm,
+            };
+            if t > best.0 {
+                best = (t, Some(c.name.clone()));
+            }
+            match spec.device {
+                Device::Clutch1 if s.mode == Mode::Power => slip = slip.max(s.steering_motor.speed_rpm),
+                Device::Clutch2 if s.mode == Mode::Torque => slip = slip.max(s.steering_motor.speed_rpm),
+                _ => {}
+            }
+            if s.mode == Mode::Power {
+                ring_max = ring_max.max(s.ring_speed_rpm.abs());
+            }
+        }
+    }
+    let i1 = d.coupling.gear_pair_1_ratio;
+    let j_ring = g.map_or(0.0, ring_inertia_kgm2);
+    let (slip_default, j_default, tl_default, max_speed, basis) = match spec.device {
+        Device::Clutch1 => (
+            slip,
+            j_ring / (i1 * i1),
+            best.0,
+            d.steering_motor.max_speed_rpm,
+            format!("ring at rest until engagement, steering motor at the power-coupling speed; driven side: the ring ({j_ring:.4} kg·m²) reduced by i_1² = {:.3}; load: the holding torque", i1 * i1),
+        ),
+        Device::Clutch2 => (
+            slip,
+            0.03,
+            0.0,
+            d.steering_motor.max_speed_rpm,
+            "standing steering motor joined to the running sun path; driven side: the steering motor rotor, assumed 0.03 kg·m² (give clutch_2.driven_inertia_kgm2); no load torque".to_string(),
+        ),
+        Device::Brake1 => (
+            ring_max,
+            j_ring,
+            0.0,
+            ring_max,
+            format!("stops the ring from its fastest power-coupling speed; the ring as an annulus, {j_ring:.4} kg·m²; no load torque"),
+        ),
+    };
+    Duty {
+        static_torque_nm: best.0,
+        dynamic_torque_nm: best.0,
+        load_torque_nm: spec.load_torque_nm.unwrap_or(tl_default),
+        slip_speed_rpm: spec.slip_speed_rpm.unwrap_or(slip_default),
+        max_speed_rpm: max_speed.max(spec.slip_speed_rpm.unwrap_or(0.0)),
+        driven_inertia_kgm2: spec.driven_inertia_kgm2.unwrap_or(j_default),
+        basis,
+        governing_load_case: best.1,
+    }
+}
+
+fn check(checks: &mut Vec<DeviceCheck>, name: &str, pass: bool, detail: String) {
+    checks.push(DeviceCheck { name: name.to_string(), pass, detail });
+}
+
+/// Designs the pack for `torque_nm` (the required dynamic rating), or checks the design's given
+/// pack: the pressure it needs for that torque, by uniform wear.
+pub fn design_pack(spec: &DeviceSpec, torque_nm: f64, slip_rpm: f64) -> Result<PackDesign, String> {
+    let m = &spec.friction_material;
+    let t_nmm = torque_nm * MM_PER_M;
+    let omega = rpm_to_rad_s(slip_rpm);
+    if let Some((d_o, d_i, z)) = spec.fixed_pack {
+        let (r_o, r_i) = (0.5 * d_o, 0.5 * d_i);
+        // T = z μ F r_m, F = 2π p r_i (r_o − r_i): the pressure this torque needs.
+        let f = t_nmm / (f64::from(z) * m.mu_dynamic * 0.5 * (r_o + r_i));
+        let p = f / (2.0 * std::f64::consts::PI * r_i * (r_o - r_i));
+        return Ok(pack_from(spec, r_o, r_i, z, p, omega, "given by the design"));
+    }
+    let k = spec.inner_outer_ratio;
+    let counts: Vec<u32> = match spec.kind {
+        PackKind::WetMultiPlate => (1..=spec.max_surfaces).filter(|z| z % 2 == 0).collect(),
+        PackKind::DrySingleFace => (1..=spec.max_surfaces.min(2)).collect(),
+    };
+    let mut best: Option<PackDesign> = None;
+    for z in counts {
+        // Pressure: p_max, lowered until p_mean · v meets the p·v limit (v ∝ r_o, p_mean ∝ p).
+        let mut p = m.max_pressure_mpa;
+        let mut r_o = 0.0;
+        for _ in 0..60 {
+            r_o = friction::outer_radius_for_torque_mm(t_nmm, m.mu_dynamic, p, k, z);
+            let r_i = k * r_o;
+            let f = friction::uniform_wear_force_n(p, r_i, r_o);
+            let p_mean = f / (std::f64::consts::PI * (r_o * r_o - r_i * r_i));
+            let v = omega * 0.5 * (r_o + r_i) / MM_PER_M;
+            let pv = p_mean * v;
+            if pv <= m.pv_limit_mpa_m_s * (1.0 + 1e-9) {
+                break;
+            }
+            p *= (m.pv_limit_mpa_m_s / pv).powf(0.6);
+        }
+        let d = pack_from(spec, r_o, k * r_o, z, p, omega, "designed");
+        let volume = |p: &PackDesign| p.envelope_diameter_mm.powi(2) * p.envelope_length_mm;
+        best = match best {
+            None => Some(d),
+            // With a diameter limit: the fewest surfaces that fit, else the smallest diameter.
+            Some(b) if spec.max_friction_diameter_mm.is_some() => {
+                if b.fits_diameter || (!d.fits_diameter && b.outer_diameter_mm <= d.outer_diameter_mm) {
+                    Some(b)
+                } else {
+                    Some(d)
+                }
+            }
+            // Without one: the smallest envelope volume.
+            Some(b) => {
+                if volume(&b) <= volume(&d) {
+                    Some(b)
+                } else {
+                    Some(d)
+                }
+            }
+        };
+    }
+    best.ok_or_else(|| format!("no surface count allowed (max_surfaces = {})", spec.max_surfaces))
+}
+
+fn pack_from(spec: &DeviceSpec, r_o: f64, r_i: f64, z: u32, p: f64, omega: f64, origin: &str) -> PackDesign {
+    let m = &spec.friction_material;
+    let f = friction::uniform_wear_force_n(p, r_i, r_o);
+    let area_face = std::f64::consts::PI * (r_o * r_o - r_i * r_i);
+    let p_mean = f / area_face;
+    let v = omega * 0.5 * (r_o + r_i) / MM_PER_M;
+    let f_mag = f * (1.0 + spec.spring_force_fraction);
+    let area = 2.0 * MU_0 * f_mag / spec.flux_density_t.powi(2) * 1e6; // F = B² A/(2 μ0), A in mm²
+    let discs = match spec.kind {
+        PackKind::WetMultiPlate => z + 1,
+        PackKind::DrySingleFace => 1,
+    };
+    let od = 2.0 * r_o;
+    let env_d = (od * od + 4.0 * area / std::f64::consts::PI).sqrt() + 2.0 * spec.housing_wall_mm;
+    let env_l = f64::from(discs) * spec.plate_thickness_mm
+        + spec.armature_thickness_mm
+        + spec.coil_length_mm
+        + 2.0 * spec.housing_wall_mm;
+    PackDesign {
+        outer_diameter_mm: od,
+        inner_diameter_mm: 2.0 * r_i,
+        friction_surfaces: z,
+        discs,
+        axial_force_n: f,
+        max_pressure_mpa: p,
+        mean_pressure_mpa: p_mean,
+        sliding_speed_m_s: v,
+        pv_mpa_m_s: p_mean * v,
+        dynamic_capacity_nm: friction::uniform_wear_torque_nmm(m.mu_dynamic, f, r_i, r_o, z) / MM_PER_M,
+        static_capacity_nm: friction::uniform_wear_torque_nmm(m.mu_static, f, r_i, r_o, z) / MM_PER_M,
+        magnet_force_n: f_mag,
+        armature_area_mm2: area,
+        envelope_diameter_mm: env_d,
+        envelope_length_mm: env_l,
+        envelope_basis: format!(
+            "pack {origin}; magnet pole area as an annulus outside the friction face, {} mm walls; length: {} discs of {} mm, armature {} mm, coil {} mm, walls",
+            spec.housing_wall_mm, discs, spec.plate_thickness_mm, spec.armature_thickness_mm, spec.coil_length_mm
+        ),
+        fits_diameter: spec.max_friction_diameter_mm.is_none_or(|max| od <= max + 1e-9),
+    }
+}
+
+fn engagement(spec: &DeviceSpec, duty: &Duty, pack: &PackDesign) -> Option<Engagement> {
+    let m = &spec.friction_material;
+    let d_omega = rpm_to_rad_s(duty.slip_speed_rpm);
+    let t_c = pack.dynamic_capacity_nm;
+    let (model, res) = match spec.input_inertia_kgm2 {
+        Some(j_in) => ("free_inertias", Some(friction::free_engagement(j_in, duty.driven_inertia_kgm2, d_omega, t_c))),
+        None => ("driven", friction::driven_engagement(duty.driven_inertia_kgm2, d_omega, t_c, duty.load_torque_nm)),
+    };
+    let (t, w) = res?;
+    let r_o = 0.5 * pack.outer_diameter_mm / MM_PER_M;
+    let r_i = 0.5 * pack.inner_diameter_mm / MM_PER_M;
+    let disc_mass = STEEL_DENSITY_KG_M3 * std::f64::consts::PI * (r_o * r_o - r_i * r_i) * spec.plate_thickness_mm
+        / MM_PER_M
+        * f64::from(pack.discs);
+    let dt = w / (disc_mass * m.specific_heat_j_kgk);
+    let face_mm2 = std::f64::consts::PI
+        * 0.25
+        * (pack.outer_diameter_mm.powi(2) - pack.inner_diameter_mm.powi(2))
+        * f64::from(pack.friction_surfaces);
+    let wear =
+        (m.wear_rate_mm3_per_j > 0.0 && w > 0.0).then(|| spec.allowed_wear_mm * face_mm2 / (m.wear_rate_mm3_per_j * w));
+    Some(Engagement {
+        slip_time_s: t,
+        energy_j: w,
+        temperature_rise_k: dt,
+        peak_temperature_c: spec.ambient_temperature_c + dt,
+        energy_per_area_j_mm2: w / face_mm2,
+        slip_power_w: t_c * d_omega,
+        permissible_slip_power_w: m.slip_power_per_area_w_mm2 * face_mm2,
+        mean_power_w: w * spec.engagements_per_hour / 3600.0,
+        permissible_power_w: m.mean_power_per_area_w_mm2 * face_mm2,
+        wear_life_engagements: wear,
+        model,
+    })
+}
+
+fn catalogue_for(spec: &DeviceSpec) -> Option<Catalogue> {
+    match &spec.catalogue {
+        CatalogueChoice::None => None,
+        CatalogueChoice::File(c) => Some(c.clone()),
+        CatalogueChoice::Generic => {
+            parse_catalogue(if spec.device == Device::Brake1 { BRAKE_CATALOGUE_TOML } else { CLUTCH_CATALOGUE_TOML })
+                .ok()
+        }
+    }
+}
+
+/// The smallest size meeting torque (with the service factor), speed and energy.
+pub fn choose(
+    cat: &Catalogue,
+    req_dyn: f64,
+    req_static: f64,
+    max_speed: f64,
+    energy_j: f64,
+    per_hour: f64,
+) -> Result<CatalogueChoiceResult, String> {
+    let mut sizes = cat.size.clone();
+    sizes.sort_by(|a, b| a.dynamic_torque_nm.total_cmp(&b.dynamic_torque_nm));
+    let mut failed = Vec::new();
+    for s in sizes {
+        let why = if s.dynamic_torque_nm < req_dyn {
+            Some(format!("{}: dynamic {} N·m < {req_dyn:.1} N·m", s.size, s.dynamic_torque_nm))
+        } else if s.static_torque_nm < req_static {
+            Some(format!("{}: static {} N·m < {req_static:.1} N·m", s.size, s.static_torque_nm))
+        } else if s.max_speed_rpm < max_speed {
+            Some(format!("{}: max speed {} 1/min < {max_speed:.0} 1/min", s.size, s.max_speed_rpm))
+        } else if s.energy_per_engagement_j < energy_j {
+            Some(format!("{}: {} J per engagement < {energy_j:.0} J", s.size, s.energy_per_engagement_j))
+        } else if s.energy_per_hour_j < energy_j * per_hour {
+            Some(format!("{}: {} J per hour < {:.0} J", s.size, s.energy_per_hour_j, energy_j * per_hour))
+        } else {
+            None
+        };
+        match why {
+            Some(w) => failed.push(w),
+            None => {
+                let reason = format!(
+                    "the smallest size meeting {req_dyn:.1} N·m dynamic, {req_static:.1} N·m static, {max_speed:.0} 1/min and {energy_j:.0} J per engagement; larger sizes only add margin"
+                );
+                return Ok(CatalogueChoiceResult {
+                    source: cat.source.clone(),
+                    size: s,
+                    smaller_failed: failed,
+                    why: reason,
+                });
+            }
+        }
+    }
+    Err(format!("no size large enough: {}", failed.last().cloned().unwrap_or_default()))
+}
+
+fn device(
+    d: &Design,
+    spec: &DeviceSpec,
+    couplings: &[CaseCoupling],
+    g: Option<&GearSet>,
+    paper: (f64, f64, f64),
+) -> DeviceResult {
+    let duty = duty(d, spec, couplings, g);
+    let sf = spec.service_factor;
+    let req_dyn = duty.dynamic_torque_nm * sf;
+    let req_static = duty.static_torque_nm * sf;
+    let mut checks = Vec::new();
+    let m = &spec.friction_material;
+    let (design, eng) = if duty.static_torque_nm <= 0.0 {
+        check(&mut checks, "duty", true, "the device never carries torque in these load cases".into());
+        (None, None)
+    } else {
+        match design_pack(spec, req_dyn, duty.slip_speed_rpm) {
+            Err(e) => {
+                check(&mut checks, "pack", false, e);
+                (None, None)
+            }
+            Ok(p) => {
+                if let Some(max) = spec.max_friction_diameter_mm {
+                    check(
+                        &mut checks,
+                        "friction diameter",
+                        p.fits_diameter,
+                        format!(
+                            "d_o = {:.1} mm with {} surfaces (max {max} mm, up to {} surfaces)",
+                            p.outer_diameter_mm, p.friction_surfaces, spec.max_surfaces
+                        ),
+                    );
+                }
+                check(
+                    &mut checks,
+                    "pressure",
+                    p.max_pressure_mpa <= m.max_pressure_mpa * (1.0 + 1e-9),
+                    format!("p = {:.3} N/mm² (max {} for {})", p.max_pressure_mpa, m.max_pressure_mpa, m.name),
+                );
+                check(
+                    &mut checks,
+                    "p·v at engagement",
+                    p.pv_mpa_m_s <= m.pv_limit_mpa_m_s * (1.0 + 1e-6),
+                    format!("{:.3} N/mm²·m/s (max {})", p.pv_mpa_m_s, m.pv_limit_mpa_m_s),
+                );
+                check(
+                    &mut checks,
+                    "sliding speed",
+                    p.sliding_speed_m_s <= m.max_sliding_speed_m_s,
+                    format!("{:.2} m/s (max {})", p.sliding_speed_m_s, m.max_sliding_speed_m_s),
+                );
+                check(
+                    &mut checks,
+                    "static capacity",
+                    p.static_capacity_nm >= req_static,
+                    format!("{:.1} N·m >= {req_static:.1} N·m", p.static_capacity_nm),
+                );
+                let e = engagement(spec, &duty, &p);
+                match &e {
+                    None => check(
+                        &mut checks,
+                        "engagement",
+                        false,
+                        format!(
+                            "dynamic capacity {:.1} N·m does not exceed the load torque {:.1} N·m",
+                            p.dynamic_capacity_nm, duty.load_torque_nm
+                        ),
+                    ),
+                    Some(e) => {
+                        check(
+                            &mut checks,
+                            "temperature",
+                            e.peak_temperature_c <= m.max_temperature_c,
+                            format!(
+                                "{:.1} °C after one engagement (+{:.1} K; max {} °C)",
+                                e.peak_temperature_c, e.temperature_rise_k, m.max_temperature_c
+                            ),
+                        );
+                        check(
+                            &mut checks,
+                            "energy per engagement",
+                            e.energy_per_area_j_mm2 <= m.energy_per_area_j_mm2,
+                            format!("{:.4} J/mm² (max {})", e.energy_per_area_j_mm2, m.energy_per_area_j_mm2),
+                        );
+                        check(
+                            &mut checks,
+                            "slip power",
+                            e.slip_power_w <= e.permissible_slip_power_w,
+                            format!(
+                                "{:.0} W at the start of slip (max {:.0} W)",
+                                e.slip_power_w, e.permissible_slip_power_w
+                            ),
+                        );
+                        check(
+                            &mut checks,
+                            "mean friction power",
+                            e.mean_power_w <= e.permissible_power_w,
+                            format!(
+                                "{:.1} W at {} per hour (max {:.1} W)",
+                                e.mean_power_w, spec.engagements_per_hour, e.permissible_power_w
+                            ),
+                        );
+                    }
+                }
+                (Some(p), e)
+            }
+        }
+    };
+    let catalogue_choice = catalogue_for(spec).and_then(|cat| {
+        if duty.static_torque_nm <= 0.0 {
+            return None;
+        }
+        // The catalogue size slips with its own rated torque; the pack's energy is a close
+        // estimate of its engagement energy.
+        let w = eng.as_ref().map_or(0.0, |e| e.energy_j);
+        match choose(&cat, req_dyn, req_static, duty.max_speed_rpm, w, spec.engagements_per_hour) {
+            Ok(c) => {
+                check(&mut checks, "catalogue", true, format!("{} ({})", c.size.size, cat.source));
+                Some(c)
+            }
+            Err(e) => {
+                check(&mut checks, "catalogue", false, e);
+                None
+            }
+        }
+    });
+    let pass = checks.iter().all(|c| c.pass);
+    DeviceResult {
+        device: spec.device,
+        duty,
+        service_factor: sf,
+        required_dynamic_nm: req_dyn,
+        required_static_nm: req_static,
+        design,
+        engagement: eng,
+        catalogue_choice,
+        checks,
+        pass,
+        paper,
+    }
+}
+
+/// The paper's section 3.4: torques and envelopes (Φ × length).
+pub const PAPER_CLUTCH_1: (f64, f64, f64) = (150.0, 90.0, 100.0);
+/// EM clutch 2.
+pub const PAPER_CLUTCH_2: (f64, f64, f64) = (130.0, 90.0, 100.0);
+/// Brake 1.
+pub const PAPER_BRAKE_1: (f64, f64, f64) = (1500.0, 310.0, 55.0);
+
+/// Sizes the three devices.
+pub fn size_devices(d: &Design, couplings: &[CaseCoupling], g: Option<&GearSet>) -> DeviceResults {
+    DeviceResults {
+        clutch_1: device(d, &d.clutch_1, couplings, g, PAPER_CLUTCH_1),
+        clutch_2: device(d, &d.clutch_2, couplings, g, PAPER_CLUTCH_2),
+        brake_1: device(d, &d.brake_1, couplings, g, PAPER_BRAKE_1),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bundled_files_parse() {
+        assert_eq!(friction_materials().len(), 4);
+        for text in [CLUTCH_CATALOGUE_TOML, BRAKE_CATALOGUE_TOML] {
+            let c = parse_catalogue(text).unwrap();
+            // Sizes rise in torque and diameter together.
+            let mut s = c.size.clone();
+            s.sort_by(|a, b| a.dynamic_torque_nm.total_cmp(&b.dynamic_torque_nm));
+            assert!(s.windows(2).all(|w| w[1].outer_diameter_mm > w[0].outer_diameter_mm));
+            assert!(c.source.contains("not a manufacturer"));
+        }
+        for m in friction_materials() {
+            assert!(m.mu_static >= m.mu_dynamic && m.mu_dynamic > 0.0 && m.mu_dynamic <= 1.0, "{}", m.name);
+        }
+    }
+}
