@@ -57,6 +57,29 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Sweeps design keys over ranges or lists through the whole pipeline, in parallel.
+    Whatif {
+        /// The design file (TOML).
+        design: PathBuf,
+        /// KEY=a..b:step or KEY=v1,v2,... (repeat for a cartesian product).
+        #[arg(long = "vary", required = true)]
+        vary: Vec<String>,
+        /// min_ring_diameter, min_mass or max_min_safety.
+        #[arg(long, default_value = "min_mass")]
+        objective: String,
+        /// How many of the best to keep.
+        #[arg(long, default_value_t = 10)]
+        top: usize,
+        /// Largest sweep run without asking.
+        #[arg(long, default_value_t = 20_000)]
+        max_variants: usize,
+        /// text, json or csv.
+        #[arg(long, default_value = "text")]
+        format: String,
+        /// Write to this file instead of standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
     /// Runs every stage and prints the verdict; exit 0 pass, 1 a check fails, 2 bad input.
     Check {
         /// The design file (TOML).

@@ -23,6 +23,7 @@ pub mod report;
 pub mod standards;
 pub mod units;
 pub mod vehicle;
+pub mod whatif;
 
 use serde::Serialize;
 

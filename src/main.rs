@@ -11,7 +11,9 @@ use clap::Parser;
 
 use cli::{Cli, Command, Format};
 use coupler_design::error::{Error, UsageError};
+use coupler_design::whatif::{self, Objective};
 use coupler_design::{analyse, design, report};
+use std::io::IsTerminal;
 
 fn run(cli: Cli) -> Result<ExitCode, Error> {
     match cli.command {
@@ -33,6 +35,48 @@ fn run(cli: Cli) -> Result<ExitCode, Error> {
                 Format::Json => emit(&json_text(&report::json::teeth_document(&stage, top))),
             }
             Ok(if stage.chosen.is_some() { ExitCode::SUCCESS } else { ExitCode::from(1) })
+        }
+        Command::Whatif { design: path, vary, objective, top, max_variants, format, output } => {
+            let objective = Objective::parse(&objective).ok_or_else(|| UsageError::BadFlag {
+                flag: "--objective".into(),
+                value: objective.clone(),
+                message: "allowed min_ring_diameter, min_mass, max_min_safety".into(),
+            })?;
+            if !["text", "json", "csv"].contains(&format.as_str()) {
+                return Err(UsageError::BadFlag {
+                    flag: "--format".into(),
+                    value: format,
+                    message: "allowed text, json, csv".into(),
+                }
+                .into());
+            }
+            let variations = vary.iter().map(|v| whatif::parse_variation(v)).collect::<Result<Vec<_>, _>>()?;
+            let shown = path.display().to_string();
+            let text = std::fs::read_to_string(&path).map_err(|source| design::DesignErrorIo::io(&shown, source))?;
+            let table = design::parse_toml(&shown, &text)?;
+            // A base design that does not validate is bad input, before any sweep.
+            design::from_table(&shown, &table, path.parent().unwrap_or(std::path::Path::new(".")))?;
+            let progress = output.is_some() || std::io::stderr().is_terminal();
+            let sweep = whatif::run(whatif::SweepSpec {
+                path: &shown,
+                base: &table,
+                dir: path.parent().unwrap_or(std::path::Path::new(".")),
+                variations,
+                objective,
+                keep: top.max(1),
+                max_variants,
+                progress: progress && std::io::stderr().is_terminal(),
+            })?;
+            let body = match format.as_str() {
+                "json" => json_text(&serde_json::to_value(&sweep).unwrap_or_default()),
+                "csv" => report::whatif::csv(&sweep),
+                _ => report::whatif::text(&sweep),
+            };
+            match output {
+                Some(out) => report::write_atomic(&out, body.as_bytes(), &[path.as_path()])?,
+                None => emit(&body),
+            }
+            Ok(if sweep.passed > 0 { ExitCode::SUCCESS } else { ExitCode::from(1) })
         }
         Command::Check { design: path, format } => {
             let a = analyse(design::load(&path)?);

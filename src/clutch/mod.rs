@@ -395,6 +395,15 @@ pub fn design_pack(spec: &DeviceSpec, torque_nm: f64, slip_rpm: f64) -> Result<P
             }
             p *= (m.pv_limit_mpa_m_s / pv).powf(0.6);
         }
+        // Friction power at the start of slip, T ω over all faces, within the material's limit:
+        // q ∝ 1/r_o², so r_o grows by √(q/q_max) and p falls by its cube (T ∝ p r_o³).
+        let faces_mm2 = f64::from(z) * std::f64::consts::PI * r_o * r_o * (1.0 - k * k);
+        let q = torque_nm * omega / faces_mm2;
+        if q > m.slip_power_per_area_w_mm2 {
+            let grow = (q / m.slip_power_per_area_w_mm2).sqrt();
+            r_o *= grow;
+            p /= grow.powi(3);
+        }
         let d = pack_from(spec, r_o, k * r_o, z, p, omega, "designed");
         let volume = |p: &PackDesign| p.envelope_diameter_mm.powi(2) * p.envelope_length_mm;
         best = match best {
@@ -641,7 +650,7 @@ fn device(
                         check(
                             &mut checks,
                             "slip power",
-                            e.slip_power_w <= e.permissible_slip_power_w,
+                            e.slip_power_w <= e.permissible_slip_power_w * (1.0 + 1e-9),
                             format!(
                                 "{:.0} W at the start of slip (max {:.0} W)",
                                 e.slip_power_w, e.permissible_slip_power_w

@@ -600,12 +600,32 @@ pub fn parse(path: &str, text: &str) -> Result<Design, DesignError> {
 
 /// Parses design text whose relative file names resolve against `base`.
 pub fn parse_in(path: &str, text: &str, base: &Path) -> Result<Design, DesignError> {
-    let table: toml::Table = text.parse().map_err(|e: toml::de::Error| DesignError::Syntax {
+    let table = parse_toml(path, text)?;
+    from_table(path, &table, base)
+}
+
+/// Builds the I/O error of a design file.
+pub struct DesignErrorIo;
+
+impl DesignErrorIo {
+    /// The error for `path` that could not be read.
+    pub fn io(path: &str, source: std::io::Error) -> DesignError {
+        DesignError::Io { path: path.to_string(), source }
+    }
+}
+
+/// Parses TOML text, keeping the toml crate's message (line, column, caret) behind the path.
+pub fn parse_toml(path: &str, text: &str) -> Result<toml::Table, DesignError> {
+    text.parse().map_err(|e: toml::de::Error| DesignError::Syntax {
         path: path.to_string(),
         message: e.to_string().trim_end().to_string(),
-    })?;
+    })
+}
+
+/// Validates an already parsed design table (the what-if sweep edits tables, not text).
+pub fn from_table(path: &str, table: &toml::Table, base: &Path) -> Result<Design, DesignError> {
     let reader = Reader::with_base(base);
-    let root = reader.section("", Some(&table));
+    let root = reader.section("", Some(table));
     let design = read_design(&root);
     root.finish();
     let (problems, defaulted) = reader.into_parts();
