@@ -57,6 +57,17 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Writes a design report: html (self-contained, with figures), md, json, or csv (a folder).
+    Report {
+        /// The design file (TOML).
+        design: PathBuf,
+        /// The output file (a folder for csv).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// html, md, json or csv; by default from the output's extension (none: csv).
+        #[arg(long)]
+        format: Option<String>,
+    },
     /// Sweeps design keys over ranges or lists through the whole pipeline, in parallel.
     Whatif {
         /// The design file (TOML).

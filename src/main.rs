@@ -36,6 +36,49 @@ fn run(cli: Cli) -> Result<ExitCode, Error> {
             }
             Ok(if stage.chosen.is_some() { ExitCode::SUCCESS } else { ExitCode::from(1) })
         }
+        Command::Report { design: path, output, format } => {
+            let fmt = match format {
+                Some(f) => f,
+                None => match output.extension().and_then(|e| e.to_str()) {
+                    Some("html") | Some("htm") => "html".to_string(),
+                    Some("md") => "md".to_string(),
+                    Some("json") => "json".to_string(),
+                    Some(other) => {
+                        return Err(UsageError::BadFlag {
+                            flag: "-o".into(),
+                            value: output.display().to_string(),
+                            message: format!("unknown extension .{other}; give --format html, md, json or csv"),
+                        }
+                        .into());
+                    }
+                    None => "csv".to_string(),
+                },
+            };
+            let shown = path.display().to_string();
+            let text = std::fs::read_to_string(&path).map_err(|source| design::DesignErrorIo::io(&shown, source))?;
+            let a = analyse(design::parse_in(&shown, &text, path.parent().unwrap_or(std::path::Path::new(".")))?);
+            let protect = [path.as_path()];
+            match fmt.as_str() {
+                "html" => report::write_atomic(&output, report::html::report(&a, &shown, &text).as_bytes(), &protect)?,
+                "md" => {
+                    report::write_atomic(&output, report::markdown::report(&a, &shown, &text).as_bytes(), &protect)?
+                }
+                "json" => {
+                    report::write_atomic(&output, json_text(&report::json::document(&a, &shown)).as_bytes(), &protect)?
+                }
+                "csv" => report::write_folder_atomic(&output, &report::csv::files(&a), &protect)?,
+                other => {
+                    return Err(UsageError::BadFlag {
+                        flag: "--format".into(),
+                        value: other.into(),
+                        message: "allowed html, md, json, csv".into(),
+                    }
+                    .into());
+                }
+            }
+            eprintln!("wrote {} ({fmt})", output.display());
+            Ok(if a.pass() { ExitCode::SUCCESS } else { ExitCode::from(1) })
+        }
         Command::Whatif { design: path, vary, objective, top, max_variants, format, output } => {
             let objective = Objective::parse(&objective).ok_or_else(|| UsageError::BadFlag {
                 flag: "--objective".into(),

@@ -17,9 +17,26 @@ pub fn num(x: f64, d: usize) -> String {
     }
 }
 
+thread_local! {
+    /// Whether tables render as Markdown (the `report` exporters) instead of box drawing.
+    static MARKDOWN: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Renders `f`'s tables as Markdown pipe tables.
+pub fn with_markdown<T>(f: impl FnOnce() -> T) -> T {
+    MARKDOWN.with(|m| m.set(true));
+    let out = f();
+    MARKDOWN.with(|m| m.set(false));
+    out
+}
+
+fn style() -> comfy_table::TableStyle {
+    if MARKDOWN.with(|m| m.get()) { comfy_table::presets::ASCII_MARKDOWN } else { UTF8_FULL_CONDENSED }
+}
+
 fn table(header: &[&str]) -> Table {
     let mut t = Table::new();
-    t.load_style(UTF8_FULL_CONDENSED).set_content_arrangement(ContentArrangement::Disabled).set_header(header.to_vec());
+    t.load_style(style()).set_content_arrangement(ContentArrangement::Disabled).set_header(header.to_vec());
     t
 }
 
@@ -424,7 +441,7 @@ pub fn ratings(a: &Analysis) -> String {
         }
     }
     let mut t = Table::new();
-    t.load_style(UTF8_FULL_CONDENSED).set_content_arrangement(ContentArrangement::Disabled).set_header(header);
+    t.load_style(style()).set_content_arrangement(ContentArrangement::Disabled).set_header(header);
     for k in keys {
         let mut row = vec![k.to_string()];
         for c in &cols {

@@ -1,0 +1,113 @@
+//! What-if sweeps over ratio and material: the ranking, the failures' reasons, the Pareto
+//! front, the variant limit and bad keys.
+
+mod common;
+
+use common::{root, run_in};
+
+fn sweep(args: &[&str]) -> (i32, serde_json::Value, String) {
+    let mut all = vec!["whatif", "designs/ngw-study.toml", "--format", "json"];
+    all.extend_from_slice(args);
+    let (code, out, err) = run_in(&root(), &all);
+    (code, serde_json::from_str(&out).unwrap_or(serde_json::Value::Null), err)
+}
+
+#[test]
+fn ratio_and_material_sweep_ranks_by_mass_and_keeps_failures_with_reasons() {
+    let (code, v, err) = sweep(&[
+        "--vary",
+        "planetary.target_ratio=5.5..7.5:0.5",
+        "--vary",
+        "materials.sun=20CrMnTi,18CrNiMo7-6",
+        "--objective",
+        "min_mass",
+        "--top",
+        "20",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    // 5 ratios × 2 materials.
+    assert_eq!(v["total"], 10);
+    let top = v["top"].as_array().unwrap();
+    assert_eq!(top.len() as u64, v["passed"].as_u64().unwrap());
+    let masses: Vec<f64> = top.iter().map(|o| o["stage_mass_kg"].as_f64().unwrap()).collect();
+    assert!(masses.windows(2).all(|w| w[0] <= w[1]), "ranked by mass: {masses:?}");
+    assert!(top.iter().all(|o| o["pass"] == true));
+    // A smaller ratio needs a smaller ring (z_ring = (i − 1) z_sun), so the lightest stage is
+    // at i = 5.5.
+    assert_eq!(top[0]["values"][0], "5.5");
+    // Failing variants name their first failing check.
+    let fails = v["failures"].as_array().unwrap();
+    assert_eq!(fails.len() as u64, 10 - v["passed"].as_u64().unwrap());
+    for f in fails {
+        assert_eq!(f["pass"], false);
+        assert!(!f["reason"].as_str().unwrap().is_empty());
+    }
+    // With the design's drive ratio at 6.35, i = 7.5 leaves the 8 B turn short of power.
+    assert!(fails.iter().any(
+        |f| f["values"][0] == "7.5" && f["reason"].as_str().unwrap().starts_with("traction demand met: 8 B steady")
+    ));
+    // The front is ordered by mass with safety rising.
+    let front = v["pareto_front"].as_array().unwrap();
+    let s: Vec<f64> = front.iter().map(|o| o["min_safety_ratio"].as_f64().unwrap()).collect();
+    assert!(s.windows(2).all(|w| w[0] < w[1]), "{s:?}");
+    // The study design searches its teeth already: nothing to unfix.
+    assert!(v["notes"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn the_sweep_limit_asks_for_max_variants() {
+    let (code, out, err) = run_in(
+        &root(),
+        &[
+            "whatif",
+            "designs/ngw-study.toml",
+            "--vary",
+            "rating.life_h=1000..30000:1",
+            "--vary",
+            "materials.sun=20CrMnTi,16MnCr5",
+        ],
+    );
+    assert_eq!(code, 2);
+    assert_eq!(out, "");
+    assert_eq!(
+        err,
+        "error: --vary 58002 variants: more than the limit of 20000; pass --max-variants 58002 to run them\n"
+    );
+}
+
+#[test]
+fn an_unknown_key_is_bad_input() {
+    let (code, _, err) = run_in(&root(), &["whatif", "designs/ngw-study.toml", "--vary", "rating.life=1,2"]);
+    assert_eq!(code, 2);
+    assert_eq!(err, "error: --vary rating.life: unknown key; did you mean rating.life_h?\n");
+    let (code, _, err) = run_in(&root(), &["whatif", "designs/ngw-study.toml", "--vary", "rating.life_h=1..2"]);
+    assert_eq!(code, 2);
+    assert_eq!(err, "error: --vary rating.life_h=1..2: a range needs a step: a..b:step\n");
+}
+
+#[test]
+fn out_of_range_values_fail_their_variant_only() {
+    let (code, v, _) = sweep(&["--vary", "vehicle.transmission_efficiency=0.9,1.2"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["passed"], 1);
+    let f = &v["failures"][0];
+    assert_eq!(f["values"][0], "1.2");
+    assert!(
+        f["reason"].as_str().unwrap().contains("vehicle.transmission_efficiency = 1.2: out of range; allowed (0, 1]"),
+        "{}",
+        f["reason"]
+    );
+}
+
+#[test]
+fn varying_the_ratio_unfixes_the_teeth() {
+    let (_, out, _) = run_in(
+        &root(),
+        &["whatif", "designs/ngw.toml", "--vary", "planetary.target_ratio=6.0,6.35", "--format", "json"],
+    );
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(
+        v["notes"][0],
+        "planetary.teeth removed: with the ratio varied, each variant searches its own tooth counts"
+    );
+}
