@@ -32,23 +32,29 @@ pub const MODULE_SERIES_TOML: &str = include_str!("../standards/module_series.to
 /// The bundled tooth form factor table.
 pub const TOOTH_FORM_TOML: &str = include_str!("../standards/tooth_form_factor.toml");
 
-/// The module series (the bundled file is checked by a test, so parsing cannot fail at run time
-/// unless the binary was built from a broken file).
-pub fn module_series() -> ModuleSeries {
-    toml::from_str(MODULE_SERIES_TOML).unwrap_or_else(|_| ModuleSeries {
-        source: "unavailable".into(),
-        first_mm: Vec::new(),
-        second_mm: Vec::new(),
+/// The module series, parsed once (the bundled file is checked by a test, so parsing cannot
+/// fail at run time unless the binary was built from a broken file).
+pub fn module_series() -> &'static ModuleSeries {
+    static CELL: std::sync::OnceLock<ModuleSeries> = std::sync::OnceLock::new();
+    CELL.get_or_init(|| {
+        toml::from_str(MODULE_SERIES_TOML).unwrap_or_else(|_| ModuleSeries {
+            source: "unavailable".into(),
+            first_mm: Vec::new(),
+            second_mm: Vec::new(),
+        })
     })
 }
 
-/// The Y_Fa / Y_Sa table.
-pub fn tooth_form() -> ToothFormTable {
-    toml::from_str(TOOTH_FORM_TOML).unwrap_or_else(|_| ToothFormTable {
-        source: "unavailable".into(),
-        z_v: Vec::new(),
-        y_fa: Vec::new(),
-        y_sa: Vec::new(),
+/// The Y_Fa / Y_Sa table, parsed once.
+pub fn tooth_form() -> &'static ToothFormTable {
+    static CELL: std::sync::OnceLock<ToothFormTable> = std::sync::OnceLock::new();
+    CELL.get_or_init(|| {
+        toml::from_str(TOOTH_FORM_TOML).unwrap_or_else(|_| ToothFormTable {
+            source: "unavailable".into(),
+            z_v: Vec::new(),
+            y_fa: Vec::new(),
+            y_sa: Vec::new(),
+        })
     })
 }
 

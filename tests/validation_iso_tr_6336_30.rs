@@ -9,7 +9,7 @@ use coupler_design::gears::involute::{GearSpec, Involute};
 use coupler_design::gears::mesh::{CutGear, Mesh, rack_root_form_diameter_mm};
 use coupler_design::rating::life::BeyondEndurance;
 use coupler_design::rating::materials::catalogue;
-use coupler_design::rating::{Dynamics, Factors, GearInput, PairInput, rate_pair};
+use coupler_design::rating::{Dynamics, GearInput, Overrides, PairInput, rate_pair};
 
 fn reference() -> toml::Table {
     std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/references/iso-tr-6336-30-example-1.toml"))
@@ -22,7 +22,8 @@ fn num(v: &toml::Value) -> f64 {
     v.as_float().or_else(|| v.as_integer().map(|i| i as f64)).unwrap()
 }
 
-fn pair() -> PairInput {
+/// The pair; its borrowed inputs are leaked, which a test may do.
+fn pair() -> PairInput<'static> {
     let r = reference();
     let i = r["inputs"].as_table().unwrap();
     let m_n = num(&i["normal_module_mm"]);
@@ -58,12 +59,13 @@ fn pair() -> PairInput {
     .reference_diameter_mm;
     let g2 = gear(1, d2 + 2.0 * m_n);
     let mesh = Mesh::new(&g1, &g2);
-    let mat = catalogue(&[]).into_iter().find(|m| m.name == "18CrNiMo7-6").unwrap();
+    let mat: &'static _ = Box::leak(Box::new(catalogue(&[]).into_iter().find(|m| m.name == "18CrNiMo7-6").unwrap()));
+    let none: &'static Overrides = Box::leak(Box::new(Overrides::new()));
     let n1 = num(&i["pinion_speed_rpm"]);
     let life = num(&i["life_h"]);
     let gi = |g: CutGear, cycles: f64| GearInput {
         gear: g,
-        material: mat.clone(),
+        material: mat,
         sigma_hlim_mpa: 1500.0, // inputs.material: σ_Hlim = 1500 N/mm²
         sigma_flim_mpa: 500.0,
         accuracy_grade: num(&i["accuracy_grade_iso1328"]) as u32,
@@ -72,11 +74,12 @@ fn pair() -> PairInput {
         root_rz_um: 10.0,
         load_cycles: cycles,
         alternating_bending: false,
-        overrides: Factors::new(),
+        overrides: none,
     };
     let n_l1 = 60.0 * n1 * life;
-    let mut overrides = Factors::new();
-    overrides.insert("k_h_beta".into(), 1.16);
+    let mut given = Overrides::new();
+    given.insert("k_h_beta".into(), 1.16);
+    let overrides: &'static Overrides = Box::leak(Box::new(given));
     PairInput {
         g1: gi(g1, n_l1),
         g2: gi(g2, n_l1 * f64::from(teeth[0]) / f64::from(teeth[1])),

@@ -74,9 +74,20 @@ pub const CLUTCH_CATALOGUE_TOML: &str = include_str!("../../standards/catalogues
 /// The bundled generic brake catalogue.
 pub const BRAKE_CATALOGUE_TOML: &str = include_str!("../../standards/catalogues/em_brakes_generic.toml");
 
-/// The friction materials (a test checks the bundled file parses).
-pub fn friction_materials() -> Vec<FrictionMaterial> {
-    toml::from_str::<MaterialFile>(FRICTION_TOML).map(|f| f.material).unwrap_or_default()
+/// The friction materials, parsed once (a test checks the bundled file parses).
+pub fn friction_materials() -> &'static [FrictionMaterial] {
+    static CELL: std::sync::OnceLock<Vec<FrictionMaterial>> = std::sync::OnceLock::new();
+    CELL.get_or_init(|| toml::from_str::<MaterialFile>(FRICTION_TOML).map(|f| f.material).unwrap_or_default())
+}
+
+fn bundled_catalogue(brake: bool) -> Option<&'static Catalogue> {
+    static CLUTCH: std::sync::OnceLock<Option<Catalogue>> = std::sync::OnceLock::new();
+    static BRAKE: std::sync::OnceLock<Option<Catalogue>> = std::sync::OnceLock::new();
+    if brake {
+        BRAKE.get_or_init(|| parse_catalogue(BRAKE_CATALOGUE_TOML).ok()).as_ref()
+    } else {
+        CLUTCH.get_or_init(|| parse_catalogue(CLUTCH_CATALOGUE_TOML).ok()).as_ref()
+    }
 }
 
 /// One catalogue size.
@@ -380,20 +391,21 @@ pub fn design_pack(spec: &DeviceSpec, torque_nm: f64, slip_rpm: f64) -> Result<P
     };
     let mut best: Option<PackDesign> = None;
     for z in counts {
-        // Pressure: p_max, lowered until p_mean · v meets the p·v limit (v ∝ r_o, p_mean ∝ p).
-        let mut p = m.max_pressure_mpa;
-        let mut r_o = 0.0;
-        for _ in 0..60 {
-            r_o = friction::outer_radius_for_torque_mm(t_nmm, m.mu_dynamic, p, k, z);
+        // Pressure: p_max, lowered until p_mean · v meets the p·v limit. At a fixed torque
+        // r_o ∝ p^(−1/3), so v ∝ p^(−1/3), p_mean ∝ p and p_mean · v ∝ p^(2/3): one step
+        // p = p_max (limit / pv)^(3/2) meets it exactly.
+        let pv_at = |p: f64| {
+            let r_o = friction::outer_radius_for_torque_mm(t_nmm, m.mu_dynamic, p, k, z);
             let r_i = k * r_o;
             let f = friction::uniform_wear_force_n(p, r_i, r_o);
             let p_mean = f / (std::f64::consts::PI * (r_o * r_o - r_i * r_i));
-            let v = omega * 0.5 * (r_o + r_i) / MM_PER_M;
-            let pv = p_mean * v;
-            if pv <= m.pv_limit_mpa_m_s * (1.0 + 1e-9) {
-                break;
-            }
-            p *= (m.pv_limit_mpa_m_s / pv).powf(0.6);
+            (r_o, p_mean * omega * 0.5 * (r_o + r_i) / MM_PER_M)
+        };
+        let mut p = m.max_pressure_mpa;
+        let (mut r_o, pv) = pv_at(p);
+        if pv > m.pv_limit_mpa_m_s {
+            p *= (m.pv_limit_mpa_m_s / pv).powf(1.5);
+            r_o = pv_at(p).0;
         }
         // Friction power at the start of slip, T ω over all faces, within the material's limit:
         // q ∝ 1/r_o², so r_o grows by √(q/q_max) and p falls by its cube (T ∝ p r_o³).
@@ -507,14 +519,11 @@ fn engagement(spec: &DeviceSpec, duty: &Duty, pack: &PackDesign) -> Option<Engag
     })
 }
 
-fn catalogue_for(spec: &DeviceSpec) -> Option<Catalogue> {
+fn catalogue_for(spec: &DeviceSpec) -> Option<&Catalogue> {
     match &spec.catalogue {
         CatalogueChoice::None => None,
-        CatalogueChoice::File(c) => Some(c.clone()),
-        CatalogueChoice::Generic => {
-            parse_catalogue(if spec.device == Device::Brake1 { BRAKE_CATALOGUE_TOML } else { CLUTCH_CATALOGUE_TOML })
-                .ok()
-        }
+        CatalogueChoice::File(c) => Some(c),
+        CatalogueChoice::Generic => bundled_catalogue(spec.device == Device::Brake1),
     }
 }
 
@@ -678,7 +687,7 @@ fn device(
         // The catalogue size slips with its own rated torque; the pack's energy is a close
         // estimate of its engagement energy.
         let w = eng.as_ref().map_or(0.0, |e| e.energy_j);
-        match choose(&cat, req_dyn, req_static, duty.max_speed_rpm, w, spec.engagements_per_hour) {
+        match choose(cat, req_dyn, req_static, duty.max_speed_rpm, w, spec.engagements_per_hour) {
             Ok(c) => {
                 check(&mut checks, "catalogue", true, format!("{} ({})", c.size.size, cat.source));
                 Some(c)

@@ -351,7 +351,7 @@ pub struct RatingSettings {
     /// Mean-stress factor of the planet's alternating bending.
     pub idler_bending_factor: f64,
     /// Overrides by scope (`sun_planet`, `planet_ring`, `sun`, `planet`, `ring`) and symbol.
-    pub overrides: std::collections::BTreeMap<String, crate::rating::Factors>,
+    pub overrides: std::collections::BTreeMap<String, crate::rating::Overrides>,
 }
 
 /// Which device a `[clutch_1]`, `[clutch_2]` or `[brake_1]` table sets up.
@@ -1087,7 +1087,7 @@ fn read_materials(s: &Section) -> Option<MaterialChoice> {
     };
     let all = catalogue(&extra);
     let names: Vec<&str> = all.iter().map(|m| m.name.as_str()).collect();
-    let pick = |key: &str| {
+    let pick = |key: &'static str| {
         let Some(name) = s.string_opt(key) else {
             if !s.has(key) {
                 s.reader().problem(s.key(key), None, format!("missing; one of {} is required", names.join(", ")));
@@ -1160,7 +1160,7 @@ fn read_rating(s: &Section, planets: u32) -> Option<RatingSettings> {
     Some(r)
 }
 
-fn read_overrides(s: &Section) -> std::collections::BTreeMap<String, crate::rating::Factors> {
+fn read_overrides(s: &Section) -> std::collections::BTreeMap<String, crate::rating::Overrides> {
     let mut out = std::collections::BTreeMap::new();
     for (scope, allowed) in [
         ("sun_planet", MESH_FACTORS),
@@ -1170,7 +1170,7 @@ fn read_overrides(s: &Section) -> std::collections::BTreeMap<String, crate::rati
         ("ring", GEAR_FACTORS),
     ] {
         let t = s.table(scope);
-        let mut f = crate::rating::Factors::new();
+        let mut f = crate::rating::Overrides::new();
         for k in allowed {
             if let Some(v) = t.f64_opt(k, Range::gt_le(0.0, 10.0)) {
                 f.insert((*k).to_string(), v);

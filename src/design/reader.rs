@@ -162,7 +162,7 @@ pub struct Section<'r, 't> {
     reader: &'r Reader,
     prefix: String,
     table: Option<&'t Table>,
-    known: RefCell<Vec<String>>,
+    known: RefCell<Vec<&'static str>>,
 }
 
 impl<'r, 't> Section<'r, 't> {
@@ -177,7 +177,7 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// Whether the file sets `key` (and records it as known).
-    pub fn has(&self, key: &str) -> bool {
+    pub fn has(&self, key: &'static str) -> bool {
         self.get(key).is_some()
     }
 
@@ -186,8 +186,8 @@ impl<'r, 't> Section<'r, 't> {
         self.reader
     }
 
-    fn get(&self, key: &str) -> Option<&'t Value> {
-        self.known.borrow_mut().push(key.to_string());
+    fn get(&self, key: &'static str) -> Option<&'t Value> {
+        self.known.borrow_mut().push(key);
         self.table.and_then(|t| t.get(key))
     }
 
@@ -221,7 +221,7 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// A required number in `range`.
-    pub fn f64_req(&self, key: &str, range: Range) -> Option<f64> {
+    pub fn f64_req(&self, key: &'static str, range: Range) -> Option<f64> {
         match self.get(key) {
             Some(v) => self.number(key, v, range),
             None => {
@@ -232,13 +232,13 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// An optional number in `range`.
-    pub fn f64_opt(&self, key: &str, range: Range) -> Option<f64> {
+    pub fn f64_opt(&self, key: &'static str, range: Range) -> Option<f64> {
         self.get(key).and_then(|v| self.number(key, v, range))
     }
 
     /// A number in `range` with a documented default. A bad value yields the default so that
     /// later checks still run; the problem is filed all the same.
-    pub fn f64_or(&self, key: &str, default: f64, range: Range) -> f64 {
+    pub fn f64_or(&self, key: &'static str, default: f64, range: Range) -> f64 {
         match self.get(key) {
             Some(v) => self.number(key, v, range).unwrap_or(default),
             None => {
@@ -267,12 +267,12 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// An optional whole number in lo..=hi.
-    pub fn u32_opt(&self, key: &str, lo: i64, hi: i64) -> Option<u32> {
+    pub fn u32_opt(&self, key: &'static str, lo: i64, hi: i64) -> Option<u32> {
         self.get(key).and_then(|v| self.integer(key, v, lo, hi))
     }
 
     /// A whole number in lo..=hi with a default.
-    pub fn u32_or(&self, key: &str, default: u32, lo: i64, hi: i64) -> u32 {
+    pub fn u32_or(&self, key: &'static str, default: u32, lo: i64, hi: i64) -> u32 {
         match self.get(key) {
             Some(v) => self.integer(key, v, lo, hi).unwrap_or(default),
             None => {
@@ -283,7 +283,7 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// A boolean with a default.
-    pub fn bool_or(&self, key: &str, default: bool) -> bool {
+    pub fn bool_or(&self, key: &'static str, default: bool) -> bool {
         match self.get(key) {
             Some(Value::Boolean(b)) => *b,
             Some(v) => {
@@ -298,7 +298,7 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// A string, or `default` when absent.
-    pub fn string_or(&self, key: &str, default: &str) -> String {
+    pub fn string_or(&self, key: &'static str, default: &str) -> String {
         match self.get(key) {
             Some(Value::String(s)) => s.clone(),
             Some(v) => {
@@ -310,7 +310,7 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// An optional string.
-    pub fn string_opt(&self, key: &str) -> Option<String> {
+    pub fn string_opt(&self, key: &'static str) -> Option<String> {
         match self.get(key) {
             Some(Value::String(s)) => Some(s.clone()),
             Some(v) => {
@@ -322,7 +322,12 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// One of `choices`; `default` when absent (None makes the key required).
-    pub fn choice(&self, key: &str, choices: &[&'static str], default: Option<&'static str>) -> Option<&'static str> {
+    pub fn choice(
+        &self,
+        key: &'static str,
+        choices: &[&'static str],
+        default: Option<&'static str>,
+    ) -> Option<&'static str> {
         let allowed = choices.iter().map(|c| format!("\"{c}\"")).collect::<Vec<_>>().join(", ");
         match self.get(key) {
             Some(Value::String(s)) => match choices.iter().find(|c| **c == s.as_str()) {
@@ -358,7 +363,7 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// A sub-table; absent gives an empty section (its required keys then report as missing).
-    pub fn table(&self, key: &str) -> Section<'r, 't> {
+    pub fn table(&self, key: &'static str) -> Section<'r, 't> {
         let sub = match self.get(key) {
             Some(Value::Table(t)) => Some(t),
             Some(v) => {
@@ -375,7 +380,7 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     /// An array of tables `[[key]]`; each element is a section named `key[i]`.
-    pub fn tables(&self, key: &str) -> Vec<Section<'r, 't>> {
+    pub fn tables(&self, key: &'static str) -> Vec<Section<'r, 't>> {
         match self.get(key) {
             Some(Value::Array(items)) => items
                 .iter()
@@ -415,10 +420,10 @@ impl<'r, 't> Section<'r, 't> {
             if known.iter().any(|n| n == k) {
                 continue;
             }
-            let msg = match nearest(k, known.iter().map(String::as_str)) {
+            let msg = match nearest(k, known.iter().copied()) {
                 Some(n) => format!("unknown key; did you mean {}?", self.key(n)),
                 None => {
-                    let mut names: Vec<&str> = known.iter().map(String::as_str).collect();
+                    let mut names: Vec<&str> = known.iter().copied().collect();
                     names.sort_unstable();
                     names.dedup();
                     format!("unknown key; allowed keys here: {}", names.join(", "))

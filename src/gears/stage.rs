@@ -149,8 +149,8 @@ fn external_center_distance(p: &PlanetarySpec, t: Teeth, m_n: f64, beta_deg: f64
     0.5 * g.transverse_module_mm * f64::from(t.sun + t.planet) * g.alpha_t().cos() / aw.cos()
 }
 
-/// β (deg) at which the sun–planet working centre distance equals `a` (bisection; a_w rises
-/// with β).
+/// β (deg) at which the sun–planet working centre distance equals `a` (a_w rises with β):
+/// regula falsi (Illinois) within the bracket [0, max helix], to 1e-12 mm.
 fn helix_for_center_distance(p: &PlanetarySpec, t: Teeth, m_n: f64, xs: f64, a: f64) -> Result<f64, String> {
     let (mut lo, mut hi) = (0.0, p.max_helix_angle_deg);
     let (a_lo, a_hi) = (external_center_distance(p, t, m_n, lo, xs), external_center_distance(p, t, m_n, hi, xs));
@@ -166,15 +166,43 @@ fn helix_for_center_distance(p: &PlanetarySpec, t: Teeth, m_n: f64, xs: f64, a: 
             p.max_helix_angle_deg
         ));
     }
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if external_center_distance(p, t, m_n, mid, xs) < a {
-            lo = mid;
+    let (mut f_lo, mut f_hi) = (a_lo - a, a_hi - a);
+    let mut side = 0;
+    let mut x = lo;
+    for _ in 0..100 {
+        x = if f_hi != f_lo { hi - f_hi * (hi - lo) / (f_hi - f_lo) } else { 0.5 * (lo + hi) };
+        let f = external_center_distance(p, t, m_n, x, xs) - a;
+        if f.abs() < 1e-12 || (hi - lo).abs() < 1e-13 {
+            break;
+        }
+        if f < 0.0 {
+            lo = x;
+            f_lo = f;
+            if side == -1 {
+                f_hi *= 0.5;
+            }
+            side = -1;
         } else {
-            hi = mid;
+            hi = x;
+            f_hi = f;
+            if side == 1 {
+                f_lo *= 0.5;
+            }
+            side = 1;
         }
     }
-    Ok(0.5 * (lo + hi))
+    Ok(x)
+}
+
+/// The helix angle (deg) and sun reference diameter the stage would have at module `m_n`,
+/// without building it: what Eq. (8) needs to judge a module (an error when β cannot be had).
+pub fn probe(p: &PlanetarySpec, t: Teeth, m_n: f64) -> Result<(f64, f64), String> {
+    let beta = match (p.helix_angle_deg, p.center_distance_mm) {
+        (Some(b), _) => b,
+        (None, Some(a)) => helix_for_center_distance(p, t, m_n, p.profile_shift_sun.unwrap_or(0.0), a)?,
+        (None, None) => 0.0,
+    };
+    Ok((beta, f64::from(t.sun) * m_n / beta.to_radians().cos()))
 }
 
 /// Builds the stage for fixed teeth, planets and normal module.

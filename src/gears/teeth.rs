@@ -51,21 +51,13 @@ pub fn evaluate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Result<(Op
     let mut skipped: Vec<String> = Vec::new();
     for m in trial {
         let b_guess = |phi_d: f64, d_sun: f64| phi_d * d_sun;
-        // The geometry at this module with provisional face widths (φ_d · d_sun when not given).
-        let provisional = FaceWidths {
-            sun_mm: p.face_width_sun_mm.unwrap_or(1.0),
-            planet_mm: p.face_width_planet_mm.unwrap_or(1.0),
-            ring_mm: p.face_width_ring_mm.unwrap_or(1.0),
-        };
-        let probe = match stage::build(p, &d.basic_rack, t, planets, m, provisional) {
-            Ok(g) => g,
+        let (beta, d_sun) = match stage::probe(p, t, m) {
+            Ok(x) => x,
             Err(e) => {
                 skipped.push(format!("m_n = {m} mm: {e}"));
                 continue;
             }
         };
-        let beta = probe.helix_angle_deg;
-        let d_sun = probe.sun.reference_diameter_mm;
         let z_v = f64::from(t.sun) / beta.to_radians().cos().powi(3);
         let (y_fa1, _ys, phi_d, _ps) = match sizing::derived_factors(&d.module_sizing, z_v, p.face_width_sun_mm, d_sun)
         {

@@ -6,17 +6,17 @@ use crate::rating::materials::{IsoClass, Material};
 
 /// Single pitch tolerance f_pt, µm (ISO 1328-1:1995 Eq. (B.1)): 0.3 (m + 0.4 √d + 4) · 2^((Q−5)/2).
 pub fn f_pt_um(m_n: f64, d_mm: f64, grade: u32) -> f64 {
-    0.3 * (m_n + 0.4 * d_mm.abs().sqrt() + 4.0) * 2f64.powf((f64::from(grade) - 5.0) / 2.0)
+    0.3 * (m_n + 0.4 * d_mm.abs().sqrt() + 4.0) * ((f64::from(grade) - 5.0) / 2.0).exp2()
 }
 
 /// Profile form tolerance f_fα, µm (ISO 1328-1:1995 Eq. (B.4)): (2.5 √m + 0.17 √d + 0.5) · 2^((Q−5)/2).
 pub fn f_f_alpha_um(m_n: f64, d_mm: f64, grade: u32) -> f64 {
-    (2.5 * m_n.sqrt() + 0.17 * d_mm.abs().sqrt() + 0.5) * 2f64.powf((f64::from(grade) - 5.0) / 2.0)
+    (2.5 * m_n.sqrt() + 0.17 * d_mm.abs().sqrt() + 0.5) * ((f64::from(grade) - 5.0) / 2.0).exp2()
 }
 
 /// Total helix tolerance F_β, µm (ISO 1328-1:1995 Eq. (B.6)): (0.1 √d + 0.63 √b + 4.2) · 2^((Q−5)/2).
 pub fn f_beta_um(d_mm: f64, b_mm: f64, grade: u32) -> f64 {
-    (0.1 * d_mm.abs().sqrt() + 0.63 * b_mm.sqrt() + 4.2) * 2f64.powf((f64::from(grade) - 5.0) / 2.0)
+    (0.1 * d_mm.abs().sqrt() + 0.63 * b_mm.sqrt() + 4.2) * ((f64::from(grade) - 5.0) / 2.0).exp2()
 }
 
 /// Running-in allowance of a deviation f (µm) for one material (ISO 6336-1:2006 Table 8 and

@@ -71,14 +71,18 @@ pub fn external(i: &ExternalInput) -> RootForm {
         - (1.0 - i.alpha_n.sin()) * i.rho_fp / i.alpha_n.cos(); // Eq. (11), s_pr = 0
     let g = i.rho_fp / m - i.h_fp / m + i.x; // Eq. (12)
     let h = 2.0 / i.z_n * (std::f64::consts::FRAC_PI_2 - e / m) - std::f64::consts::PI / 3.0; // Eq. (13)
+    // ϑ = 2G/z_n tan ϑ − H (Eq. (14)), solved by Newton's method on
+    // f(ϑ) = ϑ − 2G/z_n tan ϑ + H, f'(ϑ) = 1 − 2G/(z_n cos² ϑ), from π/6.
     let mut th = std::f64::consts::PI / 6.0;
-    for _ in 0..100 {
-        let next = 2.0 * g / i.z_n * th.tan() - h; // Eq. (14)
-        if (next - th).abs() < 1e-14 {
-            th = next;
+    let c = 2.0 * g / i.z_n;
+    for _ in 0..50 {
+        let f = th - c * th.tan() + h;
+        let df = 1.0 - c / th.cos().powi(2);
+        let step = f / df;
+        th -= step;
+        if step.abs() < 1e-14 {
             break;
         }
-        th = next;
     }
     let s_fn = m * (i.z_n * (std::f64::consts::PI / 3.0 - th).sin() + 3f64.sqrt() * (g / th.cos() - i.rho_fp / m)); // Eq. (5)
     let rho_f = m * (i.rho_fp / m + 2.0 * g * g / (th.cos() * (i.z_n * th.cos().powi(2) - 2.0 * g))); // Eq. (6)

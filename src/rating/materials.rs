@@ -108,9 +108,15 @@ pub fn parse(text: &str) -> Result<Vec<Material>, String> {
     Ok(f.material)
 }
 
+/// The bundled materials, parsed once.
+pub fn bundled() -> &'static [Material] {
+    static CELL: std::sync::OnceLock<Vec<Material>> = std::sync::OnceLock::new();
+    CELL.get_or_init(|| parse(MATERIALS_TOML).unwrap_or_default())
+}
+
 /// The bundled materials, then `extra` (a user's rows override bundled ones of the same name).
 pub fn catalogue(extra: &[Material]) -> Vec<Material> {
-    let mut all = parse(MATERIALS_TOML).unwrap_or_default();
+    let mut all = bundled().to_vec();
     for m in extra {
         all.retain(|b| b.name != m.name);
         all.push(m.clone());

@@ -11,6 +11,7 @@ pub mod life;
 pub mod materials;
 pub mod planetary;
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 use serde::Serialize;
@@ -20,16 +21,74 @@ use crate::units::DEG_PER_RAD;
 use life::BeyondEndurance;
 use materials::{IsoClass, Material};
 
-/// Factors by their snake_case symbol.
-pub type Factors = BTreeMap<String, f64>;
+/// Factors by their snake_case symbol, in the order they were computed (results). A small
+/// vector rather than a map: a rating fills some 40 of them per gear, and keeping them cheap is
+/// what lets a sweep rate hundreds of thousands of meshes.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Factors(Vec<(&'static str, f64)>);
+
+impl Factors {
+    /// An empty set.
+    pub fn new() -> Self {
+        Factors(Vec::with_capacity(48))
+    }
+
+    /// Records a factor; each symbol is recorded once per rating.
+    pub fn insert(&mut self, name: &'static str, value: f64) {
+        self.0.push((name, value));
+    }
+
+    /// A copy with room for `more` factors, so that adding a gear's own does not reallocate.
+    pub fn with_room(&self, more: usize) -> Self {
+        let mut v = Vec::with_capacity(self.0.len() + more);
+        v.extend_from_slice(&self.0);
+        Factors(v)
+    }
+
+    /// The value of `name`, if recorded.
+    pub fn get(&self, name: &str) -> Option<&f64> {
+        self.0.iter().find(|(k, _)| *k == name).map(|(_, v)| v)
+    }
+
+    /// Symbols in the order recorded.
+    pub fn keys(&self) -> impl Iterator<Item = &'static str> + '_ {
+        self.0.iter().map(|(k, _)| *k)
+    }
+
+    /// (symbol, value) pairs in the order recorded.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static str, &f64)> + '_ {
+        self.0.iter().map(|(k, v)| (*k, v))
+    }
+}
+
+impl std::ops::Index<&str> for Factors {
+    type Output = f64;
+    fn index(&self, name: &str) -> &f64 {
+        self.get(name).unwrap_or(&f64::NAN)
+    }
+}
+
+impl Serialize for Factors {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            m.serialize_entry(k, v)?;
+        }
+        m.end()
+    }
+}
+
+/// Factor values given by the design, by snake_case symbol (inputs).
+pub type Overrides = BTreeMap<String, f64>;
 
 /// One gear of a pair to rate.
 #[derive(Debug, Clone)]
-pub struct GearInput {
+pub struct GearInput<'a> {
     /// The cut gear (signed, ISO 21771).
     pub gear: CutGear,
     /// Its material.
-    pub material: Material,
+    pub material: &'a Material,
     /// σ_Hlim of the chosen quality.
     pub sigma_hlim_mpa: f64,
     /// σ_Flim of the chosen quality.
@@ -45,7 +104,7 @@ pub struct GearInput {
     /// Bending alternates (an idler such as a planet): σ_FP takes the mean-stress factor.
     pub alternating_bending: bool,
     /// Overrides of this gear's factors.
-    pub overrides: Factors,
+    pub overrides: &'a Overrides,
 }
 
 /// The dynamic system a mesh belongs to, for the reduced mass of K_v.
@@ -64,11 +123,11 @@ pub enum Dynamics {
 
 /// Everything one pair's rating needs.
 #[derive(Debug, Clone)]
-pub struct PairInput {
+pub struct PairInput<'a> {
     /// Pinion (external).
-    pub g1: GearInput,
+    pub g1: GearInput<'a>,
     /// Wheel (external, or internal with negative teeth).
-    pub g2: GearInput,
+    pub g2: GearInput<'a>,
     /// The mesh geometry.
     pub mesh: Mesh,
     /// Nominal tangential force per mesh at the reference circle, F_t, N.
@@ -96,7 +155,7 @@ pub struct PairInput {
     /// Mean-stress factor of alternating bending.
     pub alternating_factor: f64,
     /// Overrides of mesh factors.
-    pub overrides: Factors,
+    pub overrides: &'a Overrides,
 }
 
 /// One gear's result.
@@ -126,52 +185,54 @@ pub struct PairRating {
     /// Pinion and wheel.
     pub gears: [GearRating; 2],
     /// Limits applied and methods used outside their range.
-    pub notes: Vec<String>,
+    pub notes: Vec<Cow<'static, str>>,
 }
 
 struct Ctx<'a> {
-    overrides: &'a Factors,
-    notes: Vec<String>,
+    overrides: &'a Overrides,
+    notes: Vec<Cow<'static, str>>,
     factors: Factors,
 }
 
 impl Ctx<'_> {
     /// Records a factor, taking the design's override when there is one.
-    fn put(&mut self, name: &str, computed: f64) -> f64 {
-        let v = match self.overrides.get(name) {
+    fn put(&mut self, name: &'static str, computed: f64) -> f64 {
+        let given = if self.overrides.is_empty() { None } else { self.overrides.get(name) };
+        let v = match given {
             Some(o) => {
-                self.notes.push(format!("{name} = {o} given (computed {computed:.5})"));
+                self.notes.push(format!("{name} = {o} given (computed {computed:.5})").into());
                 *o
             }
             None => computed,
         };
-        self.factors.insert(name.to_string(), v);
+        self.factors.insert(name, v);
         v
     }
 }
 
 fn gear_put(
-    name: &str,
+    name: &'static str,
     computed: f64,
-    overrides: &Factors,
+    overrides: &Overrides,
     factors: &mut Factors,
-    notes: &mut Vec<String>,
+    notes: &mut Vec<Cow<'static, str>>,
     which: &str,
 ) -> f64 {
-    let v = match overrides.get(name) {
+    let given = if overrides.is_empty() { None } else { overrides.get(name) };
+    let v = match given {
         Some(o) => {
-            notes.push(format!("{which}: {name} = {o} given (computed {computed:.5})"));
+            notes.push(format!("{which}: {name} = {o} given (computed {computed:.5})").into());
             *o
         }
         None => computed,
     };
-    factors.insert(name.to_string(), v);
+    factors.insert(name, v);
     v
 }
 
 /// Rates one pair (ISO 6336-1/-2/-3:2006, method B).
 pub fn rate_pair(p: &PairInput) -> PairRating {
-    let mut c = Ctx { overrides: &p.overrides, notes: Vec::new(), factors: Factors::new() };
+    let mut c = Ctx { overrides: p.overrides, notes: Vec::new(), factors: Factors::new() };
     let i1 = &p.g1.gear.involute;
     let i2 = &p.g2.gear.involute;
     let internal = i2.spec.teeth < 0;
@@ -190,8 +251,8 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let eps_g = p.mesh.contact_ratio_gamma;
     let v = std::f64::consts::PI * d1 * p.n1_rpm.abs() / 60_000.0; // pitch line velocity, m/s
     let f_t = p.f_t_n;
-    c.factors.insert("f_t_n".into(), f_t);
-    c.factors.insert("v_m_s".into(), v);
+    c.factors.insert("f_t_n", f_t);
+    c.factors.insert("v_m_s", v);
     let k_a = c.put("k_a", p.k_a);
     let k_gamma = c.put("k_gamma", p.k_gamma);
     let sigma_hlim_low = p.g1.sigma_hlim_mpa.min(p.g2.sigma_hlim_mpa);
@@ -205,17 +266,19 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let mut c_prime = c_th * 0.8 * 1.0 * c_b * beta.cos(); // Eq. (63), C_M = 0.8, C_R = 1 (solid blanks)
     if line < 100.0 {
         c_prime *= (line / 100.0).powf(0.25); // Eq. (63) for F_t K_A / b < 100 N/mm
-        c.notes.push(format!("line load F_t K_A K_γ / b = {line:.1} N/mm < 100: c' reduced by (w/100)^0.25"));
+        c.notes.push(Cow::Borrowed(
+            "line load F_t K_A K_γ / b below 100 N/mm: c' reduced by (w/100)^0.25 (ISO 6336-1:2006 Eq. (63))",
+        ));
     }
     let c_ga = c_prime * (0.75 * eps_a + 0.25); // Eq. (65)
     let c_gb = 0.85 * c_ga; // Eq. (66)
-    c.factors.insert("c_th".into(), c_th);
-    c.factors.insert("c_prime".into(), c_prime);
-    c.factors.insert("c_gamma_alpha".into(), c_ga);
-    c.factors.insert("c_gamma_beta".into(), c_gb);
-    c.factors.insert("z_n1".into(), z_n1);
+    c.factors.insert("c_th", c_th);
+    c.factors.insert("c_prime", c_prime);
+    c.factors.insert("c_gamma_alpha", c_ga);
+    c.factors.insert("c_gamma_beta", c_gb);
+    c.factors.insert("z_n1", z_n1);
     if let Some(z) = z_n2 {
-        c.factors.insert("z_n2".into(), z);
+        c.factors.insert("z_n2", z);
     }
 
     // Tolerances and running-in (ISO 1328-1:1995; ISO 6336-1:2006 Table 8).
@@ -230,14 +293,14 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         p.g2.accuracy_grade,
     ));
     let y_a = 0.5
-        * (iso6336_1::running_in_alpha_um(&p.g1.material, p.g1.sigma_hlim_mpa, f_pb, v)
-            + iso6336_1::running_in_alpha_um(&p.g2.material, p.g2.sigma_hlim_mpa, f_pb, v));
+        * (iso6336_1::running_in_alpha_um(p.g1.material, p.g1.sigma_hlim_mpa, f_pb, v)
+            + iso6336_1::running_in_alpha_um(p.g2.material, p.g2.sigma_hlim_mpa, f_pb, v));
     let y_f_run = 0.5
-        * (iso6336_1::running_in_alpha_um(&p.g1.material, p.g1.sigma_hlim_mpa, f_fa, v)
-            + iso6336_1::running_in_alpha_um(&p.g2.material, p.g2.sigma_hlim_mpa, f_fa, v));
-    c.factors.insert("f_pb_um".into(), f_pb);
-    c.factors.insert("f_f_alpha_um".into(), f_fa);
-    c.factors.insert("y_alpha_um".into(), y_a);
+        * (iso6336_1::running_in_alpha_um(p.g1.material, p.g1.sigma_hlim_mpa, f_fa, v)
+            + iso6336_1::running_in_alpha_um(p.g2.material, p.g2.sigma_hlim_mpa, f_fa, v));
+    c.factors.insert("f_pb_um", f_pb);
+    c.factors.insert("f_f_alpha_um", f_fa);
+    c.factors.insert("y_alpha_um", y_a);
 
     // K_v, method B (ISO 6336-1:2006 6.5).
     let rho = |m: &Material| m.density_kg_m3 * 1e-9; // kg/mm³
@@ -246,16 +309,16 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         let d_b = g.involute.base_diameter_mm.abs();
         std::f64::consts::PI / 8.0 * (d_m / d_b).powi(2) * d_m * d_m * rho(m) // Eq. (30), per mm of face
     };
-    let m1 = mass(&p.g1.gear, &p.g1.material);
+    let m1 = mass(&p.g1.gear, p.g1.material);
     let m_red = match (p.dynamics, internal) {
         (Dynamics::PlanetRing, _) | (Dynamics::Parallel, true) => m1,
         (Dynamics::SunPlanet { planets }, _) => {
-            let mp = mass(&p.g2.gear, &p.g2.material);
+            let mp = mass(&p.g2.gear, p.g2.material);
             m1 * mp / (m1 + f64::from(planets) * mp)
         }
         (Dynamics::Parallel, false) => {
             // Eq. (30) with the wheel's equivalent mass reduced by u².
-            let m2 = mass(&p.g2.gear, &p.g2.material) / (u * u);
+            let m2 = mass(&p.g2.gear, p.g2.material) / (u * u);
             m1 * m2 / (m1 + m2)
         }
     };
@@ -271,28 +334,28 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let b_k = (1.0 - c_prime * c_a / line).abs(); // Eq. (17)
     let (kv, range) = iso6336_1::k_v(n_ratio, n_s, b_p, b_f, b_k, eps_g);
     if range == "main resonance" || range == "intermediate" {
-        c.notes.push(format!("resonance ratio N = {n_ratio:.3} lies in the {range} range of ISO 6336-1 (N_S = {n_s:.3} to 1.5): avoid this speed"));
+        c.notes.push(format!("resonance ratio N = {n_ratio:.3} lies in the {range} range of ISO 6336-1 (N_S = {n_s:.3} to 1.5): avoid this speed").into());
     }
-    c.factors.insert("resonance_ratio_n".into(), n_ratio);
-    c.factors.insert("m_red_kg_mm".into(), m_red);
-    c.factors.insert("tip_relief_um".into(), c_a);
+    c.factors.insert("resonance_ratio_n", n_ratio);
+    c.factors.insert("m_red_kg_mm", m_red);
+    c.factors.insert("tip_relief_um", c_a);
     let k_v = c.put("k_v", kv);
 
     // K_Hβ, K_Fβ (ISO 6336-1:2006 7.6, 7.8).
     let f_m_b = f_t * k_a * k_gamma * k_v / b;
     let f_bx = p.misalignment_um.unwrap_or_else(|| iso6336_1::f_beta_um(d1, b, p.g1.accuracy_grade));
     let y_b = 0.5
-        * (iso6336_1::running_in_beta_um(&p.g1.material, p.g1.sigma_hlim_mpa, f_bx, v)
-            + iso6336_1::running_in_beta_um(&p.g2.material, p.g2.sigma_hlim_mpa, f_bx, v));
+        * (iso6336_1::running_in_beta_um(p.g1.material, p.g1.sigma_hlim_mpa, f_bx, v)
+            + iso6336_1::running_in_beta_um(p.g2.material, p.g2.sigma_hlim_mpa, f_bx, v));
     let f_by = (f_bx - y_b).max(0.0);
-    c.factors.insert("f_beta_x_um".into(), f_bx);
-    c.factors.insert("f_beta_y_um".into(), f_by);
+    c.factors.insert("f_beta_x_um", f_bx);
+    c.factors.insert("f_beta_y_um", f_by);
     let k_hb = c.put("k_h_beta", iso6336_1::k_h_beta(c_gb, f_by, f_m_b));
     let h1 = 0.5 * (p.g1.gear.tip_diameter_mm.abs() - p.g1.gear.root_diameter_mm.abs()).abs();
     let h2 = 0.5 * (p.g2.gear.tip_diameter_mm.abs() - p.g2.gear.root_diameter_mm.abs()).abs();
     let mut bh = (b / h1).min(b / h2);
     if bh < 3.0 {
-        c.notes.push(format!("b/h = {bh:.2} < 3: taken as 3 for K_Fβ (ISO 6336-1:2006 7.8)"));
+        c.notes.push(Cow::Borrowed("b/h below 3: taken as 3 for K_Fβ (ISO 6336-1:2006 7.8)"));
         bh = 3.0;
     }
     let k_fb = c.put("k_f_beta", k_hb.powf(iso6336_1::n_f(bh))); // Eq. (57)
@@ -307,22 +370,21 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let k_ha_v = raw.clamp(1.0, h_max.max(1.0));
     let k_fa_v = raw.clamp(1.0, f_max.max(1.0));
     if raw < 1.0 {
-        c.notes.push(format!("K_Hα = K_Fα = {raw:.4} < 1 from Eq. (75): taken as 1 (ISO 6336-1:2006 8.3.4)"));
+        c.notes.push(Cow::Borrowed("K_Hα, K_Fα below 1 from Eq. (75): taken as 1 (ISO 6336-1:2006 8.3.4)"));
     }
     if raw > h_max {
-        c.notes.push(format!("K_Hα = {raw:.4} limited to ε_γ/(ε_α Z_ε²) = {h_max:.4} (ISO 6336-1:2006 Eq. (77))"));
+        c.notes.push(Cow::Borrowed("K_Hα limited to ε_γ/(ε_α Z_ε²) (ISO 6336-1:2006 Eq. (77))"));
     }
     if raw > f_max {
-        c.notes
-            .push(format!("K_Fα = {raw:.4} limited to ε_γ/(0.25 ε_α + 0.75) = {f_max:.4} (ISO 6336-1:2006 Eq. (78))"));
+        c.notes.push(Cow::Borrowed("K_Fα limited to ε_γ/(0.25 ε_α + 0.75) (ISO 6336-1:2006 Eq. (78))"));
     }
     let k_ha = c.put("k_h_alpha", k_ha_v);
     let k_fa = c.put("k_f_alpha", k_fa_v);
 
     // Pitting (ISO 6336-2:2006).
     let z_h = c.put("z_h", iso6336_2::z_h(beta_b, alpha_t, alpha_wt));
-    let m1m = &p.g1.material;
-    let m2m = &p.g2.material;
+    let m1m = p.g1.material;
+    let m2m = p.g2.material;
     let z_e = c
         .put("z_e", iso6336_2::z_e(m1m.young_modulus_mpa, m1m.poisson_ratio, m2m.young_modulus_mpa, m2m.poisson_ratio));
     let z_eps = c.put("z_eps", z_eps_val);
@@ -354,16 +416,16 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let z_b = c.put("z_b", iso6336_2::z_bd(m_b, eps_b));
     let z_d = c.put("z_d", if internal { 1.0 } else { iso6336_2::z_bd(m_d, eps_b) });
     if internal {
-        c.notes.push("Z_D = 1 for the internal wheel (ISO 6336-2:2006 6.2)".into());
+        c.notes.push(Cow::Borrowed("Z_D = 1 for the internal wheel (ISO 6336-2:2006 6.2)"));
     }
     let (c_zl, zl_limited) = iso6336_2::c_zl(sigma_hlim_low);
     if zl_limited {
-        c.notes.push(format!(
-            "σ_Hlim = {sigma_hlim_low} limited to 850..1200 N/mm² for C_ZL, C_Zv, C_ZR (ISO 6336-2:2006 Eq. (32))"
+        c.notes.push(Cow::Borrowed(
+            "σ_Hlim outside 850..1200 N/mm²: limited for C_ZL, C_Zv and C_ZR (ISO 6336-2:2006 Eq. (32))",
         ));
     }
     let rho_red = if internal { rho1c * rho2c / (rho2c - rho1c) } else { rho1c * rho2c / (rho1c + rho2c) };
-    c.factors.insert("rho_red_mm".into(), rho_red);
+    c.factors.insert("rho_red_mm", rho_red);
     let rz = 0.5 * (p.g1.flank_rz_um + p.g2.flank_rz_um);
     let z_l_ref = iso6336_2::z_l(c_zl, p.nu40_mm2_s);
     let z_v_ref = iso6336_2::z_v(c_zl, v);
@@ -372,7 +434,7 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let z_v = c.put("z_v", z_v_ref);
     let z_r = c.put("z_r", z_r_ref);
     let sigma_h0 = z_h * z_e * z_eps * z_beta * (f_t / (d1 * b) * (u + 1.0) / u).sqrt(); // ISO 6336-2 Eq. (2)
-    c.factors.insert("sigma_h0_mpa".into(), sigma_h0);
+    c.factors.insert("sigma_h0_mpa", sigma_h0);
 
     // Bending geometry (ISO 6336-3:2006).
     let y_beta = c.put("y_beta", iso6336_3::y_beta(eps_b, beta * DEG_PER_RAD));
@@ -383,7 +445,7 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let mut gears = Vec::new();
     for (idx, g) in [&p.g1, &p.g2].into_iter().enumerate() {
         let which = if idx == 0 { "pinion" } else { "wheel" };
-        let mut f = c.factors.clone();
+        let mut f = c.factors.with_room(32);
         let mut notes = Vec::new();
         let inv_g = &g.gear.involute;
         let class = g.material.iso_class;
@@ -392,32 +454,32 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         let zw_raw = if class == IsoClass::V && mate.material.iso_class != IsoClass::V {
             let (zw, lim) = iso6336_2::z_w_through_hardened(g.material.core_hardness_hb);
             if lim {
-                notes.push(format!("{which}: HB limited to 130..470 for Z_W"));
+                notes.push(Cow::Borrowed("core hardness limited to 130..470 HB for Z_W (ISO 6336-2:2006 Eq. (39))"));
             }
-            notes.push(format!(
-                "{which}: Z_W = 1.2 − (HB − 130)/1700 without the 2006 edition's (3/R_zH)^0.15 term (conservative for R_zH < 3 µm)"
+            notes.push(Cow::Borrowed(
+                "Z_W = 1.2 − (HB − 130)/1700 for the through-hardened gear, without the 2006 edition's (3/R_zH)^0.15 term (conservative for R_zH < 3 µm)",
             ));
             zw
         } else {
             1.0
         };
-        let z_w = gear_put("z_w", zw_raw, &g.overrides, &mut f, &mut notes, which);
-        let z_x = gear_put("z_x", iso6336_2::z_x(class, m_n), &g.overrides, &mut f, &mut notes, which);
+        let z_w = gear_put("z_w", zw_raw, g.overrides, &mut f, &mut notes, which);
+        let z_x = gear_put("z_x", iso6336_2::z_x(class, m_n), g.overrides, &mut f, &mut notes, which);
         let curve_h = life::contact_curve(class);
         let z_nt =
-            gear_put("z_nt", life::factor(&curve_h, g.load_cycles, p.beyond), &g.overrides, &mut f, &mut notes, which);
+            gear_put("z_nt", life::factor(&curve_h, g.load_cycles, p.beyond), g.overrides, &mut f, &mut notes, which);
         // Limited life: Z_L Z_v Z_R (and Z_X) run from 1 at the static limb to their reference
         // values at the knee, log-linearly (ISO 6336-2:2006 clause 10).
         let t_h = life::position(&curve_h, g.load_cycles);
-        let lvr = (z_l * z_v * z_r).powf(t_h);
-        let zx_eff = z_x.powf(t_h);
+        let lvr = pow_life(z_l * z_v * z_r, t_h);
+        let zx_eff = pow_life(z_x, t_h);
         let zbd = if idx == 0 { z_b } else { z_d };
         let sigma_h = zbd * sigma_h0 * (k_a * k_gamma * k_v * k_hb * k_ha).sqrt(); // ISO 6336-2 Eqs. (3), (4)
         let sigma_h_lim_part = g.sigma_hlim_mpa * z_nt * lvr * z_w * zx_eff;
         let s_h = sigma_h_lim_part / sigma_h;
         let sigma_hp = sigma_h_lim_part / p.s_min.0; // ISO 6336-2 Eq. (5)
-        f.insert("lubrication_life_product".into(), lvr);
-        f.insert("load_cycles".into(), g.load_cycles);
+        f.insert("lubrication_life_product", lvr);
+        f.insert("load_cycles", g.load_cycles);
 
         // Tooth form.
         let form = if inv_g.spec.teeth > 0 {
@@ -442,20 +504,20 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
             let r_d = (rb2 * rb2 + s_d * s_d).sqrt();
             let r_f = 0.5 * g.gear.root_diameter_mm.abs();
             let h_f = 0.5 * (g.gear.root_diameter_mm.abs() - inv_g.reference_diameter_mm.abs());
-            notes.push(format!(
-                "{which}: Y_F, Y_S of the internal gear by the rack approximation with the 60° tangent (ISO 6336-3:2006 6.3), root radius ρ_fP = {rack_rho:.3} mm of the cutter"
+            notes.push(Cow::Borrowed(
+                "Y_F, Y_S of the internal gear by the rack approximation with the 60° tangent (ISO 6336-3:2006 6.3), fillet radius ρ_fP of the basic rack",
             ));
             iso6336_3::internal_rack(m_n, alpha_n, inv_g.normal_tooth_thickness_mm, h_f, rack_rho, r_f - r_d)
         };
         if !(1.0..8.0).contains(&form.q_s) {
-            notes.push(format!("{which}: notch parameter q_s = {:.3} outside 1 <= q_s < 8, the range of Y_S (ISO 6336-3:2006 Eq. (15))", form.q_s));
+            notes.push(format!("{which}: notch parameter q_s = {:.3} outside 1 <= q_s < 8, the range of Y_S (ISO 6336-3:2006 Eq. (15))", form.q_s).into());
         }
-        f.insert("s_fn_mm".into(), form.s_fn_mm);
-        f.insert("h_fe_mm".into(), form.h_fe_mm);
-        f.insert("rho_f_mm".into(), form.rho_f_mm);
-        f.insert("q_s".into(), form.q_s);
-        let y_f = gear_put("y_f", form.y_f, &g.overrides, &mut f, &mut notes, which);
-        let y_s = gear_put("y_s", form.y_s, &g.overrides, &mut f, &mut notes, which);
+        f.insert("s_fn_mm", form.s_fn_mm);
+        f.insert("h_fe_mm", form.h_fe_mm);
+        f.insert("rho_f_mm", form.rho_f_mm);
+        f.insert("q_s", form.q_s);
+        let y_f = gear_put("y_f", form.y_f, g.overrides, &mut f, &mut notes, which);
+        let y_s = gear_put("y_s", form.y_s, g.overrides, &mut f, &mut notes, which);
         let rho_p = iso6336_3::slip_layer_mm(class, g.material.yield_strength_mpa);
         let curve_f = life::bending_curve(class);
         let t_f = life::position(&curve_f, g.load_cycles);
@@ -463,24 +525,24 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         let yd_st = iso6336_3::y_delta_rel_t_static(class, y_s, g.material.yield_strength_mpa);
         // Limited life: each of Y_δrelT, Y_RrelT, Y_X runs log-linearly from its static to its
         // reference value (ISO 6336-3:2006 clause 10).
-        let interp = |st: f64, rf: f64| st * (rf / st).powf(t_f);
-        let y_delta = gear_put("y_delta_rel_t", interp(yd_st, yd_ref), &g.overrides, &mut f, &mut notes, which);
+        let interp = |st: f64, rf: f64| st * pow_life(rf / st, t_f);
+        let y_delta = gear_put("y_delta_rel_t", interp(yd_st, yd_ref), g.overrides, &mut f, &mut notes, which);
         let y_r = gear_put(
             "y_r_rel_t",
             interp(1.0, iso6336_3::y_r_rel_t(class, g.root_rz_um)),
-            &g.overrides,
+            g.overrides,
             &mut f,
             &mut notes,
             which,
         );
-        let y_x = gear_put("y_x", interp(1.0, iso6336_3::y_x(class, m_n)), &g.overrides, &mut f, &mut notes, which);
+        let y_x = gear_put("y_x", interp(1.0, iso6336_3::y_x(class, m_n)), g.overrides, &mut f, &mut notes, which);
         let y_nt =
-            gear_put("y_nt", life::factor(&curve_f, g.load_cycles, p.beyond), &g.overrides, &mut f, &mut notes, which);
-        let y_st = gear_put("y_st", 2.0, &g.overrides, &mut f, &mut notes, which);
+            gear_put("y_nt", life::factor(&curve_f, g.load_cycles, p.beyond), g.overrides, &mut f, &mut notes, which);
+        let y_st = gear_put("y_st", 2.0, g.overrides, &mut f, &mut notes, which);
         let y_m = gear_put(
             "y_m",
             if g.alternating_bending { p.alternating_factor } else { 1.0 },
-            &g.overrides,
+            g.overrides,
             &mut f,
             &mut notes,
             which,
@@ -490,7 +552,7 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         let sigma_f_lim_part = g.sigma_flim_mpa * y_st * y_nt * y_delta * y_r * y_x * y_m;
         let s_f = sigma_f_lim_part / sigma_f;
         let sigma_fp = sigma_f_lim_part / p.s_min.1; // Eq. (3)
-        f.insert("sigma_f0_mpa".into(), sigma_f0);
+        f.insert("sigma_f0_mpa", sigma_f0);
         c.notes.extend(notes);
         gears.push(GearRating {
             sigma_h_mpa: sigma_h,
@@ -505,6 +567,17 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let g2r = gears.pop().unwrap_or_else(empty);
     let g1r = gears.pop().unwrap_or_else(empty);
     PairRating { mesh_factors: c.factors, gears: [g1r, g2r], notes: c.notes }
+}
+
+/// x^t for a life-curve position t in [0, 1], without a pow call at either end.
+fn pow_life(x: f64, t: f64) -> f64 {
+    if t >= 1.0 {
+        x
+    } else if t <= 0.0 {
+        1.0
+    } else {
+        x.powf(t)
+    }
 }
 
 fn empty() -> GearRating {

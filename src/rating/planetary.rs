@@ -83,13 +83,10 @@ pub struct StageRating {
 /// Rates the stage over the load cases.
 pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating {
     let r = &d.rating;
-    let mats = &d.materials;
-    let q = mats.quality.index();
     let n_p = f64::from(g.planets);
-    let rack = (d.basic_rack.dedendum_coefficient, d.basic_rack.root_radius_coefficient);
-    let over = |scope: &str| r.overrides.get(scope).cloned().unwrap_or_default();
+    let none = crate::rating::Overrides::new();
     let mut rows = Vec::new();
-    let mut notes: Vec<String> = Vec::new();
+    let mut notes: Vec<(&'static str, std::borrow::Cow<'static, str>)> = Vec::new();
     for (case, spec) in couplings.iter().zip(&d.load_cases) {
         let hours = r.life_h * spec.life_share_pct / 100.0 / 2.0;
         for (side, s) in [("outer", &case.outer), ("inner", &case.inner)] {
@@ -104,54 +101,7 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
             let cyc_planet = 60.0 * sp.planet_relative_rpm.abs() * hours;
             let cyc_ring = 60.0 * sp.ring_relative_rpm.abs() * hours * n_p;
             let f_t = 2000.0 * t_sun / (g.sun.reference_diameter_mm * n_p);
-            let gi = |cut, m: &crate::rating::materials::Material, grade: u32, cycles: f64, alt: bool, scope: &str| {
-                GearInput {
-                    gear: cut,
-                    material: m.clone(),
-                    sigma_hlim_mpa: m.sigma_hlim_mpa[q],
-                    sigma_flim_mpa: m.sigma_flim_mpa[q],
-                    accuracy_grade: grade,
-                    flank_rz_um: r.flank_roughness_rz_um,
-                    root_rz_um: r.root_roughness_rz_um,
-                    load_cycles: cycles,
-                    alternating_bending: alt,
-                    overrides: over(scope),
-                }
-            };
-            let base = |g1: GearInput, g2: GearInput, mesh, n1: f64, dynamics, scope: &str| PairInput {
-                g1,
-                g2,
-                mesh,
-                f_t_n: f_t,
-                n1_rpm: n1,
-                k_a: r.application_factor,
-                k_gamma: r.load_sharing_factor,
-                dynamics,
-                nu40_mm2_s: r.lubricant_viscosity_40c_mm2_s,
-                tip_relief_um: r.tip_relief_um,
-                misalignment_um: r.misalignment_um,
-                rack,
-                s_min: (r.min_safety_contact, r.min_safety_bending),
-                beyond: r.beyond_endurance,
-                alternating_factor: r.idler_bending_factor,
-                overrides: over(scope),
-            };
-            let sp_in = base(
-                gi(g.sun.cut, &mats.sun, r.accuracy_grades[0], cyc_sun, false, "sun"),
-                gi(g.planet.cut, &mats.planet, r.accuracy_grades[1], cyc_planet, true, "planet"),
-                g.sun_planet.clone(),
-                sp.sun_relative_rpm,
-                Dynamics::SunPlanet { planets: g.planets },
-                "sun_planet",
-            );
-            let pr_in = base(
-                gi(g.planet.cut, &mats.planet, r.accuracy_grades[1], cyc_planet, true, "planet"),
-                gi(g.ring.cut, &mats.ring, r.accuracy_grades[2], cyc_ring, false, "ring"),
-                g.planet_ring.clone(),
-                sp.planet_relative_rpm,
-                Dynamics::PlanetRing,
-                "planet_ring",
-            );
+            let [sp_in, pr_in] = pair_inputs(d, g, [cyc_sun, cyc_planet, cyc_ring], f_t, &sp, &none);
             for (mesh, names, pr) in [
                 ("sun_planet", ["sun", "planet"], rate_pair(&sp_in)),
                 ("planet_ring", ["planet", "ring"], rate_pair(&pr_in)),
@@ -161,12 +111,102 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
         }
     }
     let governing = governing(&rows);
+    let notes = notes.into_iter().map(|(mesh, n)| format!("{mesh}: {n}")).collect();
     StageRating { rows, governing, min_safety: (r.min_safety_contact, r.min_safety_bending), notes }
+}
+
+/// The two pair inputs of one load point: the sun–planet and planet–ring meshes with their
+/// cycles `[sun, planet, ring]`, tangential force and member speeds.
+pub fn pair_inputs<'a>(
+    d: &'a Design,
+    g: &GearSet,
+    cycles: [f64; 3],
+    f_t: f64,
+    sp: &kinematics::Speeds,
+    none: &'a crate::rating::Overrides,
+) -> [PairInput<'a>; 2] {
+    let r = &d.rating;
+    let mats = &d.materials;
+    let over = |scope: &str| r.overrides.get(scope).unwrap_or(none);
+    let gi = |cut, m, grade, cycles, alt, scope| gear_input(d, cut, m, grade, cycles, alt, over(scope));
+    let mut sp_in = pair_input(
+        d,
+        gi(g.sun.cut, &mats.sun, r.accuracy_grades[0], cycles[0], false, "sun"),
+        gi(g.planet.cut, &mats.planet, r.accuracy_grades[1], cycles[1], true, "planet"),
+        g.sun_planet.clone(),
+        over("sun_planet"),
+    );
+    sp_in.f_t_n = f_t;
+    sp_in.n1_rpm = sp.sun_relative_rpm;
+    sp_in.dynamics = Dynamics::SunPlanet { planets: g.planets };
+    let mut pr_in = pair_input(
+        d,
+        gi(g.planet.cut, &mats.planet, r.accuracy_grades[1], cycles[1], true, "planet"),
+        gi(g.ring.cut, &mats.ring, r.accuracy_grades[2], cycles[2], false, "ring"),
+        g.planet_ring.clone(),
+        over("planet_ring"),
+    );
+    pr_in.f_t_n = f_t;
+    pr_in.n1_rpm = sp.planet_relative_rpm;
+    pr_in.dynamics = Dynamics::PlanetRing;
+    [sp_in, pr_in]
+}
+
+fn gear_input<'a>(
+    d: &Design,
+    gear: crate::gears::mesh::CutGear,
+    m: &'a crate::rating::materials::Material,
+    grade: u32,
+    cycles: f64,
+    alternating: bool,
+    overrides: &'a crate::rating::Overrides,
+) -> GearInput<'a> {
+    let q = d.materials.quality.index();
+    GearInput {
+        gear,
+        material: m,
+        sigma_hlim_mpa: m.sigma_hlim_mpa[q],
+        sigma_flim_mpa: m.sigma_flim_mpa[q],
+        accuracy_grade: grade,
+        flank_rz_um: d.rating.flank_roughness_rz_um,
+        root_rz_um: d.rating.root_roughness_rz_um,
+        load_cycles: cycles,
+        alternating_bending: alternating,
+        overrides,
+    }
+}
+
+fn pair_input<'a>(
+    d: &Design,
+    g1: GearInput<'a>,
+    g2: GearInput<'a>,
+    mesh: crate::gears::mesh::Mesh,
+    overrides: &'a crate::rating::Overrides,
+) -> PairInput<'a> {
+    let r = &d.rating;
+    PairInput {
+        g1,
+        g2,
+        mesh,
+        f_t_n: 0.0,
+        n1_rpm: 0.0,
+        k_a: r.application_factor,
+        k_gamma: r.load_sharing_factor,
+        dynamics: Dynamics::Parallel,
+        nu40_mm2_s: r.lubricant_viscosity_40c_mm2_s,
+        tip_relief_um: r.tip_relief_um,
+        misalignment_um: r.misalignment_um,
+        rack: (d.basic_rack.dedendum_coefficient, d.basic_rack.root_radius_coefficient),
+        s_min: (r.min_safety_contact, r.min_safety_bending),
+        beyond: r.beyond_endurance,
+        alternating_factor: r.idler_bending_factor,
+        overrides,
+    }
 }
 
 fn push_rows(
     rows: &mut Vec<RatingRow>,
-    notes: &mut Vec<String>,
+    notes: &mut Vec<(&'static str, std::borrow::Cow<'static, str>)>,
     mesh: &'static str,
     names: [&'static str; 2],
     case: &str,
@@ -174,9 +214,8 @@ fn push_rows(
     pr: PairRating,
 ) {
     for n in pr.notes {
-        let n = format!("{mesh}: {n}");
-        if !notes.contains(&n) {
-            notes.push(n);
+        if !notes.iter().any(|(m, x)| *m == mesh && *x == n) {
+            notes.push((mesh, n));
         }
     }
     for (gear, gr) in names.into_iter().zip(pr.gears) {

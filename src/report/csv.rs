@@ -102,7 +102,7 @@ pub fn files(a: &Analysis) -> Vec<(String, String)> {
         out.push(("meshes.csv".into(), s));
     }
     if let Some(r) = &a.rating {
-        let keys: Vec<String> = r.rows.first().map(|row| row.factors.keys().cloned().collect()).unwrap_or_default();
+        let keys: Vec<&str> = r.rows.first().map(|row| row.factors.keys().collect()).unwrap_or_default();
         let mut s = String::from("mesh,load_case,side,gear,sigma_h_mpa,sigma_hp_mpa,s_h,sigma_f_mpa,sigma_fp_mpa,s_f");
         for k in &keys {
             s.push(',');

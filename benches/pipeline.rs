@@ -1,0 +1,111 @@
+//! Speed of coupler-design, measured (not asserted): `cargo bench`.
+//!
+//! 1. one whole `check designs/ngw.toml` process (spawned, wall time, median of 30);
+//! 2. one mesh rating, every ISO 6336 factor and both stresses (the sun–planet mesh of the
+//!    paper's stage in its 2 B case, median time per call over many calls on one core);
+//! 3. a what-if sweep of 100 000 variants through the whole pipeline on all cores
+//!    (designs/ngw.toml, rating.life_h × rating.application_factor), with the peak memory
+//!    after 10 000 and after 100 000 variants to show that it stays flat.
+
+use std::path::Path;
+use std::time::Instant;
+
+use coupler_design::whatif::{self, Objective, SweepSpec};
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn peak_rss_kb() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines().find(|l| l.starts_with("VmHWM:")).and_then(|l| l.split_whitespace().nth(1)?.parse().ok())
+        })
+        .unwrap_or(0)
+}
+
+fn main() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let bin = env!("CARGO_BIN_EXE_coupler-design");
+    let only = std::env::args().nth(1).filter(|a| !a.starts_with('-'));
+    let want = |name: &str| only.as_deref().is_none_or(|o| name.contains(o));
+
+    if want("check") {
+        let mut t = Vec::new();
+        for _ in 0..30 {
+            let s = Instant::now();
+            let out = std::process::Command::new(bin)
+                .current_dir(root)
+                .args(["check", "designs/ngw.toml"])
+                .output()
+                .expect("runs");
+            assert!(out.status.code() == Some(1));
+            t.push(s.elapsed().as_secs_f64());
+        }
+        println!("check designs/ngw.toml (whole process): median {:.2} ms over 30 runs", median(t) * 1e3);
+    }
+
+    let text = std::fs::read_to_string(root.join("designs/ngw.toml")).unwrap();
+    let design = coupler_design::design::parse("designs/ngw.toml", &text).unwrap();
+    let a = coupler_design::analyse(design.clone());
+
+    if want("rating") {
+        let g = a.gear_stage.chosen.as_ref().unwrap().gear_set.as_ref().unwrap();
+        // The sun–planet mesh of the 2 B case (outer side) as the planetary driver sets it up.
+        let c = &a.couplings[6].outer;
+        let sp = coupler_design::gears::kinematics::speeds(g.teeth, c.propulsion.speed_rpm, c.ring_speed_rpm);
+        let none = coupler_design::rating::Overrides::new();
+        let f_t = 2000.0 * c.sun_torque_nm / (g.sun.reference_diameter_mm * 3.0);
+        let [mesh, _] =
+            coupler_design::rating::planetary::pair_inputs(&design, g, [3.9e7, 6.0e6, 7.3e6], f_t, &sp, &none);
+        let mut samples = Vec::new();
+        for _ in 0..20 {
+            let n = 20_000;
+            let s = Instant::now();
+            for _ in 0..n {
+                std::hint::black_box(coupler_design::rating::rate_pair(std::hint::black_box(&mesh)));
+            }
+            samples.push(s.elapsed().as_secs_f64() / n as f64);
+        }
+        println!(
+            "one mesh rating (every ISO 6336 factor, contact and bending, both gears): median {:.2} µs",
+            median(samples) * 1e6
+        );
+        let s = Instant::now();
+        let n = 500;
+        for _ in 0..n {
+            std::hint::black_box(coupler_design::analyse(std::hint::black_box(design.clone())));
+        }
+        println!("one analyse() of designs/ngw.toml in-process: {:.1} µs", s.elapsed().as_secs_f64() / n as f64 * 1e6);
+    }
+
+    if want("sweep") {
+        let table = coupler_design::design::parse_toml("designs/ngw.toml", &text).unwrap();
+        for (life_steps, label) in [(100, "10 000"), (1000, "100 000")] {
+            let life =
+                whatif::parse_variation(&format!("rating.life_h=1000..{}:10", 1000 + 10 * (life_steps - 1))).unwrap();
+            let ka = whatif::parse_variation("rating.application_factor=1.0..1.99:0.01").unwrap();
+            let s = Instant::now();
+            let sweep = whatif::run(SweepSpec {
+                path: "designs/ngw.toml",
+                base: &table,
+                dir: &root.join("designs"),
+                variations: vec![life, ka],
+                objective: Objective::MaxMinSafety,
+                keep: 10,
+                max_variants: 1_000_000,
+                progress: false,
+            })
+            .unwrap();
+            println!(
+                "sweep of {label} variants ({} run, {} threads): {:.2} s, peak RSS {} MiB",
+                sweep.total,
+                std::thread::available_parallelism().map_or(1, |n| n.get()),
+                s.elapsed().as_secs_f64(),
+                peak_rss_kb() / 1024
+            );
+        }
+    }
+}

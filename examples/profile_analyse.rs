@@ -1,0 +1,16 @@
+//! Profiling helper: the whole pipeline on designs/ngw.toml, from its parsed table, many times
+//! (`valgrind --tool=callgrind target/release/examples/profile_analyse 50`).
+fn main() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml")).unwrap();
+    let table = coupler_design::design::parse_toml("designs/ngw.toml", &text).unwrap();
+    let n: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(50);
+    for _ in 0..n {
+        let d = coupler_design::design::from_table(
+            "designs/ngw.toml",
+            std::hint::black_box(&table),
+            std::path::Path::new("designs"),
+        )
+        .unwrap();
+        std::hint::black_box(coupler_design::analyse(d));
+    }
+}
