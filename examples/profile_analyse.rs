@@ -4,7 +4,20 @@ fn main() {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml")).unwrap();
     let table = coupler_design::design::parse_toml("designs/ngw.toml", &text).unwrap();
     let n: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(50);
+    let quiet = std::env::args().nth(2).is_some();
     for _ in 0..n {
+        if quiet {
+            coupler_design::with_quiet(|| {
+                let d = coupler_design::design::from_table(
+                    "designs/ngw.toml",
+                    std::hint::black_box(&table),
+                    std::path::Path::new("designs"),
+                )
+                .unwrap();
+                std::hint::black_box(coupler_design::analyse(d));
+            });
+            continue;
+        }
         let d = coupler_design::design::from_table(
             "designs/ngw.toml",
             std::hint::black_box(&table),

@@ -27,6 +27,32 @@ pub mod whatif;
 
 use serde::Serialize;
 
+thread_local! {
+    static QUIET: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Whether the pipeline skips its explanatory texts (check details, notes) on this thread: the
+/// what-if workers set it, as a sweep ranks on numbers and re-runs the variants it reports.
+pub fn quiet() -> bool {
+    QUIET.with(|q| q.get())
+}
+
+/// Runs `f` with explanatory texts skipped (see [`quiet`]).
+pub fn with_quiet<T>(f: impl FnOnce() -> T) -> T {
+    let before = QUIET.with(|q| q.replace(true));
+    let out = f();
+    QUIET.with(|q| q.set(before));
+    out
+}
+
+/// `format!` for explanatory texts: empty while [`quiet`].
+#[macro_export]
+macro_rules! detail {
+    ($($arg:tt)*) => {
+        if $crate::quiet() { String::new() } else { format!($($arg)*) }
+    };
+}
+
 use design::Design;
 use gears::teeth::{self, GearStage, SunLoad};
 use vehicle::coupling::{self, CaseCoupling, Devices};
@@ -108,7 +134,7 @@ pub fn analyse(design: Design) -> Analysis {
     let mut notes = design.notes.clone();
     let ratio = 1.0 + design.planetary.k();
     if (ratio / design.vehicle.drive_ratio - 1.0).abs() > 0.005 {
-        notes.push(format!(
+        notes.push(detail!(
             "vehicle.drive_ratio = {} differs from the planetary stage's ratio {:.4} by more than 0.5 %; the load cases use the drive ratio, the coupling uses the stage",
             design.vehicle.drive_ratio, ratio
         ));
@@ -117,11 +143,14 @@ pub fn analyse(design: Design) -> Analysis {
     for c in &couplings {
         notes.extend(c.notes.iter().cloned());
         let detail = if c.met() {
-            format!("met; outer coupling {}, inner {}", c.outer.mode.as_str(), c.inner.mode.as_str())
+            detail!("met; outer coupling {}, inner {}", c.outer.mode.as_str(), c.inner.mode.as_str())
         } else {
-            format!(
+            detail!(
                 "short: outer {:.1} N·m / {:.1} kW, inner {:.1} N·m / {:.1} kW",
-                c.outer.unmet_torque_nm, c.outer.unmet_power_kw, c.inner.unmet_torque_nm, c.inner.unmet_power_kw
+                c.outer.unmet_torque_nm,
+                c.outer.unmet_power_kw,
+                c.inner.unmet_torque_nm,
+                c.inner.unmet_power_kw
             )
         };
         checks.push(Check { name: format!("traction demand met: {}", c.name), pass: c.met(), detail });
@@ -156,17 +185,25 @@ pub fn analyse(design: Design) -> Analysis {
             checks.push(Check {
                 name: format!("contact: {} in {mesh}", g.gear),
                 pass: g.s_h >= r.min_safety.0,
-                detail: format!(
+                detail: detail!(
                     "S_H = {:.3} >= {} ({}; σ_H = {:.1}, σ_HP = {:.1} N/mm²)",
-                    g.s_h, r.min_safety.0, g.s_h_case, g.sigma_h_mpa, g.sigma_hp_mpa
+                    g.s_h,
+                    r.min_safety.0,
+                    g.s_h_case,
+                    g.sigma_h_mpa,
+                    g.sigma_hp_mpa
                 ),
             });
             checks.push(Check {
                 name: format!("bending: {} in {mesh}", g.gear),
                 pass: g.s_f >= r.min_safety.1,
-                detail: format!(
+                detail: detail!(
                     "S_F = {:.3} >= {} ({}; σ_F = {:.1}, σ_FP = {:.1} N/mm²)",
-                    g.s_f, r.min_safety.1, g.s_f_case, g.sigma_f_mpa, g.sigma_fp_mpa
+                    g.s_f,
+                    r.min_safety.1,
+                    g.s_f_case,
+                    g.sigma_f_mpa,
+                    g.sigma_fp_mpa
                 ),
             });
         }

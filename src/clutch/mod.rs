@@ -143,7 +143,7 @@ pub fn parse_catalogue(text: &str) -> Result<Catalogue, String> {
             s.energy_per_hour_j,
         ];
         if v.iter().any(|x| !(x.is_finite() && *x > 0.0)) || s.inertia_kgm2 < 0.0 {
-            return Err(format!("size \"{}\": every rating must be a number > 0", s.size));
+            return Err(crate::detail!("size \"{}\": every rating must be a number > 0", s.size));
         }
     }
     Ok(c)
@@ -338,7 +338,7 @@ fn duty(d: &Design, spec: &DeviceSpec, couplings: &[CaseCoupling], g: Option<&Ge
             j_ring / (i1 * i1),
             best.0,
             d.steering_motor.max_speed_rpm,
-            format!("ring at rest until engagement, steering motor at the power-coupling speed; driven side: the ring ({j_ring:.4} kg·m²) reduced by i_1² = {:.3}; load: the holding torque", i1 * i1),
+            crate::detail!("ring at rest until engagement, steering motor at the power-coupling speed; driven side: the ring ({j_ring:.4} kg·m²) reduced by i_1² = {:.3}; load: the holding torque", i1 * i1),
         ),
         Device::Clutch2 => (
             slip,
@@ -352,7 +352,7 @@ fn duty(d: &Design, spec: &DeviceSpec, couplings: &[CaseCoupling], g: Option<&Ge
             j_ring,
             0.0,
             ring_max,
-            format!("stops the ring from its fastest power-coupling speed; the ring as an annulus, {j_ring:.4} kg·m²; no load torque"),
+            crate::detail!("stops the ring from its fastest power-coupling speed; the ring as an annulus, {j_ring:.4} kg·m²; no load torque"),
         ),
     };
     Duty {
@@ -438,7 +438,7 @@ pub fn design_pack(spec: &DeviceSpec, torque_nm: f64, slip_rpm: f64) -> Result<P
             }
         };
     }
-    best.ok_or_else(|| format!("no surface count allowed (max_surfaces = {})", spec.max_surfaces))
+    best.ok_or_else(|| crate::detail!("no surface count allowed (max_surfaces = {})", spec.max_surfaces))
 }
 
 fn pack_from(spec: &DeviceSpec, r_o: f64, r_i: f64, z: u32, p: f64, omega: f64, origin: &str) -> PackDesign {
@@ -475,9 +475,13 @@ fn pack_from(spec: &DeviceSpec, r_o: f64, r_i: f64, z: u32, p: f64, omega: f64, 
         armature_area_mm2: area,
         envelope_diameter_mm: env_d,
         envelope_length_mm: env_l,
-        envelope_basis: format!(
+        envelope_basis: crate::detail!(
             "pack {origin}; magnet pole area as an annulus outside the friction face, {} mm walls; length: {} discs of {} mm, armature {} mm, coil {} mm, walls",
-            spec.housing_wall_mm, discs, spec.plate_thickness_mm, spec.armature_thickness_mm, spec.coil_length_mm
+            spec.housing_wall_mm,
+            discs,
+            spec.plate_thickness_mm,
+            spec.armature_thickness_mm,
+            spec.coil_length_mm
         ),
         fits_diameter: spec.max_friction_diameter_mm.is_none_or(|max| od <= max + 1e-9),
     }
@@ -541,22 +545,22 @@ pub fn choose(
     let mut failed = Vec::new();
     for s in sizes {
         let why = if s.dynamic_torque_nm < req_dyn {
-            Some(format!("{}: dynamic {} N·m < {req_dyn:.1} N·m", s.size, s.dynamic_torque_nm))
+            Some(crate::detail!("{}: dynamic {} N·m < {req_dyn:.1} N·m", s.size, s.dynamic_torque_nm))
         } else if s.static_torque_nm < req_static {
-            Some(format!("{}: static {} N·m < {req_static:.1} N·m", s.size, s.static_torque_nm))
+            Some(crate::detail!("{}: static {} N·m < {req_static:.1} N·m", s.size, s.static_torque_nm))
         } else if s.max_speed_rpm < max_speed {
-            Some(format!("{}: max speed {} 1/min < {max_speed:.0} 1/min", s.size, s.max_speed_rpm))
+            Some(crate::detail!("{}: max speed {} 1/min < {max_speed:.0} 1/min", s.size, s.max_speed_rpm))
         } else if s.energy_per_engagement_j < energy_j {
-            Some(format!("{}: {} J per engagement < {energy_j:.0} J", s.size, s.energy_per_engagement_j))
+            Some(crate::detail!("{}: {} J per engagement < {energy_j:.0} J", s.size, s.energy_per_engagement_j))
         } else if s.energy_per_hour_j < energy_j * per_hour {
-            Some(format!("{}: {} J per hour < {:.0} J", s.size, s.energy_per_hour_j, energy_j * per_hour))
+            Some(crate::detail!("{}: {} J per hour < {:.0} J", s.size, s.energy_per_hour_j, energy_j * per_hour))
         } else {
             None
         };
         match why {
             Some(w) => failed.push(w),
             None => {
-                let reason = format!(
+                let reason = crate::detail!(
                     "the smallest size meeting {req_dyn:.1} N·m dynamic, {req_static:.1} N·m static, {max_speed:.0} 1/min and {energy_j:.0} J per engagement; larger sizes only add margin"
                 );
                 return Ok(CatalogueChoiceResult {
@@ -568,7 +572,7 @@ pub fn choose(
             }
         }
     }
-    Err(format!("no size large enough: {}", failed.last().cloned().unwrap_or_default()))
+    Err(crate::detail!("no size large enough: {}", failed.last().cloned().unwrap_or_default()))
 }
 
 fn device(
@@ -599,9 +603,11 @@ fn device(
                         &mut checks,
                         "friction diameter",
                         p.fits_diameter,
-                        format!(
+                        crate::detail!(
                             "d_o = {:.1} mm with {} surfaces (max {max} mm, up to {} surfaces)",
-                            p.outer_diameter_mm, p.friction_surfaces, spec.max_surfaces
+                            p.outer_diameter_mm,
+                            p.friction_surfaces,
+                            spec.max_surfaces
                         ),
                     );
                 }
@@ -609,25 +615,25 @@ fn device(
                     &mut checks,
                     "pressure",
                     p.max_pressure_mpa <= m.max_pressure_mpa * (1.0 + 1e-9),
-                    format!("p = {:.3} N/mm² (max {} for {})", p.max_pressure_mpa, m.max_pressure_mpa, m.name),
+                    crate::detail!("p = {:.3} N/mm² (max {} for {})", p.max_pressure_mpa, m.max_pressure_mpa, m.name),
                 );
                 check(
                     &mut checks,
                     "p·v at engagement",
                     p.pv_mpa_m_s <= m.pv_limit_mpa_m_s * (1.0 + 1e-6),
-                    format!("{:.3} N/mm²·m/s (max {})", p.pv_mpa_m_s, m.pv_limit_mpa_m_s),
+                    crate::detail!("{:.3} N/mm²·m/s (max {})", p.pv_mpa_m_s, m.pv_limit_mpa_m_s),
                 );
                 check(
                     &mut checks,
                     "sliding speed",
                     p.sliding_speed_m_s <= m.max_sliding_speed_m_s,
-                    format!("{:.2} m/s (max {})", p.sliding_speed_m_s, m.max_sliding_speed_m_s),
+                    crate::detail!("{:.2} m/s (max {})", p.sliding_speed_m_s, m.max_sliding_speed_m_s),
                 );
                 check(
                     &mut checks,
                     "static capacity",
                     p.static_capacity_nm >= req_static,
-                    format!("{:.1} N·m >= {req_static:.1} N·m", p.static_capacity_nm),
+                    crate::detail!("{:.1} N·m >= {req_static:.1} N·m", p.static_capacity_nm),
                 );
                 let e = engagement(spec, &duty, &p);
                 match &e {
@@ -635,9 +641,10 @@ fn device(
                         &mut checks,
                         "engagement",
                         false,
-                        format!(
+                        crate::detail!(
                             "dynamic capacity {:.1} N·m does not exceed the load torque {:.1} N·m",
-                            p.dynamic_capacity_nm, duty.load_torque_nm
+                            p.dynamic_capacity_nm,
+                            duty.load_torque_nm
                         ),
                     ),
                     Some(e) => {
@@ -645,33 +652,38 @@ fn device(
                             &mut checks,
                             "temperature",
                             e.peak_temperature_c <= m.max_temperature_c,
-                            format!(
+                            crate::detail!(
                                 "{:.1} °C after one engagement (+{:.1} K; max {} °C)",
-                                e.peak_temperature_c, e.temperature_rise_k, m.max_temperature_c
+                                e.peak_temperature_c,
+                                e.temperature_rise_k,
+                                m.max_temperature_c
                             ),
                         );
                         check(
                             &mut checks,
                             "energy per engagement",
                             e.energy_per_area_j_mm2 <= m.energy_per_area_j_mm2,
-                            format!("{:.4} J/mm² (max {})", e.energy_per_area_j_mm2, m.energy_per_area_j_mm2),
+                            crate::detail!("{:.4} J/mm² (max {})", e.energy_per_area_j_mm2, m.energy_per_area_j_mm2),
                         );
                         check(
                             &mut checks,
                             "slip power",
                             e.slip_power_w <= e.permissible_slip_power_w * (1.0 + 1e-9),
-                            format!(
+                            crate::detail!(
                                 "{:.0} W at the start of slip (max {:.0} W)",
-                                e.slip_power_w, e.permissible_slip_power_w
+                                e.slip_power_w,
+                                e.permissible_slip_power_w
                             ),
                         );
                         check(
                             &mut checks,
                             "mean friction power",
                             e.mean_power_w <= e.permissible_power_w,
-                            format!(
+                            crate::detail!(
                                 "{:.1} W at {} per hour (max {:.1} W)",
-                                e.mean_power_w, spec.engagements_per_hour, e.permissible_power_w
+                                e.mean_power_w,
+                                spec.engagements_per_hour,
+                                e.permissible_power_w
                             ),
                         );
                     }
@@ -689,7 +701,7 @@ fn device(
         let w = eng.as_ref().map_or(0.0, |e| e.energy_j);
         match choose(cat, req_dyn, req_static, duty.max_speed_rpm, w, spec.engagements_per_hour) {
             Ok(c) => {
-                check(&mut checks, "catalogue", true, format!("{} ({})", c.size.size, cat.source));
+                check(&mut checks, "catalogue", true, crate::detail!("{} ({})", c.size.size, cat.source));
                 Some(c)
             }
             Err(e) => {

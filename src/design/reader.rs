@@ -120,6 +120,13 @@ impl Reader {
         });
     }
 
+    /// Records a key that took its default (skipped while the pipeline is quiet).
+    fn note_default(&self, text: String) {
+        if !crate::quiet() {
+            self.defaulted.borrow_mut().push(text);
+        }
+    }
+
     /// Whether any problem has been filed so far.
     pub fn has_problems(&self) -> bool {
         !self.problems.borrow().is_empty()
@@ -132,7 +139,7 @@ impl Reader {
 
     /// A view of a table at a dotted prefix.
     pub fn section<'r, 't>(&'r self, prefix: &str, table: Option<&'t Table>) -> Section<'r, 't> {
-        Section { reader: self, prefix: prefix.to_string(), table, known: RefCell::new(Vec::new()) }
+        Section { reader: self, prefix: prefix.to_string(), table, known: RefCell::new(Vec::with_capacity(32)) }
     }
 }
 
@@ -242,7 +249,7 @@ impl<'r, 't> Section<'r, 't> {
         match self.get(key) {
             Some(v) => self.number(key, v, range).unwrap_or(default),
             None => {
-                self.reader.defaulted.borrow_mut().push(format!("{} = {}", self.key(key), default));
+                self.reader.note_default(crate::detail!("{} = {}", self.key(key), default));
                 default
             }
         }
@@ -276,7 +283,7 @@ impl<'r, 't> Section<'r, 't> {
         match self.get(key) {
             Some(v) => self.integer(key, v, lo, hi).unwrap_or(default),
             None => {
-                self.reader.defaulted.borrow_mut().push(format!("{} = {}", self.key(key), default));
+                self.reader.note_default(crate::detail!("{} = {}", self.key(key), default));
                 default
             }
         }
@@ -291,7 +298,7 @@ impl<'r, 't> Section<'r, 't> {
                 default
             }
             None => {
-                self.reader.defaulted.borrow_mut().push(format!("{} = {}", self.key(key), default));
+                self.reader.note_default(crate::detail!("{} = {}", self.key(key), default));
                 default
             }
         }
@@ -351,7 +358,7 @@ impl<'r, 't> Section<'r, 't> {
             }
             None => match default {
                 Some(d) => {
-                    self.reader.defaulted.borrow_mut().push(format!("{} = \"{}\"", self.key(key), d));
+                    self.reader.note_default(crate::detail!("{} = \"{}\"", self.key(key), d));
                     Some(d)
                 }
                 None => {

@@ -155,13 +155,14 @@ fn helix_for_center_distance(p: &PlanetarySpec, t: Teeth, m_n: f64, xs: f64, a: 
     let (mut lo, mut hi) = (0.0, p.max_helix_angle_deg);
     let (a_lo, a_hi) = (external_center_distance(p, t, m_n, lo, xs), external_center_distance(p, t, m_n, hi, xs));
     if a < a_lo - 1e-9 {
-        return Err(format!(
+        return Err(crate::detail!(
             "centre distance {a} mm is below the spur value {a_lo:.3} mm of {} + {} teeth at m_n = {m_n} mm",
-            t.sun, t.planet
+            t.sun,
+            t.planet
         ));
     }
     if a > a_hi {
-        return Err(format!(
+        return Err(crate::detail!(
             "centre distance {a} mm needs a helix angle above planetary.max_helix_angle_deg = {}° at m_n = {m_n} mm",
             p.max_helix_angle_deg
         ));
@@ -232,13 +233,15 @@ pub fn build(
         (None, Some(a)) => {
             let xs = p.profile_shift_sun.unwrap_or(0.0);
             let b = helix_for_center_distance(p, t, m_n, xs, a)?;
-            (b, format!("from centre distance {a} mm"), xs)
+            (b, crate::detail!("from centre distance {a} mm"), xs)
         }
         (Some(b), Some(a)) => {
             let g = Involute::new(spec(zs, 0.0, b));
             let sum = shift_sum_for_center_distance(zs, zp, g.transverse_module_mm, g.alpha_t(), alpha_n, a)
-                .ok_or_else(|| format!("centre distance {a} mm cannot be met by the sun–planet mesh at β = {b}°"))?;
-            notes.push(format!(
+                .ok_or_else(|| {
+                    crate::detail!("centre distance {a} mm cannot be met by the sun–planet mesh at β = {b}°")
+                })?;
+            notes.push(crate::detail!(
                 "sun profile shift distributed to meet the centre distance {a} mm: x_sun + x_planet = {sum:.4}"
             ));
             (b, "given".to_string(), sum - xp)
@@ -254,8 +257,9 @@ pub fn build(
     let xr = match p.profile_shift_ring {
         Some(x) => x,
         None => {
-            let sum = shift_sum_for_center_distance(zp, zr, m_t, alpha_t, alpha_n, -aw_ext)
-                .ok_or_else(|| format!("the planet–ring mesh cannot reach the centre distance {aw_ext:.3} mm"))?;
+            let sum = shift_sum_for_center_distance(zp, zr, m_t, alpha_t, alpha_n, -aw_ext).ok_or_else(|| {
+                crate::detail!("the planet–ring mesh cannot reach the centre distance {aw_ext:.3} mm")
+            })?;
             sum - xp
         }
     };
@@ -346,19 +350,24 @@ pub fn build(
     c.push(cond(
         "ratio",
         err.abs() <= p.ratio_tolerance_pct + 1e-12,
-        format!("i = 1 + {}/{} = {ratio:.4}, error {err:+.3} % (allowed ±{} %)", t.ring, t.sun, p.ratio_tolerance_pct),
+        crate::detail!(
+            "i = 1 + {}/{} = {ratio:.4}, error {err:+.3} % (allowed ±{} %)",
+            t.ring,
+            t.sun,
+            p.ratio_tolerance_pct
+        ),
     ));
     let gap_a = (sun_planet.working_center_distance_mm - planet_ring.working_center_distance_mm).abs();
     let standard = t.ring == t.sun + 2 * t.planet;
     c.push(cond(
         "concentricity",
         gap_a <= 1e-6,
-        format!(
+        crate::detail!(
             "a_w sun–planet {:.4} mm, planet–ring {:.4} mm{}",
             sun_planet.working_center_distance_mm,
             planet_ring.working_center_distance_mm,
             if standard {
-                format!("; z_ring = z_sun + 2 z_planet ({} = {} + 2·{})", t.ring, t.sun, t.planet)
+                crate::detail!("; z_ring = z_sun + 2 z_planet ({} = {} + 2·{})", t.ring, t.sun, t.planet)
             } else {
                 "; reached by profile shift".into()
             }
@@ -367,9 +376,9 @@ pub fn build(
     for (name, x) in [("sun", xs), ("planet", xp), ("ring", xr)] {
         if x.abs() > p.max_profile_shift + 1e-12 {
             c.push(cond(
-                format!("profile shift {name}"),
+                crate::detail!("profile shift {name}"),
                 false,
-                format!("x = {x:.4} exceeds ±{} (planetary.max_profile_shift)", p.max_profile_shift),
+                crate::detail!("x = {x:.4} exceeds ±{} (planetary.max_profile_shift)", p.max_profile_shift),
             ));
         }
     }
@@ -382,17 +391,17 @@ pub fn build(
         "assembly (equal spacing)",
         assembly,
         match &unequal {
-            None => format!(
+            None => crate::detail!(
                 "(z_sun + z_ring)/planets = ({} + {})/{planets} = {}",
                 t.sun,
                 t.ring,
                 (t.sun + t.ring) / planets
             ),
-            Some(angles) => format!(
+            Some(angles) => crate::detail!(
                 "({} + {})/{planets} is not whole; unequal spacing assembles at {} deg",
                 t.sun,
                 t.ring,
-                angles.iter().map(|a| format!("{a:.2}")).collect::<Vec<_>>().join(", ")
+                angles.iter().map(|a| crate::detail!("{a:.2}")).collect::<Vec<_>>().join(", ")
             ),
         },
     ));
@@ -401,65 +410,74 @@ pub fn build(
     c.push(cond(
         "adjacency",
         planets < 2 || gap >= p.min_planet_tip_gap_mm,
-        format!(
+        crate::detail!(
             "2 a_w sin(π/{planets}) − d_a,planet = {span:.3} − {:.3} = {gap:.3} mm (min {} mm)",
-            planet_r.tip_diameter_mm, p.min_planet_tip_gap_mm
+            planet_r.tip_diameter_mm,
+            p.min_planet_tip_gap_mm
         ),
     ));
     for g in [("sun", &sun_r), ("planet", &planet_r)] {
         if let Some(xmin) = g.1.undercut_limit_shift {
             c.push(cond(
-                format!("undercut {}", g.0),
+                crate::detail!("undercut {}", g.0),
                 g.1.profile_shift >= xmin - 1e-12,
-                format!("x = {:.4} >= x_min = {xmin:.4}", g.1.profile_shift),
+                crate::detail!("x = {:.4} >= x_min = {xmin:.4}", g.1.profile_shift),
             ));
         }
     }
     if t.sun < p.min_sun_teeth {
-        c.push(cond("sun teeth", false, format!("z_sun = {} < planetary.min_sun_teeth = {}", t.sun, p.min_sun_teeth)));
+        c.push(cond(
+            "sun teeth",
+            false,
+            crate::detail!("z_sun = {} < planetary.min_sun_teeth = {}", t.sun, p.min_sun_teeth),
+        ));
     }
     if let Some(max) = p.max_ring_reference_diameter_mm {
         c.push(cond(
             "ring diameter",
             ring_r.reference_diameter_mm <= max,
-            format!("d_ring = {:.3} mm (max {max} mm)", ring_r.reference_diameter_mm),
+            crate::detail!("d_ring = {:.3} mm (max {max} mm)", ring_r.reference_diameter_mm),
         ));
     }
     for (name, g) in [("sun", &sun_r), ("planet", &planet_r), ("ring", &ring_r)] {
         let min = p.min_tip_thickness_modules * m_n;
         c.push(cond(
-            format!("tip thickness {name}"),
+            crate::detail!("tip thickness {name}"),
             g.tip_normal_thickness_mm >= min,
-            format!(
+            crate::detail!(
                 "s_an = {:.3} mm (min {:.3} mm = {} m_n)",
-                g.tip_normal_thickness_mm, min, p.min_tip_thickness_modules
+                g.tip_normal_thickness_mm,
+                min,
+                p.min_tip_thickness_modules
             ),
         ));
     }
     c.push(cond(
         "ring tip outside its base circle",
         ring_r.tip_diameter_mm > ring_r.base_diameter_mm,
-        format!("d_a,ring = {:.3} mm > d_b,ring = {:.3} mm", ring_r.tip_diameter_mm, ring_r.base_diameter_mm),
+        crate::detail!("d_a,ring = {:.3} mm > d_b,ring = {:.3} mm", ring_r.tip_diameter_mm, ring_r.base_diameter_mm),
     ));
     for (name, m) in [("sun–planet", &sun_planet), ("planet–ring", &planet_ring)] {
         let eps = if beta > 0.0 { m.contact_ratio_gamma } else { m.contact_ratio_alpha };
         c.push(cond(
-            format!("contact ratio {name}"),
+            crate::detail!("contact ratio {name}"),
             m.contact_ratio_alpha >= 1.0 || (beta > 0.0 && eps >= 1.2),
-            format!(
+            crate::detail!(
                 "ε_α = {:.3}, ε_β = {:.3}, ε_γ = {:.3} (ε_α >= 1, or ε_γ >= 1.2 for helical)",
-                m.contact_ratio_alpha, m.contact_ratio_beta, m.contact_ratio_gamma
+                m.contact_ratio_alpha,
+                m.contact_ratio_beta,
+                m.contact_ratio_gamma
             ),
         ));
         c.push(cond(
-            format!("tip clearance {name}"),
+            crate::detail!("tip clearance {name}"),
             m.tip_clearances_mm.iter().all(|c| *c > 0.0),
-            format!("{:.3} mm and {:.3} mm (> 0)", m.tip_clearances_mm[0], m.tip_clearances_mm[1]),
+            crate::detail!("{:.3} mm and {:.3} mm (> 0)", m.tip_clearances_mm[0], m.tip_clearances_mm[1]),
         ));
         c.push(cond(
-            format!("involute interference {name}"),
+            crate::detail!("involute interference {name}"),
             m.involute_interference_margin_mm >= -1e-9,
-            format!("margin {:.3} mm along the line of action (>= 0)", m.involute_interference_margin_mm),
+            crate::detail!("margin {:.3} mm along the line of action (>= 0)", m.involute_interference_margin_mm),
         ));
         for (gi, gname) in [
             (0usize, if name == "sun–planet" { "sun" } else { "planet" }),
@@ -467,20 +485,23 @@ pub fn build(
         ] {
             if let Some(ok) = m.contact_on_involute[gi] {
                 c.push(cond(
-                    format!("contact on the involute: {gname} in {name}"),
+                    crate::detail!("contact on the involute: {gname} in {name}"),
                     ok,
-                    format!("active root diameter {:.3} mm against root form diameter", m.active_root_diameters_mm[gi]),
+                    crate::detail!(
+                        "active root diameter {:.3} mm against root form diameter",
+                        m.active_root_diameters_mm[gi]
+                    ),
                 ));
             }
         }
     }
     if let Some(gs) = planet_ring.tip_overlap_g_s {
-        c.push(cond("tip overlap interference planet–ring", gs >= 0.0, format!("G_s = {gs:.4} (>= 0)")));
+        c.push(cond("tip overlap interference planet–ring", gs >= 0.0, crate::detail!("G_s = {gs:.4} (>= 0)")));
     }
     let phasing = if t.sun.is_multiple_of(planets) {
         "in phase: every planet meshes at the same phase".to_string()
     } else {
-        format!("sequential: sun meshes step by {}/{planets} of a tooth from planet to planet", t.sun % planets)
+        crate::detail!("sequential: sun meshes step by {}/{planets} of a tooth from planet to planet", t.sun % planets)
     };
     Ok(GearSet {
         teeth: t,

@@ -85,7 +85,7 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
     let r = &d.rating;
     let n_p = f64::from(g.planets);
     let none = crate::rating::Overrides::new();
-    let mut rows = Vec::new();
+    let mut rows = Vec::with_capacity(8 * couplings.len());
     let mut notes: Vec<(&'static str, std::borrow::Cow<'static, str>)> = Vec::new();
     for (case, spec) in couplings.iter().zip(&d.load_cases) {
         let hours = r.life_h * spec.life_share_pct / 100.0 / 2.0;

@@ -361,7 +361,7 @@ fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
     let capacity = |n: f64| ctx.steer.torque_at(n);
     let over_speed = |p: &Plan, side: &str, notes: &mut Vec<String>| {
         if p.shaft_speed_rpm.abs() > max_s {
-            notes.push(format!(
+            notes.push(crate::detail!(
                 "{}: {side} side needs the steering motor at {:.0} 1/min for {} coupling, above its maximum {:.0} 1/min{}",
                 case.name,
                 p.shaft_speed_rpm.abs(),
@@ -392,7 +392,7 @@ fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
                 point: OperatingPoint::new(share * p.torque_nm, n),
                 available_torque_nm: cap,
                 serves: if share > 0.0 { side } else { "none" },
-                reason: format!(
+                reason: crate::detail!(
                     "only the {side} side is short of {}",
                     if p.mode == Mode::Torque { "torque" } else { "power" }
                 ),
@@ -412,7 +412,7 @@ fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
                     point: OperatingPoint::new(share * (a.torque_nm + b.torque_nm), larger),
                     available_torque_nm: cap,
                     serves: if share > 0.0 { "both" } else { "none" },
-                    reason: format!(
+                    reason: crate::detail!(
                         "both sides need the steering shaft at {:.0} 1/min{}",
                         larger,
                         if sa * sb < 0.0 { " in opposite senses (reverse mechanism)" } else { "" }
@@ -434,13 +434,13 @@ fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
                     point: OperatingPoint::new(share * p.torque_nm, n),
                     available_torque_nm: cap,
                     serves: if share > 0.0 { side } else { "none" },
-                    reason: format!(
+                    reason: crate::detail!(
                         "one shaft cannot serve both: outer needs {:.0} 1/min, inner {:.0} 1/min ({why}); the {side} side is short by more",
                         sa.abs(),
                         sb.abs()
                     ),
                 };
-                notes.push(format!(
+                notes.push(crate::detail!(
                     "{}: the steering motor serves the {side} side only; the {other} side keeps its shortfall",
                     case.name
                 ));
@@ -453,13 +453,16 @@ fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
     let inner = ctx.side(&case.inner, pi, share_i, wi);
     for (name, s, load) in [("outer", &outer, &case.outer), ("inner", &inner, &case.inner)] {
         if !s.met() {
-            notes.push(format!(
+            notes.push(crate::detail!(
                 "{}: {name} side short by {:.1} N·m ({:.1} kW) of {:.1} N·m required",
-                case.name, s.unmet_torque_nm, s.unmet_power_kw, s.required.torque_nm
+                case.name,
+                s.unmet_torque_nm,
+                s.unmet_power_kw,
+                s.required.torque_nm
             ));
         }
         if load.motor_torque_nm < 0.0 && !load.limits.within_peak() {
-            notes.push(format!(
+            notes.push(crate::detail!(
                 "{}: {name} side brakes at {:.1} N·m, {:.1} kW, beyond the propulsion motor's peak envelope ({:.1} N·m at {:.0} 1/min); the excess is for the service brakes, the coupling device adds no braking",
                 case.name,
                 load.motor_torque_nm,
@@ -471,7 +474,7 @@ fn couple_case(ctx: &Ctx, case: &LoadCase) -> CaseCoupling {
     }
     let g = ctx.d.vehicle.gravity_m_s2;
     if case.lateral_acceleration_m_s2 > g {
-        notes.push(format!(
+        notes.push(crate::detail!(
             "{}: lateral acceleration ω²R = {:.1} m/s² exceeds 1 g; Eqs. (1)–(7) have no lateral adhesion limit, so this case is not physically reachable as specified",
             case.name, case.lateral_acceleration_m_s2
         ));

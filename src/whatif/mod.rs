@@ -430,9 +430,9 @@ pub fn run(spec: SweepSpec) -> Result<Sweep, crate::error::Error> {
                         if i >= total {
                             break;
                         }
-                        let (shown, d) = variant(i);
+                        let (shown, d) = crate::with_quiet(|| variant(i));
                         let o = match d {
-                            Ok(d) => outcome(i, shown, &analyse(d)),
+                            Ok(d) => outcome(i, shown, &crate::with_quiet(|| analyse(d))),
                             Err(e) => Outcome {
                                 index: i,
                                 values: shown,
@@ -459,6 +459,13 @@ pub fn run(spec: SweepSpec) -> Result<Sweep, crate::error::Error> {
         finished.store(true, Ordering::Relaxed);
         all
     });
+    // The workers ran quiet; the failures kept are run again to name their reasons in full.
+    let mut failures = acc.failures;
+    for f in &mut failures {
+        if let (_, Ok(d)) = variant(f.index) {
+            f.reason = outcome(f.index, Vec::new(), &analyse(d)).reason;
+        }
+    }
     let mut front = acc.front;
     front.sort_by(|a, b| a.stage_mass_kg.total_cmp(&b.stage_mass_kg).then(a.index.cmp(&b.index)));
     Ok(Sweep {
@@ -468,7 +475,7 @@ pub fn run(spec: SweepSpec) -> Result<Sweep, crate::error::Error> {
         passed: acc.passed,
         top: acc.top,
         pareto_front: front,
-        failures: acc.failures,
+        failures,
         notes,
         seconds: start.elapsed().as_secs_f64(),
     })
