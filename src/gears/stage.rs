@@ -368,8 +368,20 @@ pub fn build(
             planet_ring.working_center_distance_mm,
             if standard {
                 crate::detail!("; z_ring = z_sun + 2 z_planet ({} = {} + 2·{})", t.ring, t.sun, t.planet)
+            } else if gap_a <= 1e-6 {
+                crate::detail!(
+                    "; z_ring ≠ z_sun + 2 z_planet ({} ≠ {} + 2·{}), made up by the profile shifts",
+                    t.ring,
+                    t.sun,
+                    t.planet
+                )
             } else {
-                "; reached by profile shift".into()
+                crate::detail!(
+                    "; z_ring ≠ z_sun + 2 z_planet ({} ≠ {} + 2·{}) and the given profile shifts do not make it up",
+                    t.ring,
+                    t.sun,
+                    t.planet
+                )
             }
         ),
     ));

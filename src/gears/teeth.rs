@@ -113,9 +113,12 @@ pub fn evaluate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Result<(Op
         }
         return Ok((Some(s), set));
     }
-    Err(match skipped.last() {
-        Some(last) => format!("no series module builds a stage: {last}"),
-        None => "Eq. (8) gives a module beyond the largest of the series (50 mm)".to_string(),
+    Err(match (skipped.first(), skipped.last()) {
+        (Some(first), Some(last)) if skipped.len() > 1 => {
+            format!("no series module builds a stage: at the smallest, {first}; at the largest, {last}")
+        }
+        (Some(only), _) => format!("no series module builds a stage: {only}"),
+        _ => "Eq. (8) gives a module beyond the largest of the series (50 mm)".to_string(),
     })
 }
 
