@@ -97,6 +97,7 @@ fn pair() -> PairInput<'static> {
         beyond: BeyondEndurance::Descending,
         alternating_factor: 0.7,
         overrides,
+        root_forms: None,
     }
 }
 

@@ -156,6 +156,9 @@ pub struct PairInput<'a> {
     pub alternating_factor: f64,
     /// Overrides of mesh factors.
     pub overrides: &'a Overrides,
+    /// Y_F, Y_S and the root geometry of both gears when already known: they depend on the
+    /// geometry only, so a stage rated over many load cases computes them once.
+    pub root_forms: Option<[iso6336_3::RootForm; 2]>,
 }
 
 /// One gear's result.
@@ -237,7 +240,6 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let i2 = &p.g2.gear.involute;
     let internal = i2.spec.teeth < 0;
     let m_n = i1.spec.normal_module_mm;
-    let alpha_n = i1.spec.normal_pressure_angle_deg / DEG_PER_RAD;
     let alpha_t = i1.alpha_t();
     let beta = i1.beta();
     let beta_b = i1.base_helix_angle_deg / DEG_PER_RAD;
@@ -439,8 +441,6 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     // Bending geometry (ISO 6336-3:2006).
     let y_beta = c.put("y_beta", iso6336_3::y_beta(eps_b, beta * DEG_PER_RAD));
     let y_eps = c.put("y_eps", iso6336_3::y_eps(eps_a, beta_b));
-    let rack_h = p.rack.0 * m_n;
-    let rack_rho = p.rack.1 * m_n;
 
     let mut gears = Vec::new();
     for (idx, g) in [&p.g1, &p.g2].into_iter().enumerate() {
@@ -482,33 +482,15 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         f.insert("load_cycles", g.load_cycles);
 
         // Tooth form.
-        let form = if inv_g.spec.teeth > 0 {
-            iso6336_3::external(&iso6336_3::ExternalInput {
-                z: f64::from(inv_g.spec.teeth),
-                z_n: inv_g.virtual_teeth(),
-                m_n,
-                alpha_n,
-                beta,
-                beta_b,
-                x: inv_g.spec.profile_shift,
-                d: inv_g.reference_diameter_mm,
-                d_a: g.gear.tip_diameter_mm,
-                eps_alpha: eps_a,
-                h_fp: rack_h,
-                rho_fp: rack_rho,
-            })
-        } else {
-            // The ring's outer point of single contact: from its tip contact, (ε_α − 1) base
-            // pitches towards its root, on the transverse line of action.
-            let s_d = g2 + (eps_a - 1.0) * p_bt;
-            let r_d = (rb2 * rb2 + s_d * s_d).sqrt();
-            let r_f = 0.5 * g.gear.root_diameter_mm.abs();
-            let h_f = 0.5 * (g.gear.root_diameter_mm.abs() - inv_g.reference_diameter_mm.abs());
+        let form = match p.root_forms {
+            Some(forms) => forms[idx],
+            None => root_form(p, idx),
+        };
+        if inv_g.spec.teeth < 0 {
             notes.push(Cow::Borrowed(
                 "Y_F, Y_S of the internal gear by the rack approximation with the 60° tangent (ISO 6336-3:2006 6.3), fillet radius ρ_fP of the basic rack",
             ));
-            iso6336_3::internal_rack(m_n, alpha_n, inv_g.normal_tooth_thickness_mm, h_f, rack_rho, r_f - r_d)
-        };
+        }
         if !(1.0..8.0).contains(&form.q_s) {
             notes.push(format!("{which}: notch parameter q_s = {:.3} outside 1 <= q_s < 8, the range of Y_S (ISO 6336-3:2006 Eq. (15))", form.q_s).into());
         }
@@ -567,6 +549,49 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let g2r = gears.pop().unwrap_or_else(empty);
     let g1r = gears.pop().unwrap_or_else(empty);
     PairRating { mesh_factors: c.factors, gears: [g1r, g2r], notes: c.notes }
+}
+
+/// Y_F, Y_S and the root geometry of gear `idx` (0 pinion, 1 wheel) of a pair, by ISO 6336-3:2006
+/// method B: the 30° tangent of external gears, the rack approximation with the 60° tangent for
+/// an internal gear, the load at the outer point of single tooth contact.
+pub fn root_form(p: &PairInput, idx: usize) -> iso6336_3::RootForm {
+    let g = if idx == 0 { &p.g1 } else { &p.g2 };
+    let i1 = &p.g1.gear.involute;
+    let inv_g = &g.gear.involute;
+    let m_n = i1.spec.normal_module_mm;
+    let alpha_n = i1.spec.normal_pressure_angle_deg / DEG_PER_RAD;
+    let beta = i1.beta();
+    let beta_b = i1.base_helix_angle_deg / DEG_PER_RAD;
+    let eps_a = p.mesh.contact_ratio_alpha;
+    let rack_rho = p.rack.1 * m_n;
+    if inv_g.spec.teeth > 0 {
+        iso6336_3::external(&iso6336_3::ExternalInput {
+            z: f64::from(inv_g.spec.teeth),
+            z_n: inv_g.virtual_teeth(),
+            m_n,
+            alpha_n,
+            beta,
+            beta_b,
+            x: inv_g.spec.profile_shift,
+            d: inv_g.reference_diameter_mm,
+            d_a: g.gear.tip_diameter_mm,
+            eps_alpha: eps_a,
+            h_fp: p.rack.0 * m_n,
+            rho_fp: rack_rho,
+        })
+    } else {
+        // The ring's outer point of single contact: from its tip contact, (ε_α − 1) base
+        // pitches towards its root, on the transverse line of action.
+        let rb2 = 0.5 * inv_g.base_diameter_mm.abs();
+        let ra2 = 0.5 * g.gear.tip_diameter_mm.abs();
+        let g2 = (ra2 * ra2 - rb2 * rb2).max(0.0).sqrt();
+        let p_bt = std::f64::consts::PI * i1.transverse_module_mm * i1.alpha_t().cos();
+        let s_d = g2 + (eps_a - 1.0) * p_bt;
+        let r_d = (rb2 * rb2 + s_d * s_d).sqrt();
+        let r_f = 0.5 * g.gear.root_diameter_mm.abs();
+        let h_f = 0.5 * (g.gear.root_diameter_mm.abs() - inv_g.reference_diameter_mm.abs());
+        iso6336_3::internal_rack(m_n, alpha_n, inv_g.normal_tooth_thickness_mm, h_f, rack_rho, r_f - r_d)
+    }
 }
 
 /// x^t for a life-curve position t in [0, 1], without a pow call at either end.

@@ -85,7 +85,8 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
     let r = &d.rating;
     let n_p = f64::from(g.planets);
     let none = crate::rating::Overrides::new();
-    let mut rows = Vec::with_capacity(8 * couplings.len());
+    let mut forms: Option<[[crate::rating::iso6336_3::RootForm; 2]; 2]> = None;
+    let mut rows: Vec<RatingRow> = Vec::with_capacity(8 * couplings.len());
     let mut notes: Vec<(&'static str, std::borrow::Cow<'static, str>)> = Vec::new();
     for (case, spec) in couplings.iter().zip(&d.load_cases) {
         let hours = r.life_h * spec.life_share_pct / 100.0 / 2.0;
@@ -101,7 +102,32 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
             let cyc_planet = 60.0 * sp.planet_relative_rpm.abs() * hours;
             let cyc_ring = 60.0 * sp.ring_relative_rpm.abs() * hours * n_p;
             let f_t = 2000.0 * t_sun / (g.sun.reference_diameter_mm * n_p);
-            let [sp_in, pr_in] = pair_inputs(d, g, [cyc_sun, cyc_planet, cyc_ring], f_t, &sp, &none);
+            // Both sides of a symmetric case (a pivot turn) carry the same load: rate once.
+            if side == "inner"
+                && (s.sun_torque_nm.abs() - case.outer.sun_torque_nm.abs()).abs() < 1e-12
+                && s.propulsion.speed_rpm == case.outer.propulsion.speed_rpm
+                && s.ring_speed_rpm == case.outer.ring_speed_rpm
+            {
+                let n = rows.len();
+                let outer: Vec<RatingRow> = rows[n.saturating_sub(4)..]
+                    .iter()
+                    .filter(|r| r.load_case == case.name && r.side == "outer")
+                    .cloned()
+                    .collect();
+                if outer.len() == 4 {
+                    rows.extend(outer.into_iter().map(|r| RatingRow { side: "inner", ..r }));
+                    continue;
+                }
+            }
+            let [mut sp_in, mut pr_in] = pair_inputs(d, g, [cyc_sun, cyc_planet, cyc_ring], f_t, &sp, &none);
+            let f = *forms.get_or_insert_with(|| {
+                [
+                    [crate::rating::root_form(&sp_in, 0), crate::rating::root_form(&sp_in, 1)],
+                    [crate::rating::root_form(&pr_in, 0), crate::rating::root_form(&pr_in, 1)],
+                ]
+            });
+            sp_in.root_forms = Some(f[0]);
+            pr_in.root_forms = Some(f[1]);
             for (mesh, names, pr) in [
                 ("sun_planet", ["sun", "planet"], rate_pair(&sp_in)),
                 ("planet_ring", ["planet", "ring"], rate_pair(&pr_in)),
@@ -201,6 +227,7 @@ fn pair_input<'a>(
         beyond: r.beyond_endurance,
         alternating_factor: r.idler_bending_factor,
         overrides,
+        root_forms: None,
     }
 }
 
