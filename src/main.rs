@@ -122,8 +122,18 @@ fn run(cli: Cli) -> Result<ExitCode, Error> {
             Ok(if sweep.passed > 0 { ExitCode::SUCCESS } else { ExitCode::from(1) })
         }
         Command::Check { design: path, format } => {
-            let a = analyse(design::load(&path)?);
             let shown = path.display().to_string();
+            let a = match design::load_any(&path)? {
+                design::AnyDesign::Drivetrain(d) => analyse(*d),
+                design::AnyDesign::GearPair(p) => {
+                    let a = coupler_design::analyse_pair(*p);
+                    match format {
+                        Format::Text => emit(&report::terminal::pair(&a, &shown)),
+                        Format::Json => emit(&json_text(&report::json::pair_document(&a, &shown))),
+                    }
+                    return Ok(if a.pass() { ExitCode::SUCCESS } else { ExitCode::from(1) });
+                }
+            };
             match format {
                 Format::Text => emit(&report::terminal::check(&a, &shown)),
                 Format::Json => emit(&json_text(&report::json::document(&a, &shown))),

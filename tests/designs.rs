@@ -14,9 +14,12 @@ fn every_bundled_design_runs() {
         }
         n += 1;
         let rel = format!("designs/{}", path.file_name().unwrap().to_string_lossy());
-        for args in
-            [vec!["check", rel.as_str()], vec!["check", rel.as_str(), "--format", "json"], vec!["loads", rel.as_str()]]
-        {
+        let pair = std::fs::read_to_string(&path).unwrap().contains("kind = \"gear_pair\"");
+        let mut runs = vec![vec!["check", rel.as_str()], vec!["check", rel.as_str(), "--format", "json"]];
+        if !pair {
+            runs.push(vec!["loads", rel.as_str()]);
+        }
+        for args in runs {
             let (code, out, err) = common::run_in(&common::root(), &args);
             assert!(code == 0 || code == 1, "{args:?}: exit {code}: {err}");
             assert_eq!(err, "", "{args:?}");
@@ -28,4 +31,14 @@ fn every_bundled_design_runs() {
         }
     }
     assert!(n >= 1);
+}
+
+#[test]
+fn a_gear_pair_design_is_for_check_only() {
+    let (code, _, err) = common::run_in(&common::root(), &["loads", "designs/iso-tr-6336-30-example-1.toml"]);
+    assert_eq!(code, 2);
+    assert_eq!(
+        err,
+        "error: designs/iso-tr-6336-30-example-1.toml: design.kind = \"gear_pair\": a gear-pair design runs with `coupler-design check` only; this command needs a drivetrain design\n1 problem in designs/iso-tr-6336-30-example-1.toml\n"
+    );
 }

@@ -160,3 +160,26 @@ fn every_listed_value() {
     within("S_H1", g[0].s_h, ex2("safety_factor_s_h", 0), T);
     within("S_H2", g[1].s_h, ex2("safety_factor_s_h", 1), T);
 }
+
+#[test]
+fn runs_as_a_design_of_its_own() {
+    // designs/iso-tr-6336-30-example-1.toml through `check --format json`: the same values
+    // within the same 0.5 %.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_coupler-design"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["check", "designs/iso-tr-6336-30-example-1.toml", "--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let r = reference();
+    let e = r["expected"].as_table().unwrap();
+    let ex2 = |k: &str, i: usize| num(&e[k].as_array().unwrap()[i]);
+    for (i, row) in v["ratings"].as_array().unwrap().iter().enumerate() {
+        within("σ_H", row["sigma_h_mpa"].as_f64().unwrap(), ex2("contact_stress_sigma_h_mpa", i), 0.005);
+        within("σ_HP", row["sigma_hp_mpa"].as_f64().unwrap(), ex2("permissible_contact_stress_sigma_hp_mpa", i), 0.005);
+        within("S_H", row["s_h"].as_f64().unwrap(), ex2("safety_factor_s_h", i), 0.005);
+    }
+    within("Z_H", v["mesh_factors"]["z_h"].as_f64().unwrap(), num(&e["zone_factor_z_h"]), 0.005);
+    within("K_v", v["mesh_factors"]["k_v"].as_f64().unwrap(), num(&e["dynamic_factor_k_v"]), 0.01);
+}

@@ -193,3 +193,35 @@ pub fn document(a: &Analysis, design_file: &str) -> Value {
         "defaulted": a.design.defaulted,
     })
 }
+
+/// The JSON document of a gear-pair design's `check`.
+pub fn pair_document(a: &crate::PairAnalysis, design_file: &str) -> Value {
+    let rows: Vec<Value> = ["pinion", "wheel"]
+        .iter()
+        .zip(&a.rating.gears)
+        .map(|(gear, g)| {
+            json!({
+                "mesh": "pair",
+                "gear": gear,
+                "sigma_h_mpa": g.sigma_h_mpa,
+                "sigma_hp_mpa": g.sigma_hp_mpa,
+                "s_h": g.s_h,
+                "sigma_f_mpa": g.sigma_f_mpa,
+                "sigma_fp_mpa": g.sigma_fp_mpa,
+                "s_f": g.s_f,
+                "factors": serde_json::to_value(&g.factors).unwrap_or(Value::Null),
+            })
+        })
+        .collect();
+    json!({
+        "design": { "name": a.design.name, "file": design_file, "kind": "gear_pair" },
+        "mesh": serde_json::to_value(&a.mesh).unwrap_or(Value::Null),
+        "load_cycles": a.load_cycles,
+        "ratings": rows,
+        "mesh_factors": serde_json::to_value(&a.rating.mesh_factors).unwrap_or(Value::Null),
+        "checks": serde_json::to_value(&a.checks).unwrap_or(Value::Null),
+        "pass": a.pass(),
+        "notes": a.rating.notes,
+        "defaulted": a.design.defaulted,
+    })
+}

@@ -580,6 +580,72 @@ pub fn check(a: &Analysis, file: &str) -> String {
     out
 }
 
+/// `check` of a gear-pair design: both gears' stresses and safeties, the mesh, every factor.
+pub fn pair(a: &crate::PairAnalysis, file: &str) -> String {
+    let d = &a.design;
+    let m = &a.mesh;
+    let mut out = format!("{}\n{file}\n\n", d.name);
+    out.push_str(&format!(
+        "gear pair {}/{}{}, m_n = {} mm, α_n = {}°, β = {}°, b = {} mm, a_w = {:.3} mm, α_wt = {:.4}°, ε_α = {:.4}, ε_β = {:.4}\n",
+        d.pinion_teeth,
+        d.wheel_teeth,
+        if d.internal_wheel { " (internal wheel)" } else { "" },
+        d.normal_module_mm,
+        d.normal_pressure_angle_deg,
+        d.helix_angle_deg,
+        d.face_width_mm,
+        m.working_center_distance_mm,
+        m.working_pressure_angle_deg,
+        m.contact_ratio_alpha,
+        m.contact_ratio_beta
+    ));
+    out.push_str(&format!(
+        "load: T1 = {} N·m at {} 1/min for {} h; load cycles {:.4e} (pinion), {:.4e} (wheel)\n",
+        d.pinion_torque_nm, d.pinion_speed_rpm, d.life_h, a.load_cycles[0], a.load_cycles[1]
+    ));
+    let mut t = table(&["gear", "σ_H [MPa]", "σ_HP [MPa]", "S_H", "σ_F [MPa]", "σ_FP [MPa]", "S_F"]);
+    for (name, g) in [("pinion", &a.rating.gears[0]), ("wheel", &a.rating.gears[1])] {
+        t.add_row(vec![
+            name.to_string(),
+            num(g.sigma_h_mpa, 2),
+            num(g.sigma_hp_mpa, 2),
+            num(g.s_h, 4),
+            num(g.sigma_f_mpa, 2),
+            num(g.sigma_fp_mpa, 2),
+            num(g.s_f, 4),
+        ]);
+    }
+    right_align(&mut t, 1);
+    out.push_str(&format!(
+        "\nratings (ISO 6336-1/-2/-3:2006 method B); S_Hmin = {}, S_Fmin = {}\n{t}\n",
+        d.min_safety.0, d.min_safety.1
+    ));
+    let mut t = table(&["factor", "pinion", "wheel"]);
+    for (k, v) in a.rating.gears[0].factors.iter() {
+        let w = a.rating.gears[1].factors.get(k).copied().unwrap_or(f64::NAN);
+        let show = |x: f64| if k == "load_cycles" { format!("{x:.4e}") } else { num(x, 5) };
+        t.add_row(vec![k.to_string(), show(*v), show(w)]);
+    }
+    right_align(&mut t, 1);
+    out.push_str(&format!("\nfactors\n{t}\n"));
+    if !a.rating.notes.is_empty() {
+        out.push_str("\nnotes:\n");
+        for n in &a.rating.notes {
+            out.push_str(&format!("- {n}\n"));
+        }
+    }
+    let failed = a.checks.iter().filter(|c| !c.pass).count();
+    for c in &a.checks {
+        out.push_str(&format!("{}: {} ({})\n", c.name, if c.pass { "pass" } else { "FAIL" }, c.detail));
+    }
+    out.push_str(&if failed == 0 {
+        format!("\nverdict: PASS ({} checks)\n", a.checks.len())
+    } else {
+        format!("\nverdict: FAIL ({failed} of {} checks fail)\n", a.checks.len())
+    });
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::num;

@@ -1,0 +1,190 @@
+//! A plain gear pair as a design of its own (`[design] kind = "gear_pair"`): two gears, their
+//! load and materials, rated by the same ISO 6336 core as the planetary stage. It lets a
+//! published pair example, such as ISO/TR 6336-30 Example 1, run through `coupler-design check`.
+
+use serde::Serialize;
+
+use super::reader::{Range, Section};
+use super::{BasicRack, GEAR_FACTORS, MESH_FACTORS, read_basic_rack};
+use crate::rating::Overrides;
+use crate::rating::life::BeyondEndurance;
+use crate::rating::materials::{Material, Quality, catalogue};
+
+/// A gear pair design.
+#[derive(Debug, Clone, Serialize)]
+pub struct PairDesign {
+    /// `design.name`.
+    pub name: String,
+    /// z1 (pinion, external).
+    pub pinion_teeth: u32,
+    /// z2 (wheel).
+    pub wheel_teeth: u32,
+    /// The wheel is an internal gear.
+    pub internal_wheel: bool,
+    /// m_n.
+    pub normal_module_mm: f64,
+    /// α_n.
+    pub normal_pressure_angle_deg: f64,
+    /// β.
+    pub helix_angle_deg: f64,
+    /// b.
+    pub face_width_mm: f64,
+    /// x1.
+    pub profile_shift_pinion: f64,
+    /// x2 (ISO 21771 convention).
+    pub profile_shift_wheel: f64,
+    /// d_a1 given, else d + 2 m_n (h_a + x).
+    pub pinion_tip_diameter_mm: Option<f64>,
+    /// d_a2 given (magnitude), else from the rack.
+    pub wheel_tip_diameter_mm: Option<f64>,
+    /// The tool.
+    pub basic_rack: BasicRack,
+    /// T1.
+    pub pinion_torque_nm: f64,
+    /// n1.
+    pub pinion_speed_rpm: f64,
+    /// Service life.
+    pub life_h: f64,
+    /// Pinion material.
+    pub pinion_material: Material,
+    /// Wheel material.
+    pub wheel_material: Material,
+    /// ISO 6336-5 quality.
+    pub quality: Quality,
+    /// K_A.
+    pub application_factor: f64,
+    /// S_Hmin, S_Fmin.
+    pub min_safety: (f64, f64),
+    /// ν40.
+    pub lubricant_viscosity_40c_mm2_s: f64,
+    /// Flank and root R_z.
+    pub roughness_rz_um: (f64, f64),
+    /// ISO 1328 grade of both gears.
+    pub accuracy_grade: u32,
+    /// C_a.
+    pub tip_relief_um: Option<f64>,
+    /// F_βx.
+    pub misalignment_um: Option<f64>,
+    /// Beyond the endurance knee.
+    pub beyond_endurance: BeyondEndurance,
+    /// Overrides: `mesh`, `pinion`, `wheel`.
+    pub overrides: std::collections::BTreeMap<String, Overrides>,
+    /// Keys that took their defaults.
+    pub defaulted: Vec<String>,
+}
+
+/// Reads the pair design from the root section.
+pub(super) fn read(root: &Section, name: String) -> Option<PairDesign> {
+    let p = root.table("pair");
+    let z1 = p.u32_opt("pinion_teeth", 3, 500);
+    let z2 = p.u32_opt("wheel_teeth", 3, 2000);
+    for k in ["pinion_teeth", "wheel_teeth"] {
+        if !p.has(k) {
+            p.reader().problem(p.key(k), None, "missing; a whole number of teeth is required");
+        }
+    }
+    let internal = p.bool_or("internal_wheel", false);
+    let m = p.f64_req("normal_module_mm", Range::gt_le(0.05, 100.0));
+    let alpha = p.f64_or("normal_pressure_angle_deg", 20.0, Range::ge_le(10.0, 35.0));
+    let beta = p.f64_or("helix_angle_deg", 0.0, Range::ge_lt(0.0, 45.0));
+    let b = p.f64_req("face_width_mm", Range::gt(0.0));
+    let x1 = p.f64_or("profile_shift_pinion", 0.0, Range::ge_le(-2.0, 3.0));
+    let x2 = p.f64_or("profile_shift_wheel", 0.0, Range::ge_le(-2.0, 3.0));
+    let da1 = p.f64_opt("pinion_tip_diameter_mm", Range::gt(0.0));
+    let da2 = p.f64_opt("wheel_tip_diameter_mm", Range::gt(0.0));
+    p.finish();
+    let basic_rack = read_basic_rack(&root.table("basic_rack"));
+    let l = root.table("load");
+    let torque = l.f64_req("pinion_torque_nm", Range::gt(0.0));
+    let speed = l.f64_req("pinion_speed_rpm", Range::gt(0.0));
+    let life = l.f64_or("life_h", 10000.0, Range::ge(0.0));
+    l.finish();
+    let mt = root.table("materials");
+    let all = catalogue(&[]);
+    let names: Vec<&str> = all.iter().map(|m| m.name.as_str()).collect();
+    let pick = |key: &'static str| {
+        let name = mt.string_opt(key)?;
+        let found = all.iter().find(|m| m.name == name).cloned();
+        if found.is_none() {
+            mt.reader().problem(mt.key(key), mt.raw(key), format!("unknown material; known: {}", names.join(", ")));
+        }
+        found
+    };
+    let pm = pick("pinion");
+    let wm = pick("wheel");
+    for k in ["pinion", "wheel"] {
+        if !mt.has(k) {
+            mt.reader().problem(mt.key(k), None, format!("missing; one of {} is required", names.join(", ")));
+        }
+    }
+    let quality = match mt.choice("quality", &["ML", "MQ", "ME"], Some("MQ")) {
+        Some("ML") => Quality::ML,
+        Some("ME") => Quality::ME,
+        _ => Quality::MQ,
+    };
+    mt.finish();
+    let r = root.table("rating");
+    let application_factor = r.f64_or("application_factor", 1.0, Range::ge_le(1.0, 4.0));
+    let min_safety = (
+        r.f64_or("min_safety_contact", 1.0, Range::gt_le(0.0, 5.0)),
+        r.f64_or("min_safety_bending", 1.4, Range::gt_le(0.0, 5.0)),
+    );
+    let nu40 = r.f64_or("lubricant_viscosity_40c_mm2_s", 220.0, Range::ge_le(10.0, 3200.0));
+    let rz = (
+        r.f64_or("flank_roughness_rz_um", 3.0, Range::gt_le(0.0, 40.0)),
+        r.f64_or("root_roughness_rz_um", 10.0, Range::gt_le(0.0, 40.0)),
+    );
+    let grade = r.u32_or("accuracy_grade", 6, 1, 12);
+    let tip_relief = r.f64_opt("tip_relief_um", Range::ge_le(0.0, 500.0));
+    let misalignment = r.f64_opt("misalignment_um", Range::ge_le(0.0, 500.0));
+    let beyond = match r.choice("beyond_endurance", &["descending", "flat"], Some("descending")) {
+        Some("flat") => BeyondEndurance::Flat,
+        _ => BeyondEndurance::Descending,
+    };
+    let o = r.table("overrides");
+    let mut overrides = std::collections::BTreeMap::new();
+    for (scope, allowed) in [("mesh", MESH_FACTORS), ("pinion", GEAR_FACTORS), ("wheel", GEAR_FACTORS)] {
+        let t = o.table(scope);
+        let mut f = Overrides::new();
+        for k in allowed {
+            if let Some(v) = t.f64_opt(k, Range::gt_le(0.0, 10.0)) {
+                f.insert((*k).to_string(), v);
+            }
+        }
+        t.finish();
+        overrides.insert(scope.to_string(), f);
+    }
+    o.finish();
+    r.finish();
+    Some(PairDesign {
+        name,
+        pinion_teeth: z1?,
+        wheel_teeth: z2?,
+        internal_wheel: internal,
+        normal_module_mm: m?,
+        normal_pressure_angle_deg: alpha,
+        helix_angle_deg: beta,
+        face_width_mm: b?,
+        profile_shift_pinion: x1,
+        profile_shift_wheel: x2,
+        pinion_tip_diameter_mm: da1,
+        wheel_tip_diameter_mm: da2,
+        basic_rack,
+        pinion_torque_nm: torque?,
+        pinion_speed_rpm: speed?,
+        life_h: life,
+        pinion_material: pm?,
+        wheel_material: wm?,
+        quality,
+        application_factor,
+        min_safety,
+        lubricant_viscosity_40c_mm2_s: nu40,
+        roughness_rz_um: rz,
+        accuracy_grade: grade,
+        tip_relief_um: tip_relief,
+        misalignment_um: misalignment,
+        beyond_endurance: beyond,
+        overrides,
+        defaulted: Vec::new(),
+    })
+}
