@@ -111,3 +111,30 @@ fn varying_the_ratio_unfixes_the_teeth() {
         "planetary.teeth removed: with the ratio varied, each variant searches its own tooth counts"
     );
 }
+
+#[test]
+fn a_variant_read_in_part_equals_the_whole_file_read_again() {
+    // The sweep re-reads only the varied sections; the analysis must not differ from reading
+    // the whole varied file.
+    use coupler_design::{analyse, design, report::json::document, whatif::set_key};
+    let text = common::ngw_text();
+    let base_table = design::parse_toml("designs/ngw.toml", &text).unwrap();
+    let dir = root().join("designs");
+    let base = design::from_table("designs/ngw.toml", &base_table, &dir).unwrap();
+    let cases: &[(&str, toml::Value)] = &[
+        ("rating.life_h", toml::Value::Float(1234.0)),
+        ("vehicle.mass_kg", toml::Value::Float(2300.0)),
+        ("planetary.planets", toml::Value::Integer(4)),
+        ("materials.ring", toml::Value::String("42CrMo nitrided".into())),
+        ("load_cases[2].yaw_rate_rad_s", toml::Value::Float(1.1)),
+        ("clutch_2.service_factor", toml::Value::Float(1.2)),
+    ];
+    for (key, value) in cases {
+        let mut t = base_table.clone();
+        set_key(&mut t, key, value.clone()).unwrap();
+        let whole = design::from_table("designs/ngw.toml", &t, &dir).unwrap();
+        let top = key.split(['.', '[']).next().unwrap().to_string();
+        let part = design::from_table_partial("designs/ngw.toml", &t, &dir, &base, &[top]).unwrap();
+        assert_eq!(document(&analyse(part), "f"), document(&analyse(whole), "f"), "{key}");
+    }
+}

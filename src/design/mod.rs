@@ -652,6 +652,139 @@ pub fn from_table(path: &str, table: &toml::Table, base: &Path) -> Result<Design
     }
 }
 
+/// Top-level sections in the order the reader visits them.
+const TOP_SECTIONS: &[&str] = &[
+    "design",
+    "vehicle",
+    "propulsion_motor",
+    "steering_motor",
+    "coupling",
+    "model",
+    "load_cases",
+    "planetary",
+    "basic_rack",
+    "module_sizing",
+    "materials",
+    "rating",
+    "clutch_1",
+    "clutch_2",
+    "brake_1",
+];
+
+/// Re-reads only the top-level sections named in `changed` (with the sections that depend on
+/// them: `load_cases` on `vehicle`, `rating` on `planetary`) and takes every other section from
+/// `base`, a design read from the same file. The what-if sweep uses it: a variant differs from
+/// the base only where it varies, and the base was validated whole. Unknown keys are not
+/// looked for here (the sweep checks its keys once, against the whole file).
+pub fn from_table_partial(
+    path: &str,
+    table: &toml::Table,
+    base_dir: &Path,
+    base: &Design,
+    changed: &[String],
+) -> Result<Design, DesignError> {
+    let has = |s: &str| changed.iter().any(|c| c == s);
+    let reader = Reader::with_base(base_dir);
+    let root = reader.section("", Some(table));
+    let mut d = base.clone();
+    let mut ok = true;
+    if has("design") {
+        let meta = root.table("design");
+        d.name = meta.string_or("name", "unnamed design");
+        d.description = meta.string_or("description", "");
+        meta.choice("kind", &["drivetrain", "gear_pair"], Some("drivetrain"));
+        meta.finish();
+    }
+    if has("vehicle") {
+        match read_vehicle(&root.table("vehicle")) {
+            Some(v) => d.vehicle = v,
+            None => ok = false,
+        }
+    }
+    for (name, slot) in [("propulsion_motor", &mut d.propulsion_motor), ("steering_motor", &mut d.steering_motor)] {
+        if has(name) {
+            match read_motor(&root.table(name)) {
+                Some(m) => *slot = m,
+                None => ok = false,
+            }
+        }
+    }
+    if has("coupling") {
+        match read_coupling(&root.table("coupling")) {
+            Some(c) => d.coupling = c,
+            None => ok = false,
+        }
+    }
+    if has("model") {
+        d.model = read_model(&root.table("model"));
+    }
+    if has("load_cases") || has("vehicle") {
+        match read_load_cases(&root, Some(&d.vehicle)) {
+            Some(l) => d.load_cases = l,
+            None => ok = false,
+        }
+    }
+    if has("planetary") {
+        match read_planetary(&root.table("planetary")) {
+            Some(p) => d.planetary = p,
+            None => ok = false,
+        }
+    }
+    if has("basic_rack") {
+        d.basic_rack = read_basic_rack(&root.table("basic_rack"));
+    }
+    if has("module_sizing") {
+        match read_module_sizing(&root.table("module_sizing")) {
+            Some(m) => d.module_sizing = m,
+            None => ok = false,
+        }
+    }
+    if has("materials") {
+        match read_materials(&root.table("materials")) {
+            Some(m) => d.materials = m,
+            None => ok = false,
+        }
+    }
+    if has("rating") || has("planetary") {
+        match read_rating(&root.table("rating"), d.planetary.planets) {
+            Some(r) => d.rating = r,
+            None => ok = false,
+        }
+    }
+    for (name, dev, slot) in [
+        ("clutch_1", Device::Clutch1, &mut d.clutch_1),
+        ("clutch_2", Device::Clutch2, &mut d.clutch_2),
+        ("brake_1", Device::Brake1, &mut d.brake_1),
+    ] {
+        if has(name) {
+            match read_device(&root.table(name), dev) {
+                Some(x) => *slot = x,
+                None => ok = false,
+            }
+        }
+    }
+    if has("propulsion_motor") || has("steering_motor") {
+        d.notes = [("propulsion_motor", &d.propulsion_motor), ("steering_motor", &d.steering_motor)]
+            .iter()
+            .flat_map(|(n, m)| motor_notes(n, m))
+            .collect();
+    }
+    let (problems, defaulted) = reader.into_parts();
+    // The re-read sections' defaults replace theirs in the base's list, in file order.
+    let reread = |k: &str| {
+        let top = k.split(['.', '[', ' ']).next().unwrap_or("");
+        has(top) || (top == "load_cases" && has("vehicle")) || (top == "rating" && has("planetary"))
+    };
+    if !crate::quiet() {
+        let mut all: Vec<String> = base.defaulted.iter().filter(|k| !reread(k)).cloned().collect();
+        all.extend(defaulted);
+        let order = |k: &String| TOP_SECTIONS.iter().position(|s| k.starts_with(s)).unwrap_or(usize::MAX);
+        all.sort_by_key(order);
+        d.defaulted = all;
+    }
+    if ok && problems.is_empty() { Ok(d) } else { Err(DesignError::Invalid { path: path.to_string(), problems }) }
+}
+
 fn read_design(root: &Section) -> Option<Design> {
     let meta = root.table("design");
     let name = meta.string_or("name", "unnamed design");
@@ -1100,7 +1233,13 @@ fn read_materials(s: &Section) -> Option<MaterialChoice> {
         }
         None => Vec::new(),
     };
-    let all = catalogue(&extra);
+    let owned;
+    let all: &[crate::rating::materials::Material] = if extra.is_empty() {
+        crate::rating::materials::bundled()
+    } else {
+        owned = catalogue(&extra);
+        &owned
+    };
     let names: Vec<&str> = all.iter().map(|m| m.name.as_str()).collect();
     let pick = |key: &'static str| {
         let Some(name) = s.string_opt(key) else {

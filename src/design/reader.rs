@@ -335,7 +335,7 @@ impl<'r, 't> Section<'r, 't> {
         choices: &[&'static str],
         default: Option<&'static str>,
     ) -> Option<&'static str> {
-        let allowed = choices.iter().map(|c| format!("\"{c}\"")).collect::<Vec<_>>().join(", ");
+        let allowed = || choices.iter().map(|c| format!("\"{c}\"")).collect::<Vec<_>>().join(", ");
         match self.get(key) {
             Some(Value::String(s)) => match choices.iter().find(|c| **c == s.as_str()) {
                 Some(c) => Some(c),
@@ -344,7 +344,7 @@ impl<'r, 't> Section<'r, 't> {
                     let hint = nearest(s, choices.iter().copied())
                         .map(|n| format!("; did you mean \"{n}\"?"))
                         .unwrap_or_default();
-                    self.reader.problem(self.key(key), Some(&v), format!("allowed {allowed}{hint}"));
+                    self.reader.problem(self.key(key), Some(&v), format!("allowed {}{hint}", allowed()));
                     default
                 }
             },
@@ -352,7 +352,7 @@ impl<'r, 't> Section<'r, 't> {
                 self.reader.problem(
                     self.key(key),
                     Some(v),
-                    format!("expected one of {allowed}, found {}", type_name(v)),
+                    format!("expected one of {}, found {}", allowed(), type_name(v)),
                 );
                 default
             }
@@ -362,7 +362,7 @@ impl<'r, 't> Section<'r, 't> {
                     Some(d)
                 }
                 None => {
-                    self.reader.problem(self.key(key), None, format!("missing; one of {allowed} is required"));
+                    self.reader.problem(self.key(key), None, format!("missing; one of {} is required", allowed()));
                     None
                 }
             },

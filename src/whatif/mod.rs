@@ -386,6 +386,14 @@ pub fn run(spec: SweepSpec) -> Result<Sweep, crate::error::Error> {
             return Err(bad(&v.key, p.message.clone()).into());
         }
     }
+    // The base design, validated whole once; each variant re-reads only its varied sections.
+    let base_design = design::from_table(path, &base, dir).map_err(crate::error::Error::from)?;
+    let changed: Vec<String> = variations
+        .iter()
+        .map(|v| v.key.split(['.', '[']).next().unwrap_or("").to_string())
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
     let start = Instant::now();
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
@@ -412,7 +420,7 @@ pub fn run(spec: SweepSpec) -> Result<Sweep, crate::error::Error> {
         }
         let d = match set_err {
             Some(e) => Err(DesignError::Syntax { path: path.to_string(), message: e }),
-            None => design::from_table(path, &t, dir),
+            None => design::from_table_partial(path, &t, dir, &base_design, &changed),
         };
         (shown, d)
     };
