@@ -98,3 +98,29 @@ fn eq_8_reproduces_the_papers_module_with_stated_assumptions() {
     let ka = s.ranges.iter().find(|r| r.factor == "application_factor").unwrap();
     assert!((ka.low - 1.293).abs() < 1e-3 && (ka.high - 2.525).abs() < 1e-3, "{ka:?}");
 }
+
+#[test]
+fn ring_form_diameter_from_a_shaper_cutter_by_hand() {
+    // With planetary.ring_cutter_teeth = 25 (x0 = 0, tip 1.25 m_n above its pitch circle, the
+    // ring's basic rack dedendum): the cutter meets the ring at α_t = 20.6790° (x0 + x_ring = 0);
+    // r_b0 = 25 · 2.59259 · cos α_t / 2 = 30.3195, r_a0 = 32.4074 + 3.125 = 35.5324 mm;
+    // the cutter tip reaches √(r_a0² − r_b0²) − r_b0 tan α_t = 6.0919 mm beyond the pitch point
+    // on the line of action; the ring's r_b = 110.3630, so its form circle is
+    // d_Ff = 2 √(r_b² + (r_b tan α_t + 6.0919)²) = 241.293 mm. The planet's tip (r_a = 50.4630,
+    // r_b = 44.8729) reaches √(r_a² − r_b²) − r_b tan α_t = 6.148 mm beyond the pitch point:
+    // d_Nf = 2 √(110.3630² + (110.3630 tan α_t + 6.148)²) = 240.543 mm, inside the form
+    // circle, so contact stays on the ring's involute.
+    let text = common::ngw_text().replacen(
+        "ring_tip_correction = \"handbook\"",
+        "ring_tip_correction = \"handbook\"\nring_cutter_teeth = 25",
+        1,
+    );
+    let a = coupler_design::analyse(coupler_design::design::parse("t.toml", &text).unwrap());
+    let g = a.gear_stage.chosen.unwrap().gear_set.unwrap();
+    let ff = g.ring.root_form_diameter_mm.unwrap();
+    assert!((ff - 241.293).abs() < 1e-3, "{ff}");
+    let c = g.conditions.iter().find(|c| c.name == "contact on the involute: ring in planet–ring").unwrap();
+    assert!(c.pass, "{}", c.detail);
+    let nf = g.planet_ring.active_root_diameters_mm[1];
+    assert!((nf - 240.543).abs() < 1e-3, "{nf}");
+}
