@@ -504,7 +504,9 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         let curve_f = life::bending_curve(class);
         let t_f = life::position(&curve_f, g.load_cycles);
         let yd_ref = iso6336_3::y_delta_rel_t(rho_p, form.q_s);
-        let yd_st = iso6336_3::y_delta_rel_t_static(class, y_s, g.material.yield_strength_mpa);
+        // The static value matters only below the endurance knee.
+        let yd_st =
+            if t_f < 1.0 { iso6336_3::y_delta_rel_t_static(class, y_s, g.material.yield_strength_mpa) } else { yd_ref };
         // Limited life: each of Y_δrelT, Y_RrelT, Y_X runs log-linearly from its static to its
         // reference value (ISO 6336-3:2006 clause 10).
         let interp = |st: f64, rf: f64| st * pow_life(rf / st, t_f);
