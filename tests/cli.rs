@@ -219,3 +219,71 @@ fn json_contract_of_loads_and_check() {
         assert!(!out.split(|c: char| !c.is_alphanumeric()).any(|w| w == "NaN" || w == "inf"));
     }
 }
+
+#[test]
+fn json_contract_of_the_gear_set_ratings_and_devices() {
+    let (_, out, _) = run_in(&common::root(), &["check", "designs/ngw.toml", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let g = &v["gear_set"];
+    for k in ["ratio", "normal_module_mm", "helix_angle_deg", "center_distance_mm", "planets"] {
+        assert!(g[k].is_number(), "gear_set.{k}");
+    }
+    for k in ["sun", "planet", "ring"] {
+        assert!(g["teeth"][k].is_u64(), "teeth.{k}");
+        for f in [
+            "reference_diameter_mm",
+            "base_diameter_mm",
+            "tip_diameter_mm",
+            "root_diameter_mm",
+            "face_width_mm",
+            "profile_shift",
+        ] {
+            assert!(g["gears"][k][f].is_number(), "gears.{k}.{f}");
+        }
+    }
+    for k in ["calculated_mm", "chosen_mm"] {
+        assert!(g["module_sizing"][k].is_number(), "module_sizing.{k}");
+    }
+    assert_eq!(g["module_sizing"]["governing_load_case"], "0.5 B dynamic");
+    for m in ["sun_planet", "planet_ring"] {
+        for f in ["working_pressure_angle_deg", "contact_ratio_alpha", "contact_ratio_beta"] {
+            assert!(g["meshes"][m][f].is_number(), "meshes.{m}.{f}");
+        }
+    }
+    let ratings = v["ratings"].as_array().unwrap();
+    // 10 load cases × 2 sides × 2 meshes × 2 gears.
+    assert_eq!(ratings.len(), 80);
+    for r in ratings {
+        assert!(r["mesh"] == "sun_planet" || r["mesh"] == "planet_ring");
+        assert!(["sun", "planet", "ring"].contains(&r["gear"].as_str().unwrap()));
+        for f in ["sigma_h_mpa", "sigma_hp_mpa", "s_h", "sigma_f_mpa", "sigma_fp_mpa", "s_f"] {
+            assert!(r[f].is_number(), "{f}");
+        }
+        for f in ["k_v", "k_h_beta", "z_h", "y_f"] {
+            assert!(r["factors"][f].is_number(), "factors.{f}");
+        }
+        assert!(r["load_case"].is_string());
+    }
+    for d in ["clutch_1", "clutch_2", "brake_1"] {
+        let x = &v["devices"][d];
+        for f in ["static_torque_nm", "dynamic_torque_nm", "service_factor"] {
+            assert!(x[f].is_number(), "{d}.{f}");
+        }
+        for f in [
+            "outer_diameter_mm",
+            "inner_diameter_mm",
+            "friction_surfaces",
+            "axial_force_n",
+            "max_pressure_mpa",
+            "envelope_diameter_mm",
+            "envelope_length_mm",
+        ] {
+            assert!(x["design"][f].is_number(), "{d}.design.{f}");
+        }
+        for f in ["slip_time_s", "energy_j", "temperature_rise_k"] {
+            assert!(x["engagement"][f].is_number(), "{d}.engagement.{f}");
+        }
+        assert!(x["catalogue_choice"].is_object() || x["catalogue_choice"].is_null());
+        assert!(x["pass"].is_boolean());
+    }
+}
