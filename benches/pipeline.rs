@@ -69,9 +69,11 @@ fn main() {
             }
             samples.push(s.elapsed().as_secs_f64() / n as f64);
         }
+        let fastest = samples.iter().copied().fold(f64::INFINITY, f64::min);
         println!(
-            "one mesh rating (every ISO 6336 factor, contact and bending, both gears): median {:.2} µs",
-            median(samples) * 1e6
+            "one mesh rating (every ISO 6336 factor, contact and bending, both gears): median {:.2} µs, fastest sample {:.2} µs",
+            median(samples) * 1e6,
+            fastest * 1e6
         );
         let s = Instant::now();
         let n = 500;
