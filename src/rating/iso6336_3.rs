@@ -4,7 +4,6 @@
 //! (2006 edition, 9), relative notch sensitivity Y_δrelT (11), relative surface factor Y_RrelT
 //! (12), size factor Y_X (13).
 
-use crate::gears::involute::inv;
 use crate::rating::materials::IsoClass;
 
 /// Y_F, Y_S and the root geometry behind them.
@@ -65,10 +64,11 @@ pub struct ExternalInput {
 /// Y_F and Y_S of an external gear, load at the outer point of single tooth contact
 /// (ISO 6336-3:2006 Eqs. (3)–(17)).
 pub fn external(i: &ExternalInput) -> RootForm {
+    // Each angle's sine and cosine once: this runs for every gear of every mesh rated.
     let m = i.m_n;
-    let e = std::f64::consts::PI / 4.0 * m
-        - i.h_fp * i.alpha_n.tan()
-        - (1.0 - i.alpha_n.sin()) * i.rho_fp / i.alpha_n.cos(); // Eq. (11), s_pr = 0
+    let (sa, ca) = i.alpha_n.sin_cos();
+    let ta = sa / ca;
+    let e = std::f64::consts::PI / 4.0 * m - i.h_fp * ta - (1.0 - sa) * i.rho_fp / ca; // Eq. (11), s_pr = 0
     let g = i.rho_fp / m - i.h_fp / m + i.x; // Eq. (12)
     let h = 2.0 / i.z_n * (std::f64::consts::FRAC_PI_2 - e / m) - std::f64::consts::PI / 3.0; // Eq. (13)
     // ϑ = 2G/z_n tan ϑ − H (Eq. (14)), solved by Newton's method on
@@ -76,33 +76,39 @@ pub fn external(i: &ExternalInput) -> RootForm {
     let mut th = std::f64::consts::PI / 6.0;
     let c = 2.0 * g / i.z_n;
     for _ in 0..50 {
-        let f = th - c * th.tan() + h;
-        let df = 1.0 - c / th.cos().powi(2);
+        let (st, ct) = th.sin_cos();
+        let f = th - c * st / ct + h;
+        let df = 1.0 - c / (ct * ct);
         let step = f / df;
         th -= step;
         if step.abs() < 1e-14 {
             break;
         }
     }
-    let s_fn = m * (i.z_n * (std::f64::consts::PI / 3.0 - th).sin() + 3f64.sqrt() * (g / th.cos() - i.rho_fp / m)); // Eq. (5)
-    let rho_f = m * (i.rho_fp / m + 2.0 * g * g / (th.cos() * (i.z_n * th.cos().powi(2) - 2.0 * g))); // Eq. (6)
+    let (st, ct) = th.sin_cos();
+    // sin(π/3 − ϑ), cos(π/3 − ϑ) from sin ϑ, cos ϑ.
+    let (s60, c60) = (0.75f64.sqrt(), 0.5);
+    let sin_60_th = s60 * ct - c60 * st;
+    let cos_60_th = c60 * ct + s60 * st;
+    let s_fn = m * (i.z_n * sin_60_th + 3f64.sqrt() * (g / ct - i.rho_fp / m)); // Eq. (5)
+    let rho_f = m * (i.rho_fp / m + 2.0 * g * g / (ct * (i.z_n * ct * ct - 2.0 * g))); // Eq. (6)
     // Virtual spur gear and the outer point of single tooth contact (Eqs. (7)–(10)).
     let d_n = m * i.z_n;
-    let d_bn = d_n * i.alpha_n.cos();
+    let d_bn = d_n * ca;
     let d_an = d_n + i.d_a - i.d;
-    let eps_an = i.eps_alpha / i.beta_b.cos().powi(2);
-    let p = std::f64::consts::PI * i.d * i.beta.cos() * i.alpha_n.cos() / i.z * (eps_an - 1.0);
+    let cbb = i.beta_b.cos();
+    let eps_an = i.eps_alpha / (cbb * cbb);
+    let p = std::f64::consts::PI * i.d * i.beta.cos() * ca / i.z * (eps_an - 1.0);
     let d_en = 2.0 * (((0.25 * d_an * d_an - 0.25 * d_bn * d_bn).sqrt() - p).powi(2) + 0.25 * d_bn * d_bn).sqrt(); // Eq. (8)
-    let alpha_en = (d_bn / d_en).acos();
-    let gamma_e = (0.5 * std::f64::consts::PI + 2.0 * i.x * i.alpha_n.tan()) / i.z_n + inv(i.alpha_n) - inv(alpha_en); // Eq. (10)
+    let x = d_bn / d_en;
+    let alpha_en = x.acos();
+    let inv_en = (1.0 - x * x).sqrt() / x - alpha_en; // inv α_en = tan α_en − α_en
+    let gamma_e = (0.5 * std::f64::consts::PI + 2.0 * i.x * ta) / i.z_n + (ta - i.alpha_n) - inv_en; // Eq. (10)
     let alpha_fen = alpha_en - gamma_e;
-    let h_fe = 0.5
-        * m
-        * ((gamma_e.cos() - gamma_e.sin() * alpha_fen.tan()) * d_en / m
-            - i.z_n * (std::f64::consts::PI / 3.0 - th).cos()
-            - g / th.cos()
-            + i.rho_fp / m); // Eq. (4)
-    let y_f = (6.0 * h_fe / m * alpha_fen.cos()) / ((s_fn / m).powi(2) * i.alpha_n.cos()); // Eq. (3)
+    let (sg, cg) = gamma_e.sin_cos();
+    let (sf, cf) = alpha_fen.sin_cos();
+    let h_fe = 0.5 * m * ((cg - sg * sf / cf) * d_en / m - i.z_n * cos_60_th - g / ct + i.rho_fp / m); // Eq. (4)
+    let y_f = (6.0 * h_fe / m * cf) / ((s_fn / m).powi(2) * ca); // Eq. (3)
     RootForm {
         y_f,
         y_s: y_s(s_fn, h_fe, rho_f),

@@ -267,7 +267,7 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let line = f_t * k_a * k_gamma / b;
     let mut c_prime = c_th * 0.8 * 1.0 * c_b * beta.cos(); // Eq. (63), C_M = 0.8, C_R = 1 (solid blanks)
     if line < 100.0 {
-        c_prime *= (line / 100.0).powf(0.25); // Eq. (63) for F_t K_A / b < 100 N/mm
+        c_prime *= (line / 100.0).sqrt().sqrt(); // Eq. (63) for F_t K_A / b < 100 N/mm: (w/100)^0.25
         c.notes.push(Cow::Borrowed(
             "line load F_t K_A K_γ / b below 100 N/mm: c' reduced by (w/100)^0.25 (ISO 6336-1:2006 Eq. (63))",
         ));
@@ -442,11 +442,11 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let y_beta = c.put("y_beta", iso6336_3::y_beta(eps_b, beta * DEG_PER_RAD));
     let y_eps = c.put("y_eps", iso6336_3::y_eps(eps_a, beta_b));
 
-    let mut gears = Vec::new();
+    let mut gears: [GearRating; 2] = [empty(), empty()];
     for (idx, g) in [&p.g1, &p.g2].into_iter().enumerate() {
         let which = if idx == 0 { "pinion" } else { "wheel" };
         let mut f = c.factors.with_room(32);
-        let mut notes = Vec::new();
+        let notes = &mut c.notes;
         let inv_g = &g.gear.involute;
         let class = g.material.iso_class;
         // Work hardening: a through-hardened gear against a surface-hardened mate.
@@ -463,11 +463,10 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         } else {
             1.0
         };
-        let z_w = gear_put("z_w", zw_raw, g.overrides, &mut f, &mut notes, which);
-        let z_x = gear_put("z_x", iso6336_2::z_x(class, m_n), g.overrides, &mut f, &mut notes, which);
+        let z_w = gear_put("z_w", zw_raw, g.overrides, &mut f, notes, which);
+        let z_x = gear_put("z_x", iso6336_2::z_x(class, m_n), g.overrides, &mut f, notes, which);
         let curve_h = life::contact_curve(class);
-        let z_nt =
-            gear_put("z_nt", life::factor(&curve_h, g.load_cycles, p.beyond), g.overrides, &mut f, &mut notes, which);
+        let z_nt = gear_put("z_nt", life::factor(&curve_h, g.load_cycles, p.beyond), g.overrides, &mut f, notes, which);
         // Limited life: Z_L Z_v Z_R (and Z_X) run from 1 at the static limb to their reference
         // values at the knee, log-linearly (ISO 6336-2:2006 clause 10).
         let t_h = life::position(&curve_h, g.load_cycles);
@@ -498,8 +497,8 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         f.insert("h_fe_mm", form.h_fe_mm);
         f.insert("rho_f_mm", form.rho_f_mm);
         f.insert("q_s", form.q_s);
-        let y_f = gear_put("y_f", form.y_f, g.overrides, &mut f, &mut notes, which);
-        let y_s = gear_put("y_s", form.y_s, g.overrides, &mut f, &mut notes, which);
+        let y_f = gear_put("y_f", form.y_f, g.overrides, &mut f, notes, which);
+        let y_s = gear_put("y_s", form.y_s, g.overrides, &mut f, notes, which);
         let rho_p = iso6336_3::slip_layer_mm(class, g.material.yield_strength_mpa);
         let curve_f = life::bending_curve(class);
         let t_f = life::position(&curve_f, g.load_cycles);
@@ -510,25 +509,24 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         // Limited life: each of Y_δrelT, Y_RrelT, Y_X runs log-linearly from its static to its
         // reference value (ISO 6336-3:2006 clause 10).
         let interp = |st: f64, rf: f64| st * pow_life(rf / st, t_f);
-        let y_delta = gear_put("y_delta_rel_t", interp(yd_st, yd_ref), g.overrides, &mut f, &mut notes, which);
+        let y_delta = gear_put("y_delta_rel_t", interp(yd_st, yd_ref), g.overrides, &mut f, notes, which);
         let y_r = gear_put(
             "y_r_rel_t",
             interp(1.0, iso6336_3::y_r_rel_t(class, g.root_rz_um)),
             g.overrides,
             &mut f,
-            &mut notes,
+            notes,
             which,
         );
-        let y_x = gear_put("y_x", interp(1.0, iso6336_3::y_x(class, m_n)), g.overrides, &mut f, &mut notes, which);
-        let y_nt =
-            gear_put("y_nt", life::factor(&curve_f, g.load_cycles, p.beyond), g.overrides, &mut f, &mut notes, which);
-        let y_st = gear_put("y_st", 2.0, g.overrides, &mut f, &mut notes, which);
+        let y_x = gear_put("y_x", interp(1.0, iso6336_3::y_x(class, m_n)), g.overrides, &mut f, notes, which);
+        let y_nt = gear_put("y_nt", life::factor(&curve_f, g.load_cycles, p.beyond), g.overrides, &mut f, notes, which);
+        let y_st = gear_put("y_st", 2.0, g.overrides, &mut f, notes, which);
         let y_m = gear_put(
             "y_m",
             if g.alternating_bending { p.alternating_factor } else { 1.0 },
             g.overrides,
             &mut f,
-            &mut notes,
+            notes,
             which,
         );
         let sigma_f0 = f_t / (b * m_n) * y_f * y_s * y_beta * y_eps; // ISO 6336-3:2006 Eq. (2)
@@ -537,8 +535,7 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
         let s_f = sigma_f_lim_part / sigma_f;
         let sigma_fp = sigma_f_lim_part / p.s_min.1; // Eq. (3)
         f.insert("sigma_f0_mpa", sigma_f0);
-        c.notes.extend(notes);
-        gears.push(GearRating {
+        gears[idx] = GearRating {
             sigma_h_mpa: sigma_h,
             sigma_hp_mpa: sigma_hp,
             s_h,
@@ -546,11 +543,9 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
             sigma_fp_mpa: sigma_fp,
             s_f,
             factors: f,
-        });
+        };
     }
-    let g2r = gears.pop().unwrap_or_else(empty);
-    let g1r = gears.pop().unwrap_or_else(empty);
-    PairRating { mesh_factors: c.factors, gears: [g1r, g2r], notes: c.notes }
+    PairRating { mesh_factors: c.factors, gears, notes: c.notes }
 }
 
 /// Y_F, Y_S and the root geometry of gear `idx` (0 pinion, 1 wheel) of a pair, by ISO 6336-3:2006
@@ -598,7 +593,7 @@ pub fn root_form(p: &PairInput, idx: usize) -> iso6336_3::RootForm {
 
 /// x^t for a life-curve position t in [0, 1], without a pow call at either end.
 fn pow_life(x: f64, t: f64) -> f64 {
-    if t >= 1.0 {
+    if t >= 1.0 || x == 1.0 {
         x
     } else if t <= 0.0 {
         1.0
@@ -615,6 +610,6 @@ fn empty() -> GearRating {
         sigma_f_mpa: 0.0,
         sigma_fp_mpa: 0.0,
         s_f: 0.0,
-        factors: Factors::new(),
+        factors: Factors::default(),
     }
 }
