@@ -5,6 +5,7 @@
 //! no misalignment inputs to compute it from (a public implementation that computes it gets
 //! 1.2002, 3.5 % off); K_Fβ is computed from it.
 
+use approx::assert_relative_eq;
 use coupler_design::gears::involute::{GearSpec, Involute};
 use coupler_design::gears::mesh::{CutGear, Mesh, rack_root_form_diameter_mm};
 use coupler_design::rating::life::BeyondEndurance;
@@ -182,4 +183,30 @@ fn runs_as_a_design_of_its_own() {
     }
     within("Z_H", v["mesh_factors"]["z_h"].as_f64().unwrap(), num(&e["zone_factor_z_h"]), 0.005);
     within("K_v", v["mesh_factors"]["k_v"].as_f64().unwrap(), num(&e["dynamic_factor_k_v"]), 0.01);
+}
+
+#[test]
+fn overrides_take_effect_and_say_so() {
+    // The example's K_Hβ = 1.16 is given as a mesh override; give the wheel's Y_F as a gear
+    // override too. σ_F0 = F_t/(b m_n) Y_F Y_S Y_β Y_ε (ISO 6336-3:2006 Eq. (2)), so the wheel's
+    // σ_F must scale by exactly Y_F(given) / Y_F(computed) and nothing else may move.
+    let plain = pair();
+    let computed = rate_pair(&plain);
+    let y_f_computed = computed.gears[1].factors["y_f"];
+    let mut given = Overrides::new();
+    given.insert("y_f".into(), 2.5);
+    let wheel_overrides: &'static Overrides = Box::leak(Box::new(given));
+    let mut p = pair();
+    p.g2.overrides = wheel_overrides;
+    let out = rate_pair(&p);
+    assert_eq!(out.mesh_factors["k_h_beta"], 1.16);
+    assert!(out.notes.iter().any(|n| n.starts_with("k_h_beta = 1.16 given (computed ")), "{:?}", out.notes);
+    assert_eq!(out.gears[1].factors["y_f"], 2.5);
+    let note = format!("wheel: y_f = 2.5 given (computed {y_f_computed:.5})");
+    assert!(out.notes.iter().any(|n| *n == note), "{note} not in {:?}", out.notes);
+    assert!(!out.notes.iter().any(|n| n.starts_with("pinion: y_f")), "{:?}", out.notes);
+    let ratio = out.gears[1].sigma_f_mpa / computed.gears[1].sigma_f_mpa;
+    assert_relative_eq!(ratio, 2.5 / y_f_computed, max_relative = 1e-12);
+    assert_eq!(out.gears[0].sigma_f_mpa, computed.gears[0].sigma_f_mpa);
+    assert_eq!(out.gears[1].sigma_h_mpa, computed.gears[1].sigma_h_mpa);
 }

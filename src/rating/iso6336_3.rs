@@ -73,19 +73,24 @@ pub fn external(i: &ExternalInput) -> RootForm {
     let h = 2.0 / i.z_n * (std::f64::consts::FRAC_PI_2 - e / m) - std::f64::consts::PI / 3.0; // Eq. (13)
     // ϑ = 2G/z_n tan ϑ − H (Eq. (14)), solved by Newton's method on
     // f(ϑ) = ϑ − 2G/z_n tan ϑ + H, f'(ϑ) = 1 − 2G/(z_n cos² ϑ), from π/6.
+    // Newton converges quadratically: once a step is below 1e-9 rad the error left is of the
+    // order of its square, far below f64 resolution, so the loop stops there and carries sin ϑ
+    // and cos ϑ across that last step to second order instead of evaluating them again.
     let mut th = std::f64::consts::PI / 6.0;
     let c = 2.0 * g / i.z_n;
+    let (mut st, mut ct) = th.sin_cos();
     for _ in 0..50 {
-        let (st, ct) = th.sin_cos();
         let f = th - c * st / ct + h;
         let df = 1.0 - c / (ct * ct);
         let step = f / df;
         th -= step;
-        if step.abs() < 1e-14 {
+        if step.abs() < 1e-9 {
+            let half_sq = 0.5 * step * step;
+            (st, ct) = (st * (1.0 - half_sq) - ct * step, ct * (1.0 - half_sq) + st * step);
             break;
         }
+        (st, ct) = th.sin_cos();
     }
-    let (st, ct) = th.sin_cos();
     // sin(π/3 − ϑ), cos(π/3 − ϑ) from sin ϑ, cos ϑ.
     let (s60, c60) = (0.75f64.sqrt(), 0.5);
     let sin_60_th = s60 * ct - c60 * st;

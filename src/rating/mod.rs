@@ -21,43 +21,68 @@ use crate::units::DEG_PER_RAD;
 use life::BeyondEndurance;
 use materials::{IsoClass, Material};
 
-/// Factors by their snake_case symbol, in the order they were computed (results). A small
-/// vector rather than a map: a rating fills some 40 of them per gear, and keeping them cheap is
-/// what lets a sweep rate hundreds of thousands of meshes.
+/// Factors by their snake_case symbol, in the order they were computed (results). Two small
+/// vectors (symbols, values) rather than a map or a vector of pairs: a rating fills 36 mesh
+/// factors and 18 of each gear's own, and keeping each allocation under the allocator's
+/// thread-cache size (1 KiB in glibc) is what lets a sweep rate hundreds of thousands of meshes.
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct Factors(Vec<(&'static str, f64)>);
+pub struct Factors {
+    names: Vec<&'static str>,
+    values: Vec<f64>,
+}
+
+/// Mesh-level factors a pair rating records (counted in `rate_pair`), and each gear's own.
+const MESH_FACTORS: usize = 36;
+const GEAR_FACTORS: usize = 18;
 
 impl Factors {
     /// An empty set.
     pub fn new() -> Self {
-        Factors(Vec::with_capacity(48))
+        Self::with_capacity(MESH_FACTORS)
+    }
+
+    fn with_capacity(n: usize) -> Self {
+        Factors { names: Vec::with_capacity(n), values: Vec::with_capacity(n) }
     }
 
     /// Records a factor; each symbol is recorded once per rating.
+    #[inline]
     pub fn insert(&mut self, name: &'static str, value: f64) {
-        self.0.push((name, value));
+        self.names.push(name);
+        self.values.push(value);
     }
 
     /// A copy with room for `more` factors, so that adding a gear's own does not reallocate.
     pub fn with_room(&self, more: usize) -> Self {
-        let mut v = Vec::with_capacity(self.0.len() + more);
-        v.extend_from_slice(&self.0);
-        Factors(v)
+        let mut f = Self::with_capacity(self.names.len() + more);
+        f.names.extend_from_slice(&self.names);
+        f.values.extend_from_slice(&self.values);
+        f
+    }
+
+    /// How many factors are recorded.
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    /// True when none is recorded.
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
     }
 
     /// The value of `name`, if recorded.
     pub fn get(&self, name: &str) -> Option<&f64> {
-        self.0.iter().find(|(k, _)| *k == name).map(|(_, v)| v)
+        self.names.iter().position(|k| *k == name).map(|i| &self.values[i])
     }
 
     /// Symbols in the order recorded.
     pub fn keys(&self) -> impl Iterator<Item = &'static str> + '_ {
-        self.0.iter().map(|(k, _)| *k)
+        self.names.iter().copied()
     }
 
     /// (symbol, value) pairs in the order recorded.
     pub fn iter(&self) -> impl Iterator<Item = (&'static str, &f64)> + '_ {
-        self.0.iter().map(|(k, v)| (*k, v))
+        self.names.iter().copied().zip(self.values.iter())
     }
 }
 
@@ -71,8 +96,8 @@ impl std::ops::Index<&str> for Factors {
 impl Serialize for Factors {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeMap;
-        let mut m = s.serialize_map(Some(self.0.len()))?;
-        for (k, v) in &self.0 {
+        let mut m = s.serialize_map(Some(self.len()))?;
+        for (k, v) in self.iter() {
             m.serialize_entry(k, v)?;
         }
         m.end()
@@ -199,38 +224,52 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     /// Records a factor, taking the design's override when there is one.
+    #[inline(always)]
     fn put(&mut self, name: &'static str, computed: f64) -> f64 {
-        let given = if self.overrides.is_empty() { None } else { self.overrides.get(name) };
-        let v = match given {
-            Some(o) => {
-                self.notes.push(format!("{name} = {o} given (computed {computed:.5})").into());
-                *o
-            }
-            None => computed,
+        let v = if self.overrides.is_empty() {
+            computed
+        } else {
+            overridden(name, computed, self.overrides, &mut self.notes, None)
         };
         self.factors.insert(name, v);
         v
     }
 }
 
+/// Records one of a gear's factors, taking the design's override when there is one.
+#[inline(always)]
 fn gear_put(
     name: &'static str,
     computed: f64,
     overrides: &Overrides,
     factors: &mut Factors,
     notes: &mut Vec<Cow<'static, str>>,
-    which: &str,
+    which: &'static str,
 ) -> f64 {
-    let given = if overrides.is_empty() { None } else { overrides.get(name) };
-    let v = match given {
+    let v = if overrides.is_empty() { computed } else { overridden(name, computed, overrides, notes, Some(which)) };
+    factors.insert(name, v);
+    v
+}
+
+/// The design's value of `name` if it gives one (with a note saying so), else `computed`. Kept
+/// out of line: most ratings override nothing, and the fast path above stays a test and a push.
+#[cold]
+#[inline(never)]
+fn overridden(
+    name: &'static str,
+    computed: f64,
+    overrides: &Overrides,
+    notes: &mut Vec<Cow<'static, str>>,
+    which: Option<&'static str>,
+) -> f64 {
+    match overrides.get(name) {
         Some(o) => {
-            notes.push(format!("{which}: {name} = {o} given (computed {computed:.5})").into());
+            let prefix = which.map(|w| format!("{w}: ")).unwrap_or_default();
+            notes.push(format!("{prefix}{name} = {o} given (computed {computed:.5})").into());
             *o
         }
         None => computed,
-    };
-    factors.insert(name, v);
-    v
+    }
 }
 
 /// Rates one pair (ISO 6336-1/-2/-3:2006, method B).
@@ -445,7 +484,7 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let mut gears: [GearRating; 2] = [empty(), empty()];
     for (idx, g) in [&p.g1, &p.g2].into_iter().enumerate() {
         let which = if idx == 0 { "pinion" } else { "wheel" };
-        let mut f = c.factors.with_room(32);
+        let mut f = c.factors.with_room(GEAR_FACTORS);
         let notes = &mut c.notes;
         let inv_g = &g.gear.involute;
         let class = g.material.iso_class;
