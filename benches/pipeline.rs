@@ -12,6 +12,10 @@ use std::time::Instant;
 
 use coupler_design::whatif::{self, Objective, SweepSpec};
 
+/// The allocator the binary uses (src/main.rs), so that in-process figures match it.
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]

@@ -1,5 +1,9 @@
 //! Profiling helper: the whole pipeline on designs/ngw.toml, from its parsed table, many times
 //! (`valgrind --tool=callgrind target/release/examples/profile_analyse 50`).
+/// The allocator the binary uses (src/main.rs).
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml")).unwrap();
     let table = coupler_design::design::parse_toml("designs/ngw.toml", &text).unwrap();

@@ -1,5 +1,9 @@
 //! Profiling helper: rates the sun–planet mesh of the paper's stage in its 2 B case many times
 //! (`valgrind --tool=callgrind target/release/examples/profile_rating 2000`).
+/// The allocator the binary uses (src/main.rs).
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml")).unwrap();
     let design = coupler_design::design::parse("designs/ngw.toml", &text).unwrap();
