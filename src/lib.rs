@@ -31,8 +31,9 @@ thread_local! {
     static QUIET: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
-/// Whether the pipeline skips its explanatory texts (check details, notes) on this thread: the
-/// what-if workers set it, as a sweep ranks on numbers and re-runs the variants it reports.
+/// Whether the pipeline skips its explanatory texts (check names and details, notes) on this
+/// thread: the what-if workers set it, as a sweep ranks on numbers and re-runs the variants it
+/// reports.
 pub fn quiet() -> bool {
     QUIET.with(|q| q.get())
 }
@@ -61,7 +62,7 @@ use vehicle::steering::{self, LoadCase};
 /// One pass or fail judgement of the verdict.
 #[derive(Debug, Clone, Serialize)]
 pub struct Check {
-    /// What is checked.
+    /// What is checked (empty in a quiet run, see [`quiet`]).
     pub name: String,
     /// Whether it passes.
     pub pass: bool,
@@ -153,7 +154,7 @@ pub fn analyse(design: Design) -> Analysis {
                 c.inner.unmet_power_kw
             )
         };
-        checks.push(Check { name: format!("traction demand met: {}", c.name), pass: c.met(), detail });
+        checks.push(Check { name: detail!("traction demand met: {}", c.name), pass: c.met(), detail });
     }
     let gear_stage = teeth::select(&design, sun_load(&couplings));
     match &gear_stage.chosen {
@@ -162,7 +163,7 @@ pub fn analyse(design: Design) -> Analysis {
             if let Some(g) = &c.gear_set {
                 for cond in &g.conditions {
                     checks.push(Check {
-                        name: format!("gear set: {}", cond.name),
+                        name: detail!("gear set: {}", cond.name),
                         pass: cond.pass,
                         detail: cond.detail.clone(),
                     });
@@ -183,7 +184,7 @@ pub fn analyse(design: Design) -> Analysis {
         for g in &r.governing {
             let mesh = if g.mesh == "sun_planet" { "sun–planet" } else { "planet–ring" };
             checks.push(Check {
-                name: format!("contact: {} in {mesh}", g.gear),
+                name: detail!("contact: {} in {mesh}", g.gear),
                 pass: g.s_h >= r.min_safety.0,
                 detail: detail!(
                     "S_H = {:.3} >= {} ({}; σ_H = {:.1}, σ_HP = {:.1} N/mm²)",
@@ -195,7 +196,7 @@ pub fn analyse(design: Design) -> Analysis {
                 ),
             });
             checks.push(Check {
-                name: format!("bending: {} in {mesh}", g.gear),
+                name: detail!("bending: {} in {mesh}", g.gear),
                 pass: g.s_f >= r.min_safety.1,
                 detail: detail!(
                     "S_F = {:.3} >= {} ({}; σ_F = {:.1}, σ_FP = {:.1} N/mm²)",
@@ -217,7 +218,7 @@ pub fn analyse(design: Design) -> Analysis {
         ("brake 1", &device_results.brake_1),
     ] {
         for c in &r.checks {
-            checks.push(Check { name: format!("{name}: {}", c.name), pass: c.pass, detail: c.detail.clone() });
+            checks.push(Check { name: detail!("{name}: {}", c.name), pass: c.pass, detail: c.detail.clone() });
         }
     }
     let r0_m = steering::r0_m(&design);
@@ -319,12 +320,12 @@ pub fn analyse_pair(d: design::pair::PairDesign) -> PairAnalysis {
     let mut checks = Vec::new();
     for (name, g) in [("pinion", &r.gears[0]), ("wheel", &r.gears[1])] {
         checks.push(Check {
-            name: format!("contact: {name}"),
+            name: detail!("contact: {name}"),
             pass: g.s_h >= d.min_safety.0,
             detail: format!("S_H = {:.4} >= {}", g.s_h, d.min_safety.0),
         });
         checks.push(Check {
-            name: format!("bending: {name}"),
+            name: detail!("bending: {name}"),
             pass: g.s_f >= d.min_safety.1,
             detail: format!("S_F = {:.4} >= {}", g.s_f, d.min_safety.1),
         });

@@ -138,3 +138,33 @@ fn a_variant_read_in_part_equals_the_whole_file_read_again() {
         assert_eq!(document(&analyse(part), "f"), document(&analyse(whole), "f"), "{key}");
     }
 }
+
+#[test]
+fn a_quiet_run_gives_the_same_verdicts_without_the_texts() {
+    // The sweep workers run quiet: every check must be judged the same way, on the same
+    // numbers; a text (name, detail) is either the same or left empty, and the failures a
+    // sweep reports are run again to name them.
+    use coupler_design::{analyse, design, with_quiet};
+    let text = common::ngw_text();
+    let d = design::parse("designs/ngw.toml", &text).unwrap();
+    let loud = analyse(d.clone());
+    let quiet = with_quiet(|| analyse(d));
+    assert_eq!(loud.checks.len(), quiet.checks.len());
+    for (l, q) in loud.checks.iter().zip(&quiet.checks) {
+        assert_eq!(l.pass, q.pass, "{}", l.name);
+        assert!(!l.name.is_empty());
+        // Every name is formatted from a load case, tooth condition, device or gear, and so
+        // skipped, except the one fixed text "gear set: built".
+        let expected = if l.name == "gear set: built" { l.name.as_str() } else { "" };
+        assert_eq!(q.name, expected, "{}", l.name);
+        assert!(q.detail.is_empty() || q.detail == l.detail, "{}: {:?}", l.name, q.detail);
+    }
+    // The paper's design fails some checks (docs/paper-differences.md), so the comparison above
+    // covers failing verdicts too.
+    assert!(!loud.pass() && !quiet.pass());
+    let (lr, qr) = (loud.rating.unwrap(), quiet.rating.unwrap());
+    assert_eq!(lr.governing.len(), qr.governing.len());
+    for (l, q) in lr.governing.iter().zip(&qr.governing) {
+        assert_eq!((l.s_h, l.s_f), (q.s_h, q.s_f));
+    }
+}
