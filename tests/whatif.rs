@@ -116,7 +116,11 @@ fn varying_the_ratio_unfixes_the_teeth() {
 fn a_variant_read_in_part_equals_the_whole_file_read_again() {
     // The sweep re-reads only the varied sections; the analysis must not differ from reading
     // the whole varied file.
-    use coupler_design::{analyse, design, report::json::document, whatif::set_key};
+    use coupler_design::{
+        analyse, design,
+        report::json::document,
+        whatif::{set_key, variant_table},
+    };
     let text = common::ngw_text();
     let base_table = design::parse_toml("designs/ngw.toml", &text).unwrap();
     let dir = root().join("designs");
@@ -133,9 +137,16 @@ fn a_variant_read_in_part_equals_the_whole_file_read_again() {
         let mut t = base_table.clone();
         set_key(&mut t, key, value.clone()).unwrap();
         let whole = design::from_table("designs/ngw.toml", &t, &dir).unwrap();
-        let top = key.split(['.', '[']).next().unwrap().to_string();
-        let part = design::from_table_partial("designs/ngw.toml", &t, &dir, &base, &[top]).unwrap();
-        assert_eq!(document(&analyse(part), "f"), document(&analyse(whole), "f"), "{key}");
+        let top = vec![key.split(['.', '[']).next().unwrap().to_string()];
+        let part = design::from_table_partial("designs/ngw.toml", &t, &dir, &base, &top).unwrap();
+        let whole_doc = document(&analyse(whole), "f");
+        assert_eq!(document(&analyse(part), "f"), whole_doc, "{key}");
+        // As the sweep does it: only the sections the variant re-reads are cloned and set
+        // (the vehicle brings the load cases, the planetary stage the rating).
+        let mut sub = variant_table(&base_table, &top);
+        set_key(&mut sub, key, value.clone()).unwrap();
+        let part = design::from_table_partial("designs/ngw.toml", &sub, &dir, &base, &top).unwrap();
+        assert_eq!(document(&analyse(part), "f"), whole_doc, "{key} from the variant's sections");
     }
 }
 

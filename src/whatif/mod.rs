@@ -125,6 +125,20 @@ fn round_clean(x: f64) -> f64 {
     (x * mag).round() / mag
 }
 
+/// The part of the base table that a variant changing the top-level sections `changed` must
+/// hold for `design::from_table_partial`: those sections, with the load cases when the vehicle
+/// changes and the rating when the planetary stage does (the sections it re-reads with them).
+/// Cloning this part rather than the whole file is what a variant costs before it is read.
+pub fn variant_table(base: &toml::Table, changed: &[String]) -> toml::Table {
+    let has = |s: &str| changed.iter().any(|c| c == s);
+    base.iter()
+        .filter(|(k, _)| {
+            has(k) || (k.as_str() == "load_cases" && has("vehicle")) || (k.as_str() == "rating" && has("planetary"))
+        })
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect()
+}
+
 /// Sets a dotted key (with `[i]` indices) in a TOML table, creating tables on the way.
 pub fn set_key(table: &mut toml::Table, key: &str, value: Value) -> Result<(), String> {
     let parts: Vec<&str> = key.split('.').collect();
@@ -400,8 +414,9 @@ pub fn run(spec: SweepSpec) -> Result<Sweep, crate::error::Error> {
     let finished = AtomicBool::new(false);
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(total.max(1));
     let keep_failures = 20;
+    let variant_base = variant_table(&base, &changed);
     let variant = |i: usize| -> (Vec<String>, Result<Design, DesignError>) {
-        let mut t = base.clone();
+        let mut t = variant_base.clone();
         let mut rest = i;
         let mut shown = Vec::with_capacity(variations.len());
         let mut set_err = None;
