@@ -10,15 +10,15 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use cli::{Cli, Command, Format};
+use coupler_design::error::{Error, UsageError};
+use coupler_design::whatif::{self, Objective};
+use coupler_design::{analyse, design, report};
+use std::io::IsTerminal;
 
 /// mimalloc rather than the system allocator: a sweep allocates and frees each variant's
 /// results on two threads, and glibc's malloc took a third of its instructions (callgrind).
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
-use coupler_design::error::{Error, UsageError};
-use coupler_design::whatif::{self, Objective};
-use coupler_design::{analyse, design, report};
-use std::io::IsTerminal;
 
 fn run(cli: Cli) -> Result<ExitCode, Error> {
     match cli.command {

@@ -22,16 +22,17 @@ use life::BeyondEndurance;
 use materials::{IsoClass, Material};
 
 /// Factors by their snake_case symbol, in the order they were computed (results). Two small
-/// vectors (symbols, values) rather than a map or a vector of pairs: a rating fills 36 mesh
-/// factors and 18 of each gear's own, and keeping each allocation under the allocator's
-/// thread-cache size (1 KiB in glibc) is what lets a sweep rate hundreds of thousands of meshes.
+/// vectors (symbols, values) rather than a map or a vector of pairs: a rating fills some 36 mesh
+/// factors and 18 of each gear's own, and a few small allocations per rating, each sized once,
+/// are what let a sweep rate hundreds of thousands of meshes.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Factors {
     names: Vec<&'static str>,
     values: Vec<f64>,
 }
 
-/// Mesh-level factors a pair rating records (counted in `rate_pair`), and each gear's own.
+/// Room for the mesh-level factors a pair rating records (counted in `rate_pair`), and for each
+/// gear's own: capacities only, more simply grow the vectors.
 const MESH_FACTORS: usize = 36;
 const GEAR_FACTORS: usize = 18;
 
