@@ -33,13 +33,13 @@ pub struct Factors {
 
 /// Room for the mesh-level factors a pair rating records (counted in `rate_pair`), and for each
 /// gear's own: capacities only, more simply grow the vectors.
-const MESH_FACTORS: usize = 36;
-const GEAR_FACTORS: usize = 18;
+const MESH_FACTOR_ROOM: usize = 36;
+const GEAR_FACTOR_ROOM: usize = 18;
 
 impl Factors {
     /// An empty set.
     pub fn new() -> Self {
-        Self::with_capacity(MESH_FACTORS)
+        Self::with_capacity(MESH_FACTOR_ROOM)
     }
 
     fn with_capacity(n: usize) -> Self {
@@ -485,7 +485,7 @@ pub fn rate_pair(p: &PairInput) -> PairRating {
     let mut gears: [GearRating; 2] = [empty(), empty()];
     for (idx, g) in [&p.g1, &p.g2].into_iter().enumerate() {
         let which = if idx == 0 { "pinion" } else { "wheel" };
-        let mut f = c.factors.with_room(GEAR_FACTORS);
+        let mut f = c.factors.with_room(GEAR_FACTOR_ROOM);
         let notes = &mut c.notes;
         let inv_g = &g.gear.involute;
         let class = g.material.iso_class;
