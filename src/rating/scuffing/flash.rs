@@ -214,7 +214,7 @@ fn friction(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<String>)
 
 /// The flash temperature along the path of contact of one mesh at one load case.
 struct FlashAlong<'a> {
-    path: Path,
+    path: &'a Path,
     /// μ_m X_M v^0.5 / a^0.25 of Eq. (A.5).
     scale: f64,
     common: &'a Common,
@@ -232,26 +232,114 @@ impl FlashAlong<'_> {
     }
 
     /// The sum of θ_fl over the [`STEPS`] midpoints from Γ_A to Γ_E, and θ_fl's maximum with its
-    /// Γ over the midpoints and the ends themselves (the maximum is often at A or E).
-    fn scan(&mut self, ga: f64, ge: f64) -> (f64, f64, f64) {
+    /// Γ over the midpoints and the ends themselves (the maximum is often at A or E). X_Γ and
+    /// X_G at each point depend on the mesh's geometry only and come from [`Geometric`], made
+    /// once per mesh; θ_fl is the product of [`FlashAlong::at`] in the same order, so the same
+    /// bits.
+    fn scan(&mut self, points: &[AlongPoint]) -> (f64, f64, f64) {
         let mut sum = 0.0;
-        let (mut max_t, mut max_g) = (f64::NEG_INFINITY, ge);
-        for i in 0..STEPS {
-            let g = ga + (ge - ga) * (i as f64 + 0.5) / STEPS as f64;
-            let t = self.at(g).3;
+        let (mut max_t, mut max_g) = (f64::NEG_INFINITY, self.path.ge);
+        let (mid, ends) = points.split_at(STEPS);
+        for p in mid {
+            let t = self.theta_at(p);
             sum += t;
             if t > max_t {
-                (max_t, max_g) = (t, g);
+                (max_t, max_g) = (t, p.gamma);
             }
         }
-        for g in [ga, ge] {
-            let t = self.at(g).3;
+        for p in ends {
+            let t = self.theta_at(p);
             if t > max_t {
-                (max_t, max_g) = (t, g);
+                (max_t, max_g) = (t, p.gamma);
             }
         }
         (sum, max_t, max_g)
     }
+
+    /// θ_fl at a point whose X_Γ and X_G are known: [`FlashAlong::at`]'s last product.
+    #[inline(always)]
+    fn theta_at(&mut self, p: &AlongPoint) -> f64 {
+        let xj = self.path.approach_factor(p.gamma);
+        self.scale * xj * p.x_geo * self.load_power.at(p.x_gamma)
+    }
+}
+
+/// One point of the scan with its load-independent factors: Γ, X_Γ and X_G = X_αβ X_BE-form(Γ).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct AlongPoint {
+    gamma: f64,
+    x_gamma: f64,
+    x_geo: f64,
+}
+
+/// The scan's [`STEPS`] midpoints and its two ends (Γ_A, Γ_E) with their X_Γ and X_G: what
+/// the scan takes from the mesh's geometry alone, the same at every load case of the mesh (a
+/// stage's 18 load cases walk the same path). Kept by the exact bits of everything it is
+/// computed from ([`Geometric::key`]), so a kept one is what computing it again would give.
+#[derive(Debug, Clone, PartialEq)]
+struct Geometric {
+    key: [u64; 12],
+    points: Vec<AlongPoint>,
+}
+
+impl Geometric {
+    /// What [`Path::load_sharing`] and [`super::Shape::at`] read, and X_αβ, bit for bit; the
+    /// load-case fields of [`Path`] (the tip relief's term of X_J, which drives) are not in it.
+    fn key(path: &Path, c: &Common) -> [u64; 12] {
+        let sh = &path.shape;
+        [
+            path.ga.to_bits(),
+            path.ge.to_bits(),
+            path.rho_c1.to_bits(),
+            path.p_bt.to_bits(),
+            path.eps_alpha.to_bits(),
+            path.eps_beta.to_bits(),
+            path.x_but_end.to_bits(),
+            path.ramp_width.to_bits(),
+            sh.ua.to_bits(),
+            sh.front.to_bits(),
+            u64::from(sh.internal),
+            c.x_alpha_beta.to_bits(),
+        ]
+    }
+
+    /// Computes the points (the Γ of each as the scan always took it).
+    fn new(path: &Path, c: &Common) -> Self {
+        let (ga, ge) = (path.ga, path.ge);
+        let point =
+            |g: f64| AlongPoint { gamma: g, x_gamma: path.load_sharing(g), x_geo: c.x_alpha_beta * path.shape.at(g) };
+        let mut points = Vec::with_capacity(STEPS + 2);
+        points.extend((0..STEPS).map(|i| point(ga + (ge - ga) * (i as f64 + 0.5) / STEPS as f64)));
+        points.extend([point(ga), point(ge)]);
+        Geometric { key: Self::key(path, c), points }
+    }
+}
+
+/// How many meshes' [`Geometric`] a thread keeps (a planetary stage has two meshes, a pair one).
+const GEOMETRIC_KEPT: usize = 4;
+
+thread_local! {
+    /// The [`Geometric`] of the last few meshes scanned on this thread, newest last.
+    static GEOMETRIC: std::cell::RefCell<Vec<Geometric>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// `f` on the [`Geometric`] of `path` and `c`: the one kept when its key is theirs, else a new
+/// one (kept, the oldest dropped beyond [`GEOMETRIC_KEPT`]).
+fn with_geometric<T>(path: &Path, c: &Common, f: impl FnOnce(&Geometric) -> T) -> T {
+    let key = Geometric::key(path, c);
+    GEOMETRIC.with_borrow_mut(|kept| {
+        let i = match kept.iter().position(|g| g.key == key) {
+            Some(i) => i,
+            None => {
+                if kept.len() >= GEOMETRIC_KEPT {
+                    kept.remove(0);
+                }
+                kept.push(Geometric::new(path, c));
+                kept.len() - 1
+            }
+        };
+        f(&kept[i])
+    })
 }
 
 /// Γ of the named points A, B, C, D, E (B and D where single contact exists, C where the pitch
@@ -285,11 +373,15 @@ pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<String>)
     ));
     // X_mp = (1 + n_p)/2 for a pinion meshing with n_p gears at once (Eq. (23)).
     let x_mp = 0.5 * (1.0 + f64::from(m.pinion_meshes.max(1)));
-    let [ga, ge] = c.gamma_a_e;
     let scale = mu_m * c.x_m * m.v_m_s.sqrt() / m.center_distance_mm.powf(0.25);
     let path = Path::new(m, c, c_eff);
-    let mut along = FlashAlong { path, scale, common: c, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
-    let (sum, max_t, max_g) = along.scan(ga, ge);
+    let (sum, max_t, max_g) = with_geometric(&path, c, |geo| {
+        let mut along =
+            FlashAlong { path: &path, scale, common: c, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
+        along.scan(&geo.points)
+    });
+    let mut along =
+        FlashAlong { path: &path, scale, common: c, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
     // θ_flm, the mean over the path (Eq. (24)); θ_M = θ_oil + X_S 0.47 X_mp θ_flm (Eq. (22)).
     let theta_flm = sum / STEPS as f64;
     let theta_m = lub.oil_temperature_c + s.x_s * 0.47 * x_mp * theta_flm;
@@ -320,5 +412,126 @@ pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<String>)
         s_b,
         s_b_min: s.min_safety_flash,
         points,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rating::scuffing::{Lubricant, common};
+
+    /// The KISSsoft helical pair of tests/validation_kisssoft_scuffing.rs (its report's inputs).
+    fn mesh() -> ScuffingMesh {
+        ScuffingMesh {
+            mesh: crate::ids::RatedMesh::Pair,
+            teeth: [24.0, 95.0],
+            alpha_t: 20.284f64.to_radians(),
+            alpha_wt: 22.856f64.to_radians(),
+            beta: 10f64.to_radians(),
+            beta_b: 9.391f64.to_radians(),
+            center_distance_mm: 861.0,
+            base_diameters_mm: [320.026, 1266.770],
+            tip_diameters_mm: [380.747, 1395.376],
+            face_width_mm: 360.0,
+            eps_beta: 1.421,
+            v_m_s: 20.83,
+            f_t_n: 240064.4,
+            k: [1.25, 1.0, 1.092, 1.150, 1.069],
+            c_gamma_alpha: 18.632,
+            tip_relief_um: 2.0,
+            e_r_mpa: 206000.0 / (1.0 - 0.3 * 0.3),
+            b_m: [13.78, 13.78],
+            ra_um: 0.6,
+            rz_um: 4.8,
+            pinion_drives: true,
+            pinion_meshes: 1,
+        }
+    }
+
+    fn settings() -> Settings {
+        Settings {
+            edition: Edition::Tr2000,
+            lubricant: Lubricant {
+                nu40_mm2_s: 220.0,
+                nu100_mm2_s: 19.0,
+                density_15c_kg_m3: 880.0,
+                oil_temperature_c: 80.0,
+                fzg_load_stage: 14,
+                base_factor_x_l: 1.0,
+            },
+            x_s: 1.0,
+            x_w: 1.0,
+            x_w_rel: 1.0,
+            min_safety_flash: 2.0,
+            min_safety_integral: 1.8,
+        }
+    }
+
+    /// The scan as it was before the path's geometry was kept: every factor computed at each
+    /// point by [`FlashAlong::at`]. Returns (θ_flm, θ_fl max, Γ of max).
+    fn direct(m: &ScuffingMesh, s: &Settings) -> (f64, f64, f64) {
+        let c = common(m, s);
+        let (_, _, mu_m) = friction(m, s, &c, &mut Vec::new());
+        let c_eff = m.k[0] * m.f_t_n / (m.face_width_mm * m.c_gamma_alpha);
+        let scale = mu_m * c.x_m * m.v_m_s.sqrt() / m.center_distance_mm.powf(0.25);
+        let path = Path::new(m, &c, c_eff);
+        let mut along =
+            FlashAlong { path: &path, scale, common: &c, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
+        let [ga, ge] = c.gamma_a_e;
+        let mut sum = 0.0;
+        let (mut max_t, mut max_g) = (f64::NEG_INFINITY, ge);
+        for i in 0..STEPS {
+            let g = ga + (ge - ga) * (i as f64 + 0.5) / STEPS as f64;
+            let t = along.at(g).3;
+            sum += t;
+            if t > max_t {
+                (max_t, max_g) = (t, g);
+            }
+        }
+        for g in [ga, ge] {
+            let t = along.at(g).3;
+            if t > max_t {
+                (max_t, max_g) = (t, g);
+            }
+        }
+        (sum / STEPS as f64, max_t, max_g)
+    }
+
+    #[test]
+    fn kept_path_geometry_gives_the_direct_scan_bit_for_bit() {
+        // Meshes that differ in one geometric input each (each changes a field of the key),
+        // and load cases on the same geometry (which reuse it), rated in turn more often than
+        // GEOMETRIC_KEPT holds: every result is the direct scan's, to the bit. A key that
+        // missed a field would hand one mesh another's X_Γ or X_G and fail here.
+        let base = mesh();
+        let mut meshes = vec![base];
+        meshes.push(ScuffingMesh { eps_beta: 0.0, ..base }); // spur load sharing
+        meshes.push(ScuffingMesh { eps_beta: 0.6, ..base }); // the interpolated form
+        meshes.push(ScuffingMesh { beta_b: 20f64.to_radians(), ..base }); // ramp width
+        meshes.push(ScuffingMesh { alpha_wt: 23.5f64.to_radians(), ..base }); // X_αβ, ρ_C1
+        meshes.push(ScuffingMesh { tip_diameters_mm: [382.0, 1395.376], ..base }); // Γ_E, ε_α
+        meshes.push(ScuffingMesh { teeth: [24.0, 96.0], ..base }); // u
+        meshes.push(ScuffingMesh { pinion_drives: false, ..base }); // X_J's side (not geometry)
+        meshes.push(ScuffingMesh { f_t_n: 150000.0, k: [1.0, 1.0, 1.05, 1.2, 1.1], ..base }); // a load case
+        let s = settings();
+        for round in 0..2 {
+            for (k, m) in meshes.iter().enumerate() {
+                let c = common(m, &s);
+                let f = rate(m, &s, &c, &mut Vec::new());
+                let (flm, max_t, max_g) = direct(m, &s);
+                let what = format!("round {round}, mesh {k}");
+                assert_eq!(f.theta_flm_k.to_bits(), flm.to_bits(), "{what}: θ_flm {} against {flm}", f.theta_flm_k);
+                assert_eq!(f.gamma_of_max.to_bits(), max_g.to_bits(), "{what}: Γ of max");
+                assert_eq!(f.theta_b_max_c.to_bits(), (f.theta_m_c + max_t).to_bits(), "{what}: θ_Bmax");
+            }
+        }
+        // The meshes differ: no two give the same mean flash temperature (the test would not
+        // tell a wrong reuse from a right one otherwise).
+        let flm: Vec<u64> = meshes.iter().map(|m| direct(m, &s).0.to_bits()).collect();
+        for i in 0..flm.len() {
+            for j in 0..i {
+                assert_ne!(flm[i], flm[j], "meshes {i} and {j} give the same θ_flm");
+            }
+        }
     }
 }
