@@ -147,7 +147,12 @@ impl Involute {
     /// Virtual number of teeth z_n = z / (cos² β_b cos β) (ISO 21771 Eq. (13)).
     pub fn virtual_teeth(&self) -> f64 {
         let bb = self.base_helix_angle_deg / DEG_PER_RAD;
-        f64::from(self.spec.teeth) / (bb.cos().powi(2) * self.beta().cos())
+        self.virtual_teeth_with(bb.cos(), self.beta().cos())
+    }
+
+    /// [`Involute::virtual_teeth`] with cos β_b and cos β already found (the same bits).
+    pub fn virtual_teeth_with(&self, cos_beta_b: f64, cos_beta: f64) -> f64 {
+        f64::from(self.spec.teeth) / (cos_beta_b.powi(2) * cos_beta)
     }
 
     /// Base tangent length W_k over k teeth and the span count k, for an external gear

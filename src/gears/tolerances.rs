@@ -173,11 +173,51 @@ pub fn iso1328_1995(d_mm: f64, m_n_mm: f64, b_mm: f64, alpha_t: f64, grade: u32)
     iso1328_1995_at(d, m, b, alpha_t, grade)
 }
 
+/// The three tolerances of ISO 1328-1:1995 the rating takes (K_v, K_Hα and K_Hβ), µm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct RatingTolerances {
+    /// Base pitch f_pb = f_pt cos α_t.
+    pub f_pb_um: f64,
+    /// Profile form f_fα.
+    pub profile_form_f_f_alpha_um: f64,
+    /// Total helix F_β.
+    pub total_helix_f_beta_um: f64,
+}
+
+/// [`iso1328_1995`]'s f_pb, f_fα and F_β alone, with cos α_t already found: the rating's, by
+/// the same formulas (the same bits), without the six values it does not take.
+pub(crate) fn iso1328_1995_rating(d_mm: f64, m_n_mm: f64, b_mm: f64, cos_alpha_t: f64, grade: u32) -> RatingTolerances {
+    let (d, _) = range_mean(d_mm, &D_RANGES_MM);
+    let (m, _) = range_mean(m_n_mm, &M_RANGES_MM);
+    let (b, _) = range_mean(b_mm, &B_RANGES_MM);
+    let q = grade_step(grade);
+    RatingTolerances {
+        f_pb_um: f_pt_1995(d, m, q) * cos_alpha_t, // ISO/TR 10064-1:1992: f_pb = f_pt cos α_t
+        profile_form_f_f_alpha_um: f_f_alpha_1995(d, m, q),
+        total_helix_f_beta_um: f_beta_1995(d, b, q),
+    }
+}
+
+/// f_pt at the range means and grade step q (ISO 1328-1:1995 Eq. (1)).
+fn f_pt_1995(d: f64, m: f64, q: f64) -> f64 {
+    round_tolerance_um((0.3 * (m + 0.4 * d.sqrt()) + 4.0) * q) // ISO 1328-1:1995 Eq. (1)
+}
+
+/// f_fα at the range means and grade step q (ISO 1328-1:1995 Eq. (5)).
+fn f_f_alpha_1995(d: f64, m: f64, q: f64) -> f64 {
+    round_tolerance_um((2.5 * m.sqrt() + 0.17 * d.sqrt() + 0.5) * q) // ISO 1328-1:1995 Eq. (5)
+}
+
+/// F_β at the range means and grade step q (ISO 1328-1:1995 Eq. (7)).
+fn f_beta_1995(d: f64, b: f64, q: f64) -> f64 {
+    round_tolerance_um((0.1 * d.sqrt() + 0.63 * b.sqrt() + 4.2) * q) // ISO 1328-1:1995 Eq. (7)
+}
+
 /// ISO 1328-1:1995 at the range means d, m, b.
 fn iso1328_1995_at(d: f64, m: f64, b: f64, alpha_t: f64, grade: u32) -> Iso1328_1995 {
     let q = grade_step(grade);
     let r = |v5: f64| round_tolerance_um(v5 * q);
-    let f_pt = r(0.3 * (m + 0.4 * d.sqrt()) + 4.0); // ISO 1328-1:1995 Eq. (1)
+    let f_pt = f_pt_1995(d, m, q); // ISO 1328-1:1995 Eq. (1)
     let f_p = 0.3 * m + 1.25 * d.sqrt() + 7.0; // ISO 1328-1:1995 Eq. (3)
     let f_ffb = r(0.07 * d.sqrt() + 0.45 * b.sqrt() + 3.0); // ISO 1328-1:1995 Eq. (9)
     Iso1328_1995 {
@@ -185,9 +225,9 @@ fn iso1328_1995_at(d: f64, m: f64, b: f64, alpha_t: f64, grade: u32) -> Iso1328_
         f_pb_um: f_pt * alpha_t.cos(), // ISO/TR 10064-1:1992: f_pb = f_pt cos α_t
         cumulative_pitch_f_p_um: r(f_p),
         total_profile_f_alpha_um: r(3.2 * m.sqrt() + 0.22 * d.sqrt() + 0.7), // ISO 1328-1:1995 Eq. (4)
-        profile_form_f_f_alpha_um: r(2.5 * m.sqrt() + 0.17 * d.sqrt() + 0.5), // ISO 1328-1:1995 Eq. (5)
+        profile_form_f_f_alpha_um: f_f_alpha_1995(d, m, q),                  // ISO 1328-1:1995 Eq. (5)
         profile_slope_f_h_alpha_um: r(2.0 * m.sqrt() + 0.14 * d.sqrt() + 0.5), // ISO 1328-1:1995 Eq. (6)
-        total_helix_f_beta_um: r(0.1 * d.sqrt() + 0.63 * b.sqrt() + 4.2),    // ISO 1328-1:1995 Eq. (7)
+        total_helix_f_beta_um: f_beta_1995(d, b, q),                         // ISO 1328-1:1995 Eq. (7)
         helix_form_f_f_beta_um: f_ffb,
         helix_slope_f_h_beta_um: f_ffb, // ISO 1328-1:1995 Eq. (9): f_Hβ = f_fβ
         runout_f_r_um: r(0.8 * f_p),    // ISO 1328-2:1997 Annex B
@@ -242,6 +282,27 @@ mod tests {
         }
         // f_pb = 14 cos 20.284° = 13.132 (the report prints 13.10: 0.25 % apart, see docs/validation.md).
         assert_relative_eq!(p.f_pb_um, 13.132, epsilon = 1e-3);
+    }
+
+    #[test]
+    fn the_ratings_three_tolerances_are_the_whole_sets_bit_for_bit() {
+        // iso1328_1995_rating computes only f_pb, f_fα and F_β: over diameters, modules and
+        // face widths across (and outside) every range and all grades, each is the value of
+        // the whole set to the bit (a formula changed in one place and not the other fails).
+        for d in [3.0, 5.0, 20.0, 36.0, 74.0, 125.0, 400.0, 1500.0, 12000.0] {
+            for m in [0.3, 0.5, 2.0, 3.5, 6.0, 16.0, 40.0, 80.0] {
+                for b in [2.0, 4.0, 20.0, 36.0, 250.0, 1200.0] {
+                    for grade in 1..=12 {
+                        let at = 20.6f64.to_radians();
+                        let whole = iso1328_1995(d, m, b, at, grade);
+                        let lean = iso1328_1995_rating(d, m, b, at.cos(), grade);
+                        assert_eq!(lean.f_pb_um.to_bits(), whole.f_pb_um.to_bits(), "f_pb at {d} {m} {b} Q{grade}");
+                        assert_eq!(lean.profile_form_f_f_alpha_um.to_bits(), whole.profile_form_f_f_alpha_um.to_bits());
+                        assert_eq!(lean.total_helix_f_beta_um.to_bits(), whole.total_helix_f_beta_um.to_bits());
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -61,10 +61,12 @@ pub struct ExternalInput {
     pub m_n: f64,
     /// α_n, rad.
     pub alpha_n: f64,
-    /// β, rad.
-    pub beta: f64,
-    /// β_b, rad.
-    pub beta_b: f64,
+    /// sin α_n, cos α_n.
+    pub sin_cos_alpha_n: (f64, f64),
+    /// cos β.
+    pub cos_beta: f64,
+    /// cos β_b.
+    pub cos_beta_b: f64,
     /// x.
     pub x: f64,
     /// d, d_a, mm.
@@ -84,7 +86,7 @@ pub struct ExternalInput {
 pub(crate) fn external(i: &ExternalInput) -> RootForm {
     // Each angle's sine and cosine once: this runs for every gear of every mesh rated.
     let m = i.m_n;
-    let (sa, ca) = i.alpha_n.sin_cos();
+    let (sa, ca) = i.sin_cos_alpha_n;
     let ta = sa / ca;
     let e = std::f64::consts::PI / 4.0 * m - i.h_fp * ta - (1.0 - sa) * i.rho_fp / ca; // Eq. (11), s_pr = 0
     let g = i.rho_fp / m - i.h_fp / m + i.x; // Eq. (12)
@@ -119,9 +121,9 @@ pub(crate) fn external(i: &ExternalInput) -> RootForm {
     let d_n = m * i.z_n;
     let d_bn = d_n * ca;
     let d_an = d_n + i.d_a - i.d;
-    let cbb = i.beta_b.cos();
+    let cbb = i.cos_beta_b;
     let eps_an = i.eps_alpha / (cbb * cbb);
-    let p = std::f64::consts::PI * i.d * i.beta.cos() * ca / i.z * (eps_an - 1.0);
+    let p = std::f64::consts::PI * i.d * i.cos_beta * ca / i.z * (eps_an - 1.0);
     let d_en = 2.0 * (((0.25 * d_an * d_an - 0.25 * d_bn * d_bn).sqrt() - p).powi(2) + 0.25 * d_bn * d_bn).sqrt(); // Eq. (8)
     let x = d_bn / d_en;
     let alpha_en = x.acos();
@@ -571,8 +573,9 @@ mod tests {
                 z_n: z,
                 m_n: 1.0,
                 alpha_n: 20f64.to_radians(),
-                beta: 0.0,
-                beta_b: 0.0,
+                sin_cos_alpha_n: 20f64.to_radians().sin_cos(),
+                cos_beta: 1.0,
+                cos_beta_b: 1.0,
                 x: 0.0,
                 d: z,
                 d_a: z + 2.0,

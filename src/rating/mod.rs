@@ -368,7 +368,7 @@ impl Method {
     /// [`PreparedMesh::rate`]. The load-case part of `p` ([`PairInput::load`]) is not used.
     pub fn prepare(self, p: &PairInput) -> PreparedMesh {
         reuse::prepared(self, p, || match self {
-            Method::Iso6336_2006B => PreparedMesh(Prepared::Iso6336_2006B(Box::new(iso6336_2006::Mesh::new(p)))),
+            Method::Iso6336_2006B => PreparedMesh(Prepared::Iso6336_2006B(iso6336_2006::Mesh::new(p))),
         })
     }
 }
@@ -379,7 +379,7 @@ pub struct PreparedMesh(Prepared);
 
 #[derive(Debug, Clone)]
 enum Prepared {
-    Iso6336_2006B(Box<iso6336_2006::Mesh>),
+    Iso6336_2006B(iso6336_2006::Mesh),
 }
 
 impl PreparedMesh {

@@ -9,7 +9,7 @@ use std::borrow::Cow;
 use super::life_factors::{self, pow_life};
 use super::{Geometry, MeshState, Rec, Stress, resolved};
 use crate::rating::iso6336_3::{self, CutterProblem, FormMethod, InternalToothForm, RootForm};
-use crate::rating::{Factors, GearInput, PairInput, PairLoad, Symbol};
+use crate::rating::{GearInput, PairInput, PairLoad, Symbol};
 use crate::units::DEG_PER_RAD;
 
 /// One gear's load-independent bending factors.
@@ -29,7 +29,7 @@ pub(crate) struct Prepared {
 
 impl Prepared {
     /// Gear `x`'s bending factors from its tooth form `form`.
-    pub fn new(p: &PairInput, x: &GearInput, form: RootForm, g: &Geometry, over: &Factors, which: &str) -> Self {
+    pub fn new(p: &PairInput, x: &GearInput, form: RootForm, g: &Geometry, over: &super::Given, which: &str) -> Self {
         let class = x.material.iso_class;
         let y_s = resolved(over, Symbol::YS, form.y_s);
         let rho_p = iso6336_3::slip_layer_mm(class, x.material.yield_strength_mpa);
@@ -148,8 +148,9 @@ pub(crate) fn form(p: &PairInput, geo: &Geometry, idx: usize) -> RootForm {
             z_n: geo.z_n[idx],
             m_n,
             alpha_n,
-            beta: geo.beta,
-            beta_b: geo.beta_b,
+            sin_cos_alpha_n: geo.sin_cos_alpha_n,
+            cos_beta: geo.cos_beta,
+            cos_beta_b: geo.cos_beta_b,
             x: inv_g.spec.profile_shift,
             d: inv_g.reference_diameter_mm,
             d_a: g.gear.tip_diameter_mm,
@@ -164,7 +165,7 @@ pub(crate) fn form(p: &PairInput, geo: &Geometry, idx: usize) -> RootForm {
     let ra2 = 0.5 * g.gear.tip_diameter_mm.abs();
     let g2 = (ra2 * ra2 - rb2 * rb2).max(0.0).sqrt();
     let i1 = &p.g1.gear.involute;
-    let p_bt = std::f64::consts::PI * i1.transverse_module_mm * geo.alpha_t.cos();
+    let p_bt = std::f64::consts::PI * i1.transverse_module_mm * geo.cos_alpha_t;
     let s_d = g2 + (geo.eps_a - 1.0) * p_bt;
     let r_d = (rb2 * rb2 + s_d * s_d).sqrt();
     let r_f = 0.5 * g.gear.root_diameter_mm.abs();
@@ -177,14 +178,14 @@ pub(crate) fn form(p: &PairInput, geo: &Geometry, idx: usize) -> RootForm {
             // The virtual spur gears of the normal section (ISO 6336-3:2006 Eqs. (7)–(9)
             // for the internal gear): the load point (ε_αn − 1) normal base pitches from
             // the tip towards the root.
-            let cbb = geo.beta_b.cos();
-            let scale = 1.0 / (cbb * cbb * geo.beta.cos());
+            let cbb = geo.cos_beta_b;
+            let scale = 1.0 / (cbb * cbb * geo.cos_beta);
             let z_n = f64::from(inv_g.spec.teeth.unsigned_abs()) * scale;
             let r_n = 0.5 * m_n * z_n;
-            let r_bn = r_n * alpha_n.cos();
+            let r_bn = r_n * geo.sin_cos_alpha_n.1;
             let r_an = r_n - 0.5 * (inv_g.reference_diameter_mm.abs() - g.gear.tip_diameter_mm.abs());
             let eps_an = geo.eps_a / (cbb * cbb);
-            let p_bn = std::f64::consts::PI * m_n * alpha_n.cos();
+            let p_bn = std::f64::consts::PI * m_n * geo.sin_cos_alpha_n.1;
             let rho_en = (r_an * r_an - r_bn * r_bn).max(0.0).sqrt() + (eps_an - 1.0) * p_bn;
             let input = iso6336_3::InternalInput {
                 m_n,

@@ -7,7 +7,7 @@
 use std::borrow::Cow;
 
 use super::{Geometry, Rec};
-use crate::gears::tolerances::{self, Iso1328_1995};
+use crate::gears::tolerances::{self, RatingTolerances};
 use crate::rating::iso6336_1::{self, ResonanceRange};
 use crate::rating::materials::IsoClass;
 use crate::rating::{Dynamics, GearInput, GivenTolerances, PairInput, PairLoad, Resonance, Symbol};
@@ -119,7 +119,7 @@ impl Prepared {
             c_r,
             c_b,
             c_r_limited: lim1 || lim2,
-            c_prime_full_load: c_th * C_M * c_r * c_b * g.beta.cos(), // Eq. (63)
+            c_prime_full_load: c_th * C_M * c_r * c_b * g.cos_beta, // Eq. (63)
             c_gamma_ratio: 0.75 * g.eps_a + 0.25,
             z_n1,
             z_n2,
@@ -302,10 +302,10 @@ impl Prepared {
 
 /// Tolerances (ISO 1328-1:1995 `iso` of pinion and wheel at their grades, or given) of the
 /// mesh: each the larger of its two gears'.
-fn tolerances(p: &PairInput, g: &Geometry, iso: &[Iso1328_1995; 2]) -> Tolerances {
-    let cos_at = g.alpha_t.cos();
+fn tolerances(p: &PairInput, g: &Geometry, iso: &[RatingTolerances; 2]) -> Tolerances {
+    let cos_at = g.cos_alpha_t;
     // ISO/TR 10064-1: f_pb = f_pt cos α_t
-    let tol = |x: &GearInput, t: &Iso1328_1995| {
+    let tol = |x: &GearInput, t: &RatingTolerances| {
         let f_pb = x.tolerances.f_pb_um.unwrap_or_else(|| x.tolerances.f_pt_um.map_or(t.f_pb_um, |f| f * cos_at));
         (f_pb, x.tolerances.f_f_alpha_um.unwrap_or(t.profile_form_f_f_alpha_um))
     };
@@ -327,8 +327,8 @@ fn tolerances(p: &PairInput, g: &Geometry, iso: &[Iso1328_1995; 2]) -> Tolerance
 
 /// The ISO 1328-1:1995 tolerances of a gear of the mesh with reference diameter `d` at `grade`
 /// (`gears::tolerances`, which the drawing data show too).
-fn iso1328(g: &Geometry, d: f64, grade: u32) -> Iso1328_1995 {
-    tolerances::iso1328_1995(d, g.m_n, g.b, g.alpha_t, grade)
+fn iso1328(g: &Geometry, d: f64, grade: u32) -> RatingTolerances {
+    tolerances::iso1328_1995_rating(d, g.m_n, g.b, g.cos_alpha_t, grade)
 }
 
 /// The reduced mass of K_v (ISO 6336-1:2006 6.5.9), kg/mm: a planetary sun shares its mass

@@ -47,6 +47,12 @@ pub(crate) struct Geometry {
     pub b_m_n: f64,
     /// Virtual numbers of teeth z_n of pinion and wheel (ISO 6336-3:2006 Eq. (7)), once.
     pub z_n: [f64; 2],
+    /// cos α_t, cos β, cos β_b and (sin α_n, cos α_n): each found once for the steps that take
+    /// them (the tolerances, the stiffness, both tooth forms).
+    pub cos_alpha_t: f64,
+    pub cos_beta: f64,
+    pub cos_beta_b: f64,
+    pub sin_cos_alpha_n: (f64, f64),
 }
 
 impl Geometry {
@@ -58,13 +64,16 @@ impl Geometry {
         let b = p.mesh.face_width_mm;
         let m_n = i1.spec.normal_module_mm;
         let (alpha_t, beta) = (i1.alpha_t(), i1.beta());
+        let beta_b = i1.base_helix_angle_deg / DEG_PER_RAD;
+        let alpha_n = i1.spec.normal_pressure_angle_deg / DEG_PER_RAD;
+        let (cos_beta, cos_beta_b) = (beta.cos(), beta_b.cos());
         Geometry {
             internal: i2.spec.teeth < 0,
             m_n,
-            alpha_n: i1.spec.normal_pressure_angle_deg / DEG_PER_RAD,
+            alpha_n,
             alpha_t,
             beta,
-            beta_b: i1.base_helix_angle_deg / DEG_PER_RAD,
+            beta_b,
             alpha_wt: p.mesh.working_pressure_angle_deg / DEG_PER_RAD,
             z1,
             z2,
@@ -79,18 +88,47 @@ impl Geometry {
             pi_d1: std::f64::consts::PI * d1,
             d1_b: d1 * b,
             b_m_n: b * m_n,
-            z_n: [i1.virtual_teeth(), i2.virtual_teeth()],
+            z_n: [i1.virtual_teeth_with(cos_beta_b, cos_beta), i2.virtual_teeth()],
+            cos_alpha_t: alpha_t.cos(),
+            cos_beta,
+            cos_beta_b,
+            sin_cos_alpha_n: alpha_n.sin_cos(),
         }
     }
 }
 
-/// The design's overrides of one scope resolved into per-symbol slots, once per mesh.
-fn resolve(o: &Overrides) -> Factors {
-    let mut f = Factors::new();
-    for (s, v) in o {
-        f.insert(*s, *v);
+/// The design's overrides of one scope, resolved once per mesh: a mask of the symbols given and
+/// their values in the symbols' order, so that a rating tests one bit per factor and a prepared
+/// mesh holds a few values rather than a [`Factors`] array of every symbol per scope (three of
+/// them were 1.7 kB of the prepared mesh, copied when it was built).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub(crate) struct Given {
+    mask: u128,
+    values: Box<[f64]>,
+}
+
+impl Given {
+    /// The overrides `o` of one scope.
+    fn of(o: &Overrides) -> Self {
+        let mut f = Factors::new();
+        for (s, v) in o {
+            f.insert(*s, *v);
+        }
+        let mask = f.entries().fold(0u128, |m, (s, _)| m | 1u128 << s.index());
+        Given { mask, values: f.entries().map(|(_, v)| v).collect() }
     }
-    f
+
+    /// The value given for `s`, if any: its slot is the number of given symbols before it.
+    #[inline(always)]
+    pub fn value(&self, s: Symbol) -> Option<f64> {
+        let bit = 1u128 << s.index();
+        (self.mask & bit != 0).then(|| self.values[(self.mask & (bit - 1)).count_ones() as usize])
+    }
+
+    /// The given symbols and their values, in the symbols' order.
+    fn entries(&self) -> impl Iterator<Item = (Symbol, f64)> + '_ {
+        Symbol::ALL.iter().copied().filter(|s| self.mask & (1u128 << s.index()) != 0).zip(self.values.iter().copied())
+    }
 }
 
 /// Records a rating's factors and notes; a factor the design gives takes its value, with a
@@ -98,7 +136,7 @@ fn resolve(o: &Overrides) -> Factors {
 pub(crate) struct Rec<'a> {
     pub factors: &'a mut Factors,
     pub notes: &'a mut Vec<crate::check::Note>,
-    over: &'a Factors,
+    over: &'a Given,
     which: Option<&'static str>,
     /// The load-independent head of each given factor's note (see [`given_heads`]).
     heads: &'a [(Symbol, String)],
@@ -106,7 +144,7 @@ pub(crate) struct Rec<'a> {
 
 /// The head of the note of each factor `over` gives, `{which}: {s} = {o} given (computed `, made
 /// once per mesh: a load case only appends the computed value.
-fn given_heads(over: &Factors, which: Option<&'static str>) -> Vec<(Symbol, String)> {
+fn given_heads(over: &Given, which: Option<&'static str>) -> Vec<(Symbol, String)> {
     over.entries().map(|(s, o)| (s, given_head(s, o, which))).collect()
 }
 
@@ -181,7 +219,7 @@ impl Rec<'_> {
 }
 
 /// The resolved value of `s` (the design's, else `computed`), for a prepared step.
-pub(crate) fn resolved(over: &Factors, s: Symbol, computed: f64) -> f64 {
+pub(crate) fn resolved(over: &Given, s: Symbol, computed: f64) -> f64 {
     over.value(s).unwrap_or(computed)
 }
 
@@ -190,7 +228,7 @@ pub(crate) fn resolved(over: &Factors, s: Symbol, computed: f64) -> f64 {
 pub struct Mesh {
     geo: Geometry,
     /// Resolved overrides: the mesh's, the pinion's, the wheel's.
-    over: [Factors; 3],
+    over: [Given; 3],
     /// The heads of their notes, in the same order.
     heads: [Vec<(Symbol, String)>; 3],
     loads: load_factors::Prepared,
@@ -220,7 +258,7 @@ impl Mesh {
     /// Prepares the mesh of `p` (its load-case part, [`PairInput::load`], is not used).
     pub fn new(p: &PairInput) -> Self {
         let geo = Geometry::of(p);
-        let over = [resolve(p.overrides), resolve(p.g1.overrides), resolve(p.g2.overrides)];
+        let over = [Given::of(p.overrides), Given::of(p.g1.overrides), Given::of(p.g2.overrides)];
         let forms = match p.root_forms {
             Some(f) => f,
             None => [bending::form(p, &geo, 0), bending::form(p, &geo, 1)],
@@ -267,19 +305,15 @@ impl Mesh {
         [self.gears[0].bending.form, self.gears[1].bending.form]
     }
 
-    /// Rates one load case; `k_v` replaces the computed K_v (no note) when given. The result is
-    /// written in place (each gear's factors start as a copy of the mesh's), so that the
-    /// factor arrays are not moved about.
+    /// Rates one load case; `k_v` replaces the computed K_v (no note) when given. Each gear's
+    /// factors start as a copy of the mesh's, made when the mesh's are complete, so that no
+    /// factor array is zeroed only to be overwritten.
     pub fn rate(&self, load: &PairLoad, k_v: Option<f64>) -> PairRating {
-        let mut out = PairRating {
-            mesh_factors: Factors::new(),
-            gears: [empty(), empty()],
-            notes: Vec::new(),
-            resonance: Default::default(),
-        };
+        let mut mesh_factors = Factors::new();
+        let mut notes = Vec::new();
         let mut rec = Rec {
-            factors: &mut out.mesh_factors,
-            notes: &mut out.notes,
+            factors: &mut mesh_factors,
+            notes: &mut notes,
             over: &self.over[0],
             which: None,
             heads: &self.heads[0],
@@ -289,27 +323,28 @@ impl Mesh {
         // Method B has no contact ratio factor: Y_F is taken at the outer point of single tooth
         // contact, where the whole load acts (ISO 6336-3:2006 Eq. (2) carries no Y_ε).
         let y_beta = rec.put(Symbol::YBeta, self.y_beta);
-        out.resonance = loads.resonance;
+        let resonance = loads.resonance;
         let mesh = MeshState { loads, pitting, y_beta };
-        for i in 0..2 {
-            out.gears[i].factors.clone_from(&out.mesh_factors);
-            self.rate_gear(i, &mesh, load, &mut out.gears[i], &mut out.notes);
-        }
-        out
+        let gears = [
+            self.rate_gear(0, &mesh, load, &mesh_factors, &mut notes),
+            self.rate_gear(1, &mesh, load, &mesh_factors, &mut notes),
+        ];
+        PairRating { mesh_factors, gears, notes, resonance }
     }
 
-    /// One gear's contact and bending at this load case, into `out`.
+    /// One gear's contact and bending at this load case; its factors are the mesh's and its own.
     fn rate_gear(
         &self,
         i: usize,
         mesh: &MeshState,
         load: &PairLoad,
-        out: &mut GearRating,
+        mesh_factors: &Factors,
         notes: &mut Vec<crate::check::Note>,
-    ) {
+    ) -> GearRating {
         let g = &self.gears[i];
+        let mut factors = mesh_factors.clone();
         let mut rec = Rec {
-            factors: &mut out.factors,
+            factors: &mut factors,
             notes,
             over: &self.over[1 + i],
             which: Some(g.which),
@@ -319,20 +354,15 @@ impl Mesh {
         let zbd = if i == 0 { mesh.pitting.z_b } else { mesh.pitting.z_d };
         let h = g.pitting.rate(&g.life, zbd, mesh, n, self.s_min.0, &mut rec);
         let f = g.bending.rate(&g.life, &self.geo, mesh, load, n, self.s_min.1, &mut rec);
-        (out.sigma_h_mpa, out.sigma_hp_mpa, out.s_h) = (h.sigma_mpa, h.permissible_mpa, h.safety);
-        (out.sigma_f_mpa, out.sigma_fp_mpa, out.s_f) = (f.sigma_mpa, f.permissible_mpa, f.safety);
-    }
-}
-
-fn empty() -> GearRating {
-    GearRating {
-        sigma_h_mpa: 0.0,
-        sigma_hp_mpa: 0.0,
-        s_h: 0.0,
-        sigma_f_mpa: 0.0,
-        sigma_fp_mpa: 0.0,
-        s_f: 0.0,
-        factors: Factors::new(),
+        GearRating {
+            sigma_h_mpa: h.sigma_mpa,
+            sigma_hp_mpa: h.permissible_mpa,
+            s_h: h.safety,
+            sigma_f_mpa: f.sigma_mpa,
+            sigma_fp_mpa: f.permissible_mpa,
+            s_f: f.safety,
+            factors,
+        }
     }
 }
 

@@ -10,7 +10,7 @@ use super::load_factors::LoadFactors;
 use super::{Geometry, MeshState, Rec, Stress, resolved};
 use crate::rating::iso6336_2;
 use crate::rating::materials::IsoClass;
-use crate::rating::{Factors, GearInput, PairInput, PairLoad, Symbol};
+use crate::rating::{GearInput, PairInput, PairLoad, Symbol};
 
 /// The load-independent part of the mesh's pitting factors (as computed; overrides are taken
 /// when recorded, and in the products below).
@@ -47,7 +47,7 @@ pub(crate) struct MeshPitting {
 
 impl Prepared {
     /// The pitting factors that the load does not change.
-    pub fn new(p: &PairInput, g: &Geometry, over: &Factors) -> Self {
+    pub fn new(p: &PairInput, g: &Geometry, over: &super::Given) -> Self {
         let i1 = &p.g1.gear.involute;
         let i2 = &p.g2.gear.involute;
         let (m1, m2) = (p.g1.material, p.g2.material);
@@ -129,7 +129,7 @@ pub(crate) struct GearPrepared {
 
 impl GearPrepared {
     /// Z_W and Z_X of gear `x` meshing with `mate`.
-    pub fn new(x: &GearInput, mate: &GearInput, g: &Geometry, _over: &Factors) -> Self {
+    pub fn new(x: &GearInput, mate: &GearInput, g: &Geometry, _over: &super::Given) -> Self {
         let class = x.material.iso_class;
         // Work hardening: a through-hardened gear against a surface-hardened mate.
         let through_hardened = class == IsoClass::V && mate.material.iso_class != IsoClass::V;
