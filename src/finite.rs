@@ -12,6 +12,99 @@ use std::fmt;
 use serde::Serialize;
 use serde::ser;
 
+/// A result that can say whether every number it holds is finite without a walk through serde
+/// (issue 14: a sweep audits every variant, and the serde walk of the duty's bins and the
+/// stage's rating rows was most of the audit). An implementation names every field of the type
+/// (`let T { a, b, label: _ } = self`), so that a field added to the type fails to compile
+/// until it is checked or said to hold no number. Only the audit's first walk uses it, through
+/// [`audited`]; the second walk, which names the field, always takes the serde form.
+pub trait Finite {
+    /// Whether every number in `self` is finite.
+    fn is_finite(&self) -> bool;
+}
+
+impl Finite for f64 {
+    #[inline]
+    fn is_finite(&self) -> bool {
+        f64::is_finite(*self)
+    }
+}
+
+impl<T: Finite> Finite for Option<T> {
+    #[inline]
+    fn is_finite(&self) -> bool {
+        self.as_ref().is_none_or(T::is_finite)
+    }
+}
+
+impl<T: Finite> Finite for [T] {
+    #[inline]
+    fn is_finite(&self) -> bool {
+        self.iter().all(T::is_finite)
+    }
+}
+
+impl<T: Finite> Finite for Vec<T> {
+    #[inline]
+    fn is_finite(&self) -> bool {
+        self.as_slice().is_finite()
+    }
+}
+
+impl<T: Finite, const N: usize> Finite for [T; N] {
+    #[inline]
+    fn is_finite(&self) -> bool {
+        self.as_slice().is_finite()
+    }
+}
+
+impl<A: Finite, B: Finite> Finite for (A, B) {
+    #[inline]
+    fn is_finite(&self) -> bool {
+        self.0.is_finite() && self.1.is_finite()
+    }
+}
+
+/// Whether `value` was found finite when it was made: a result a sweep reuses from an earlier
+/// variant ([`crate::rating::reuse`]) is audited once, when it is computed, and carries the
+/// verdict, so the audit of each later variant that reuses it need not walk it again (issue
+/// 14). The default, "not audited", makes the audit walk the value as any other; a value
+/// holds a verdict only once it is final (nothing changes it after [`Verdict::of`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Verdict {
+    finite: bool,
+}
+
+impl Verdict {
+    /// The verdict of the audit's first walk over `value`.
+    pub fn of<T: Serialize + ?Sized>(value: &T) -> Verdict {
+        Verdict { finite: walk_is_finite(value) }
+    }
+
+    /// Whether the value was audited and every number in it was finite.
+    pub fn finite(self) -> bool {
+        self.finite
+    }
+}
+
+/// The audit's first walk over `value`: whether every number in it is finite (a sum that
+/// overflows, such as [`crate::rating::Factors`]' stand-in, counts as not).
+pub fn walk_is_finite<T: Serialize + ?Sized>(value: &T) -> bool {
+    value.serialize(&mut Audit { track: false, path: Vec::new(), found: None }).is_ok()
+}
+
+/// A field's serializer (`#[serde(serialize_with = "crate::finite::audited")]`): the field's
+/// own serde form for every serializer but the audit's first walk (the one that is not
+/// human-readable), which gets one number, NaN when [`Finite::is_finite`] says some number is
+/// not finite and 0 otherwise. The second walk then names the field from the serde form.
+pub fn audited<T: Serialize + Finite + ?Sized, S: ser::Serializer>(value: &T, s: S) -> Result<S::Ok, S::Error> {
+    if s.is_human_readable() {
+        value.serialize(s)
+    } else {
+        s.serialize_f64(if value.is_finite() { 0.0 } else { f64::NAN })
+    }
+}
+
 /// The first non-finite number found: where, and what it was.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NonFinite {
@@ -23,8 +116,7 @@ pub struct NonFinite {
 
 /// The first non-finite number in `value`, if any.
 pub(crate) fn first_non_finite<T: Serialize + ?Sized>(value: &T) -> Option<NonFinite> {
-    let mut scan = Audit { track: false, path: Vec::new(), found: None };
-    if value.serialize(&mut scan).is_ok() {
+    if walk_is_finite(value) {
         return None;
     }
     let mut a = Audit { track: true, path: Vec::new(), found: None };
@@ -350,5 +442,109 @@ mod tests {
         assert_eq!(first_non_finite(&f).unwrap().path, "k_h_beta");
         f.insert(crate::rating::Symbol::KHBeta, f64::NAN);
         assert!(first_non_finite(&f).unwrap().value.is_nan());
+    }
+
+    fn study() -> crate::Analysis {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw-study.toml");
+        let d = crate::design::parse("designs/ngw-study.toml", &std::fs::read_to_string(path).unwrap()).unwrap();
+        crate::analyse(d)
+    }
+
+    /// The path the audit names for `a`, None when it finds every number finite.
+    fn named(a: &crate::Analysis) -> Option<String> {
+        first_non_finite(a).map(|f| f.path)
+    }
+
+    #[test]
+    fn the_duty_and_the_rating_rows_are_audited_field_by_field() {
+        // The duty's bins and the stage's rating rows go through `Finite` in the first walk:
+        // a NaN or an infinity in any kind of field of them is still found, and the second
+        // walk names it as the JSON does.
+        let a = study();
+        assert_eq!(named(&a), None);
+        type Spoil = fn(&mut crate::Analysis);
+        let set: [(&str, Spoil); 12] = [
+            ("life.gears[1].flank.bins[2].damage", |a| {
+                a.life.as_mut().unwrap().gears[1].flank.bins[2].damage = f64::NAN
+            }),
+            ("life.gears[0].root.bins[0].permissible_cycles_at_safety", |a| {
+                a.life.as_mut().unwrap().gears[0].root.bins[0].permissible_cycles_at_safety = Some(f64::INFINITY)
+            }),
+            // A flattened field of the bin's load, and its S-N curve.
+            ("life.gears[2].flank.bins[1].stress_mpa", |a| {
+                a.life.as_mut().unwrap().gears[2].flank.bins[1].load.stress_mpa = f64::NAN
+            }),
+            ("life.gears[3].root.bins[0].curve.sigma_far_mpa", |a| {
+                a.life.as_mut().unwrap().gears[3].root.bins[0].load.curve.sigma_far_mpa = f64::NEG_INFINITY
+            }),
+            ("life.gears[0].flank.equivalent_safety", |a| {
+                a.life.as_mut().unwrap().gears[0].flank.equivalent_safety = Some(f64::NAN)
+            }),
+            ("life.gears[1].static_check.min_safety[1]", |a| {
+                a.life.as_mut().unwrap().gears[1].static_check.min_safety.1 = f64::NAN
+            }),
+            ("life.planet_root_both_meshes.life_h", |a| {
+                a.life.as_mut().unwrap().planet_root_both_meshes.as_mut().unwrap().life_h = Some(f64::INFINITY)
+            }),
+            ("life.spectrum.bins[0].hours", |a| a.life.as_mut().unwrap().spectrum.bins[0].hours = f64::NAN),
+            ("life.devices[0].energy_per_engagement_j", |a| {
+                a.life.as_mut().unwrap().devices[0].energy_per_engagement_j = f64::NAN
+            }),
+            ("rating.rows[5].s_f", |a| a.rating.as_mut().unwrap().rows[5].s_f = f64::NAN),
+            ("rating.rows[7].sigma_hp_mpa", |a| a.rating.as_mut().unwrap().rows[7].sigma_hp_mpa = f64::INFINITY),
+            ("rating.rows[3].factors.k_v", |a| {
+                a.rating.as_mut().unwrap().rows[3].factors.insert(crate::rating::Symbol::KV, f64::NAN)
+            }),
+        ];
+        for (path, spoil) in set {
+            let mut b = a.clone();
+            spoil(&mut b);
+            assert_eq!(named(&b).as_deref(), Some(path));
+        }
+    }
+
+    #[test]
+    fn a_reused_scuffing_result_carries_its_verdict_and_a_fresh_one_is_walked() {
+        use crate::rating::reuse;
+        let a = study();
+        let s = a.scuffing.as_ref().unwrap();
+        // Outside a sweep nothing carries a verdict: a NaN put into a result is found.
+        assert!(!s.cases[0].result.audit.finite());
+        let mut b = a.clone();
+        b.scuffing.as_mut().unwrap().cases[1].result.flash.s_b = f64::NAN;
+        assert_eq!(named(&b).as_deref(), Some("scuffing.cases[1].result.flash.s_b"));
+        // In a sweep a result is audited when it is made: the second variant reuses it, verdict
+        // and all, and the audit takes the verdict instead of walking it (a NaN put into it
+        // after the verdict is not seen: nothing changes a reused result).
+        let (first, second) = reuse::within(|| {
+            reuse::clear();
+            let first = study();
+            let second = study();
+            reuse::clear();
+            (first, second)
+        });
+        let r = &second.scuffing.as_ref().unwrap().cases[1].result;
+        assert!(r.audit.finite());
+        assert_eq!(r.flash.s_b.to_bits(), s.cases[1].result.flash.s_b.to_bits());
+        assert_eq!(named(&first), None);
+        let mut c = second.clone();
+        c.scuffing.as_mut().unwrap().cases[1].result.flash.s_b = f64::NAN;
+        assert_eq!(named(&c), None, "the verdict stands in for the walk");
+        // What the variant computed afresh is walked: its duty, its rating rows.
+        c.life.as_mut().unwrap().gears[0].flank.damage_sum = f64::INFINITY;
+        assert_eq!(named(&c).as_deref(), Some("life.gears[0].flank.damage_sum"));
+        // A result that is not finite when made keeps no verdict, and the audit finds it.
+        let bad = reuse::within(|| {
+            reuse::clear();
+            study();
+            let (mut m, settings) = reuse::a_scuffing_key().unwrap();
+            m.f_t_n = f64::NAN;
+            reuse::clear();
+            reuse::scuffing(&m, &settings)
+        });
+        assert!(!bad.audit.finite());
+        let mut d = second.clone();
+        d.scuffing.as_mut().unwrap().cases[0].result = bad;
+        assert!(named(&d).is_some_and(|p| p.starts_with("scuffing.cases[0].result.")), "{:?}", named(&d));
     }
 }

@@ -667,18 +667,148 @@ pub struct DutyResult {
     /// The S–N curve used.
     pub sn_curve: SnCurve,
     /// The spectra as given or derived (one per mesh's input member).
+    #[serde(serialize_with = "crate::finite::audited")]
     pub spectrum: Spectrum,
     /// Every gear of every mesh.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub gears: Vec<GearLife>,
     /// Clutches and brake.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub devices: Vec<DeviceWear>,
     /// A planetary stage's planet root over the bins of both its meshes (its root bends both
     /// ways, each mesh loading one side); None for a pair.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub planet_root_both_meshes: Option<Life>,
     /// The part that fails first and after how many hours (None: nothing wears out).
     pub first_to_fail: Option<FirstToFail>,
     /// Notes: assumptions, limits.
     pub notes: Vec<String>,
+}
+
+// The finiteness audit's first walk over the duty's results (`crate::finite::Finite`): every
+// field named, so that a field added fails to compile here until it is checked.
+impl crate::finite::Finite for SpectrumBin {
+    fn is_finite(&self) -> bool {
+        let SpectrumBin { label: _, torque_nm, speed_rpm, hours } = self;
+        torque_nm.is_finite() && speed_rpm.is_finite() && hours.is_finite()
+    }
+}
+
+impl crate::finite::Finite for Spectrum {
+    fn is_finite(&self) -> bool {
+        let Spectrum { member: _, bins } = self;
+        crate::finite::Finite::is_finite(bins)
+    }
+}
+
+impl crate::finite::Finite for SnPoints {
+    fn is_finite(&self) -> bool {
+        let SnPoints {
+            n_static,
+            sigma_static_mpa,
+            n_knee,
+            n_plateau_end,
+            sigma_knee_mpa,
+            sigma_far_mpa,
+            extended_below_static: _,
+        } = *self;
+        [n_static, sigma_static_mpa, n_knee, n_plateau_end, sigma_knee_mpa, sigma_far_mpa].iter().all(|v| v.is_finite())
+    }
+}
+
+impl crate::finite::Finite for BinLoad {
+    fn is_finite(&self) -> bool {
+        let BinLoad {
+            label: _,
+            torque_nm,
+            speed_rpm,
+            hours,
+            cycles,
+            stress_mpa,
+            k_h_beta,
+            k_h_beta_computed,
+            k_v,
+            k_h_alpha,
+            curve,
+        } = self;
+        [*torque_nm, *speed_rpm, *hours, *cycles, *stress_mpa, *k_h_beta, *k_v, *k_h_alpha]
+            .iter()
+            .all(|v| v.is_finite())
+            && crate::finite::Finite::is_finite(k_h_beta_computed)
+            && crate::finite::Finite::is_finite(curve)
+    }
+}
+
+impl crate::finite::Finite for BinResult {
+    fn is_finite(&self) -> bool {
+        let BinResult {
+            load,
+            permissible_cycles,
+            damage,
+            stress_at_safety_mpa,
+            life_factor_at_safety,
+            permissible_cycles_at_safety,
+            damage_at_safety,
+        } = self;
+        load.is_finite()
+            && permissible_cycles.is_finite()
+            && [*damage, *stress_at_safety_mpa, *life_factor_at_safety, *damage_at_safety].iter().all(|v| v.is_finite())
+            && permissible_cycles_at_safety.is_finite()
+    }
+}
+
+impl crate::finite::Finite for Life {
+    fn is_finite(&self) -> bool {
+        let Life {
+            failure: _,
+            bins,
+            damage_sum,
+            equivalent_safety,
+            damage_sum_at_safety,
+            min_safety,
+            duty_h,
+            life_h,
+            governing_bin: _,
+            above_static: _,
+        } = self;
+        bins.is_finite()
+            && [*damage_sum, *damage_sum_at_safety, *min_safety, *duty_h].iter().all(|v| v.is_finite())
+            && equivalent_safety.is_finite()
+            && life_h.is_finite()
+    }
+}
+
+impl crate::finite::Finite for StaticCheck {
+    fn is_finite(&self) -> bool {
+        let StaticCheck { bin: _, torque_nm, sigma_h_mpa, s_h, sigma_f_mpa, s_f, min_safety } = *self;
+        [torque_nm, sigma_h_mpa, s_h, sigma_f_mpa, s_f, min_safety.0, min_safety.1].iter().all(|v| v.is_finite())
+    }
+}
+
+impl crate::finite::Finite for GearLife {
+    fn is_finite(&self) -> bool {
+        let GearLife { mesh: _, gear: _, flank, root, static_check } = self;
+        flank.is_finite() && root.is_finite() && static_check.is_finite()
+    }
+}
+
+impl crate::finite::Finite for DeviceWear {
+    fn is_finite(&self) -> bool {
+        let DeviceWear {
+            device: _,
+            engagements,
+            energy_per_engagement_j,
+            wear_life_engagements,
+            wear_fraction,
+            life_h,
+            basis: _,
+        } = self;
+        engagements.is_finite()
+            && energy_per_engagement_j.is_finite()
+            && wear_life_engagements.is_finite()
+            && wear_fraction.is_finite()
+            && life_h.is_finite()
+    }
 }
 
 /// The first part to fail.

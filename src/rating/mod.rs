@@ -100,6 +100,12 @@ impl Factors {
         self.slots().map(|i| (Symbol::ALL[i], self.values[i]))
     }
 
+    /// Whether every recorded value is finite (the finiteness audit's first walk, issue 14):
+    /// the whole array is tested, since a slot never recorded holds 0.
+    pub(crate) fn all_finite(&self) -> bool {
+        self.values.iter().all(|v| v.is_finite())
+    }
+
     /// The indices of the recorded symbols, in declaration order: the set bits of `present`,
     /// visited directly rather than by testing all [`Symbol::COUNT`] of them.
     fn slots(&self) -> impl Iterator<Item = usize> + '_ {

@@ -51,6 +51,34 @@ pub struct RatingRow {
     pub factors: Factors,
 }
 
+// The finiteness audit's first walk over the rows (`crate::finite::Finite`): every field
+// named, so that a field added fails to compile here until it is checked.
+impl crate::finite::Finite for RatingRow {
+    fn is_finite(&self) -> bool {
+        let RatingRow {
+            mesh: _,
+            load_case: _,
+            side: _,
+            gear: _,
+            sigma_h_mpa,
+            sigma_hp_mpa,
+            s_h,
+            sigma_f_mpa,
+            sigma_fp_mpa,
+            s_f,
+            factors,
+        } = self;
+        [*sigma_h_mpa, *sigma_hp_mpa, *s_h, *sigma_f_mpa, *sigma_fp_mpa, *s_f].iter().all(|v| v.is_finite())
+            && crate::finite::Finite::is_finite(factors)
+    }
+}
+
+impl crate::finite::Finite for Factors {
+    fn is_finite(&self) -> bool {
+        self.all_finite()
+    }
+}
+
 /// The lowest safety of one gear in one mesh over all cases.
 #[derive(Debug, Clone, Serialize)]
 pub struct Governing {
@@ -83,6 +111,7 @@ pub struct Governing {
 #[derive(Debug, Clone, Serialize)]
 pub struct StageRating {
     /// Every row.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub rows: Vec<RatingRow>,
     /// Per mesh and gear, the governing case.
     pub governing: Vec<Governing>,

@@ -127,7 +127,23 @@ thread_local! {
 /// earlier variant (both methods' 400-point walks along the path of contact are most of a
 /// drivetrain variant otherwise).
 pub fn scuffing(m: &super::scuffing::ScuffingMesh, s: &super::scuffing::Settings) -> super::scuffing::ScuffingResult {
-    Recent::get_or(&SCUFFING, (*m, *s), || super::scuffing::rate(m, s))
+    Recent::get_or(&SCUFFING, (*m, *s), || {
+        // In a sweep, audited once, when made: the audit of each variant takes the verdict
+        // (outside one the result is not reused, and the audit walks it as before).
+        let mut r = super::scuffing::rate(m, s);
+        if on() {
+            r.audit = crate::finite::Verdict::of(&r);
+        }
+        r
+    })
+}
+
+// A reused scuffing result is walked by the audit only when its verdict does not say finite
+// (outside a sweep, or when it held a NaN or an infinity when it was made).
+impl crate::finite::Finite for super::scuffing::ScuffingResult {
+    fn is_finite(&self) -> bool {
+        self.audit.finite() || crate::finite::walk_is_finite(self)
+    }
 }
 
 /// What a mesh's preparation reads of one gear's input: [`super::GearInput`] without its
@@ -291,6 +307,12 @@ pub fn prepared(
     compute: impl FnOnce() -> super::PreparedMesh,
 ) -> super::PreparedMesh {
     Recent::get_or_by(&PREPARED, |k| k.matches(method, p), || PairKey::of(method, p), compute)
+}
+
+/// The inputs of a scuffing result kept on this thread (for tests that need a real mesh).
+#[cfg(test)]
+pub(crate) fn a_scuffing_key() -> Option<(super::scuffing::ScuffingMesh, super::scuffing::Settings)> {
+    SCUFFING.with_borrow(|s| s.entries.front().map(|(k, _)| *k))
 }
 
 /// Forgets every stage's entries on this thread.

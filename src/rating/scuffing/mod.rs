@@ -329,6 +329,9 @@ pub struct ScuffingResult {
     pub integral: integral::Integral,
     /// Limits applied, methods outside their scope.
     pub notes: Vec<String>,
+    /// The finiteness audit's verdict when a sweep reuses the result (`rating::reuse`).
+    #[serde(skip)]
+    pub audit: crate::finite::Verdict,
 }
 
 /// Rates `m` by both methods.
@@ -350,7 +353,15 @@ pub fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
     }
     let fl = flash::rate(m, s, &c, &mut notes);
     let int = integral::rate(m, s, &c, &mut notes);
-    ScuffingResult { mesh: m.mesh, edition: s.edition, common: c, flash: fl, integral: int, notes }
+    ScuffingResult {
+        mesh: m.mesh,
+        edition: s.edition,
+        common: c,
+        flash: fl,
+        integral: int,
+        notes,
+        audit: Default::default(),
+    }
 }
 
 /// ASTM D341 slope B of a typical mineral gear oil (ISO VG 46 to 460 with a viscosity index near
@@ -477,6 +488,7 @@ pub struct CaseScuffing {
     #[serde(serialize_with = "crate::ids::side_or_dash")]
     pub side: Option<crate::ids::Side>,
     /// The result.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub result: ScuffingResult,
 }
 
