@@ -19,7 +19,7 @@ use std::hint::black_box;
 use std::path::Path;
 use std::time::Instant;
 
-use coupler_design::design::AnyDesign;
+use coupler_design::design::{AnyDesign, PairScope};
 use coupler_design::rating::gear_pair::{self, LoadPoint};
 use coupler_design::rating::{Method, Overrides, PairLoad, rate_pair};
 
@@ -89,7 +89,7 @@ fn main() {
         beyond: d.beyond_endurance,
     };
     let none = Overrides::new();
-    let given = d.overrides.get("mesh").expect("the design gives K_Hβ");
+    let given = d.overrides.get(&PairScope::Mesh).expect("the design gives K_Hβ");
     let (with_override, _) = gear_pair::input(&d, &geo, at, given, &none);
     let (without, _) = gear_pair::input(&d, &geo, at, &none, &none);
 

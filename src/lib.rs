@@ -640,7 +640,7 @@ pub fn analyse_pair(d: design::pair::PairDesign) -> PairAnalysis {
         k_a: d.application_factor,
         beyond: d.beyond_endurance,
     };
-    let mut r = rating::gear_pair::rate(&d, &geo, at, d.overrides.get("mesh").unwrap_or(&none));
+    let mut r = rating::gear_pair::rate(&d, &geo, at, d.overrides.get(&design::PairScope::Mesh).unwrap_or(&none));
     let mut checks = pair_safety_checks(&d, &r);
     let life = d.duty.as_ref().map(|duty| duty::pair::life(&d, duty));
     if let Some(l) = &life {

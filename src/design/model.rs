@@ -8,6 +8,7 @@ use serde::Serialize;
 
 pub use super::symbol::Symbol;
 use super::{device, duty, manoeuvre, manufacturing, pair, stage};
+use crate::ids::{GearId, MeshId};
 pub use crate::standards::catalogues::{Catalogue, CatalogueSize};
 pub use crate::standards::friction_materials::FrictionMaterial;
 pub use crate::standards::gear_materials::{IsoClass, Material, Quality, Treatment};
@@ -549,8 +550,9 @@ pub struct RatingSettings {
     pub idler_bending_factor: f64,
     /// How the two meshes of a planetary stage take K_v.
     pub planetary_k_v: PlanetaryKv,
-    /// Overrides by scope (`sun_planet`, `planet_ring`, `sun`, `planet`, `ring`) and symbol.
-    pub overrides: std::collections::BTreeMap<String, Overrides>,
+    /// Overrides by scope (`sun_planet`, `planet_ring`, `sun`, `planet`, `ring`) and symbol;
+    /// only the scopes the design gives.
+    pub overrides: std::collections::BTreeMap<StageScope, Overrides>,
 }
 
 /// How the sun–planet and planet–ring meshes of a stage take the dynamic factor K_v
@@ -664,6 +666,109 @@ pub const GEAR_FACTORS: &[Symbol] = Symbol::GEAR;
 /// Factor values given by the design, by symbol (inputs).
 pub type Overrides = std::collections::BTreeMap<Symbol, f64>;
 
+/// Where a drivetrain's or planetary stage's `[rating.overrides.<scope>]` applies: one of the
+/// two meshes or one of the three gears. Serialises, and orders, as its key text, as the map of
+/// strings it replaces did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum StageScope {
+    /// `sun_planet`, `planet_ring`: mesh factors.
+    Mesh(MeshId),
+    /// `sun`, `planet`, `ring`: gear factors.
+    Gear(GearId),
+}
+
+impl StageScope {
+    /// Every scope, in the order the reader reads (and reports problems in).
+    pub const ALL: [StageScope; 5] = [
+        StageScope::Mesh(MeshId::SunPlanet),
+        StageScope::Mesh(MeshId::PlanetRing),
+        StageScope::Gear(GearId::Sun),
+        StageScope::Gear(GearId::Planet),
+        StageScope::Gear(GearId::Ring),
+    ];
+
+    /// The key under `[rating.overrides]`: `sun_planet`, `planet_ring`, `sun`, `planet`, `ring`.
+    pub fn key(self) -> &'static str {
+        match self {
+            StageScope::Mesh(m) => m.as_str(),
+            StageScope::Gear(g) => g.as_str(),
+        }
+    }
+
+    /// The factor symbols the scope accepts.
+    pub fn allowed(self) -> &'static [Symbol] {
+        match self {
+            StageScope::Mesh(_) => MESH_FACTORS,
+            StageScope::Gear(_) => GEAR_FACTORS,
+        }
+    }
+}
+
+impl From<MeshId> for StageScope {
+    fn from(m: MeshId) -> Self {
+        StageScope::Mesh(m)
+    }
+}
+
+impl From<GearId> for StageScope {
+    fn from(g: GearId) -> Self {
+        StageScope::Gear(g)
+    }
+}
+
+impl Ord for StageScope {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.key().cmp(other.key())
+    }
+}
+
+impl PartialOrd for StageScope {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Serialize for StageScope {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.key())
+    }
+}
+
+/// Where a gear pair's `[rating.overrides.<scope>]` applies. Serialises as its key text; the
+/// variants stand in the key text's order, as the map of strings it replaces did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PairScope {
+    /// `mesh`: mesh factors.
+    Mesh,
+    /// `pinion`: the pinion's gear factors.
+    Pinion,
+    /// `wheel`: the wheel's gear factors.
+    Wheel,
+}
+
+impl PairScope {
+    /// Every scope, in the order the reader reads (and reports problems in).
+    pub const ALL: [PairScope; 3] = [PairScope::Mesh, PairScope::Pinion, PairScope::Wheel];
+
+    /// The key under `[rating.overrides]`: `mesh`, `pinion`, `wheel`.
+    pub fn key(self) -> &'static str {
+        match self {
+            PairScope::Mesh => "mesh",
+            PairScope::Pinion => "pinion",
+            PairScope::Wheel => "wheel",
+        }
+    }
+
+    /// The factor symbols the scope accepts.
+    pub fn allowed(self) -> &'static [Symbol] {
+        match self {
+            PairScope::Mesh => MESH_FACTORS,
+            PairScope::Pinion | PairScope::Wheel => GEAR_FACTORS,
+        }
+    }
+}
+
 /// Beyond the endurance knee (`rating.beyond_endurance`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -753,4 +858,57 @@ pub struct FrictionInputs {
     pub oil_dynamic_viscosity_mpa_s: f64,
     /// Mean flank roughness R_a of the pair, µm.
     pub flank_roughness_ra_um: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn override_scopes_keep_the_key_text_of_docs_design_file() {
+        // docs/design-file.md: `[rating.overrides.sun_planet]`, `[rating.overrides.planet_ring]`
+        // (mesh factors), `[rating.overrides.sun]`, `.planet`, `.ring` (gear factors).
+        let keys: Vec<_> = StageScope::ALL.iter().map(|s| s.key()).collect();
+        assert_eq!(keys, ["sun_planet", "planet_ring", "sun", "planet", "ring"]);
+        assert_eq!(StageScope::Mesh(MeshId::PlanetRing).allowed(), Symbol::MESH);
+        assert_eq!(StageScope::Gear(GearId::Planet).allowed(), Symbol::GEAR);
+        // docs/design-file.md, gear pairs: `[rating.overrides.mesh]`, `.pinion`, `.wheel`.
+        let keys: Vec<_> = PairScope::ALL.iter().map(|s| s.key()).collect();
+        assert_eq!(keys, ["mesh", "pinion", "wheel"]);
+        assert_eq!(PairScope::Wheel.allowed(), Symbol::GEAR);
+        assert_eq!(PairScope::Mesh.allowed(), Symbol::MESH);
+    }
+
+    #[test]
+    fn override_maps_serialise_their_keys_as_text_in_the_order_of_the_text() {
+        // The maps were keyed by the scope's text; a serialised design keeps those keys in that
+        // (alphabetical) order.
+        let one = Overrides::from([(Symbol::ZNT, 1.1)]);
+        let stage: std::collections::BTreeMap<StageScope, Overrides> =
+            StageScope::ALL.iter().rev().map(|s| (*s, one.clone())).collect();
+        let expected = r#"{"planet":{"z_nt":1.1},"planet_ring":{"z_nt":1.1},"ring":{"z_nt":1.1},"sun":{"z_nt":1.1},"sun_planet":{"z_nt":1.1}}"#;
+        assert_eq!(serde_json::to_string(&stage).unwrap(), expected);
+        let pair: std::collections::BTreeMap<PairScope, Overrides> =
+            PairScope::ALL.iter().rev().map(|s| (*s, Overrides::new())).collect();
+        assert_eq!(serde_json::to_string(&pair).unwrap(), r#"{"mesh":{},"pinion":{},"wheel":{}}"#);
+    }
+
+    #[test]
+    fn the_reader_files_each_override_under_its_scope() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs");
+        let text = std::fs::read_to_string(dir.join("ngw.toml")).unwrap()
+            + "\n[rating.overrides.ring]\nz_nt = 1.1\n[rating.overrides.planet_ring]\nk_h_beta = 1.2\n";
+        let table: toml::Table = text.parse().unwrap();
+        let d = super::super::from_table("designs/ngw.toml", &table, &dir).unwrap();
+        let o = &d.rating.overrides;
+        assert_eq!(o.len(), 2, "only the scopes given: {o:?}");
+        assert_eq!(o[&StageScope::Gear(GearId::Ring)], Overrides::from([(Symbol::ZNT, 1.1)]));
+        assert_eq!(o[&MeshId::PlanetRing.into()], Overrides::from([(Symbol::KHBeta, 1.2)]));
+        // A gear factor under a mesh scope is an unknown key there.
+        let text =
+            std::fs::read_to_string(dir.join("ngw.toml")).unwrap() + "\n[rating.overrides.sun_planet]\nz_nt = 1.1\n";
+        let table: toml::Table = text.parse().unwrap();
+        let e = super::super::from_table("designs/ngw.toml", &table, &dir).unwrap_err().to_string();
+        assert!(e.contains("rating.overrides.sun_planet.z_nt"), "{e}");
+    }
 }

@@ -4,10 +4,10 @@
 
 use serde::Serialize;
 
-use super::model::{BeyondEndurance, Material, Overrides, Quality};
+use super::model::{BeyondEndurance, Material, Overrides, PairScope, Quality};
 use super::model::{Blank, GivenTolerances, InternalToothForm, ShaperCutter};
 use super::reader::{Range, Section};
-use super::{BasicRack, GEAR_FACTORS, MESH_FACTORS, read_basic_rack};
+use super::{BasicRack, read_basic_rack};
 use crate::standards::gear_materials::catalogue;
 
 /// A gear pair design.
@@ -70,8 +70,8 @@ pub struct PairDesign {
     pub misalignment_um: Option<f64>,
     /// Beyond the endurance knee.
     pub beyond_endurance: BeyondEndurance,
-    /// Overrides: `mesh`, `pinion`, `wheel`.
-    pub overrides: std::collections::BTreeMap<String, Overrides>,
+    /// Overrides by scope (`mesh`, `pinion`, `wheel`; all three, empty where none given).
+    pub overrides: std::collections::BTreeMap<PairScope, Overrides>,
     /// The load spectrum (`[duty]`), when given.
     pub duty: Option<super::duty::PairDuty>,
     /// `[manufacturing]`: thickness allowances, balls, centre distance tolerance (pinion, wheel).
@@ -285,18 +285,18 @@ fn read_materials(mt: &Section) -> (Option<Material>, Option<Material>, Quality)
 }
 
 /// `[rating.overrides]`: given ISO 6336 factors for the mesh and for each gear.
-fn read_overrides(o: &Section) -> std::collections::BTreeMap<String, Overrides> {
+fn read_overrides(o: &Section) -> std::collections::BTreeMap<PairScope, Overrides> {
     let mut overrides = std::collections::BTreeMap::new();
-    for (scope, allowed) in [("mesh", MESH_FACTORS), ("pinion", GEAR_FACTORS), ("wheel", GEAR_FACTORS)] {
-        let t = o.table(scope);
+    for scope in PairScope::ALL {
+        let t = o.table(scope.key());
         let mut f = Overrides::new();
-        for k in allowed {
+        for k in scope.allowed() {
             if let Some(v) = t.f64_opt(k.as_str(), Range::ge_le(0.01, 10.0)) {
                 f.insert(*k, v);
             }
         }
         t.finish();
-        overrides.insert(scope.to_string(), f);
+        overrides.insert(scope, f);
     }
     o.finish();
     overrides

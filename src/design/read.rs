@@ -861,25 +861,19 @@ pub(crate) fn read_rating(s: &Section, planets: u32) -> Option<RatingSettings> {
     Some(r)
 }
 
-pub(crate) fn read_overrides(s: &Section) -> std::collections::BTreeMap<String, Overrides> {
+pub(crate) fn read_overrides(s: &Section) -> std::collections::BTreeMap<StageScope, Overrides> {
     let mut out = std::collections::BTreeMap::new();
-    for (scope, allowed) in [
-        ("sun_planet", MESH_FACTORS),
-        ("planet_ring", MESH_FACTORS),
-        ("sun", GEAR_FACTORS),
-        ("planet", GEAR_FACTORS),
-        ("ring", GEAR_FACTORS),
-    ] {
-        let t = s.table(scope);
+    for scope in StageScope::ALL {
+        let t = s.table(scope.key());
         let mut f = Overrides::new();
-        for k in allowed {
+        for k in scope.allowed() {
             if let Some(v) = t.f64_opt(k.as_str(), Range::ge_le(0.01, 10.0)) {
                 f.insert(*k, v);
             }
         }
         t.finish();
         if !f.is_empty() {
-            out.insert(scope.to_string(), f);
+            out.insert(scope, f);
         }
     }
     s.finish();

@@ -2,6 +2,7 @@
 //! by [`crate::rating::gear_pair`] at its own torque and speed, the Miner sums of both gears'
 //! flanks and roots, and the static check at the peak bin.
 
+use crate::design::PairScope;
 use crate::design::duty::{BinAmount, PairDuty, SpectrumBinSpec};
 use crate::design::pair::PairDesign;
 use crate::duty::{BinLoad, BinSpec, DutyResult, GearLife, N_FAR, Spectrum, SpectrumBin, StaticCheck, miner, rate_bin};
@@ -13,7 +14,7 @@ use crate::rating::gear_pair::{self, LoadPoint};
 pub fn life(d: &PairDesign, duty: &PairDuty) -> DutyResult {
     let s = &duty.settings;
     let geo = gear_pair::geometry(d);
-    let base_mesh = d.overrides.get("mesh").cloned().unwrap_or_default();
+    let base_mesh = d.overrides.get(&PairScope::Mesh).cloned().unwrap_or_default();
     let (spectrum, loads, peak) = rate_bins(d, duty, &geo, &base_mesh);
     let mut notes = Vec::new();
     if duty.bins.iter().any(|b| b.k_h_beta.is_some()) {

@@ -2,6 +2,7 @@
 //! mesh (ISO 21771:2007), and the rating of one load point, so that the plain rating and the
 //! duty's spectrum bins rate the pair the same way.
 
+use crate::design::PairScope;
 use crate::design::pair::PairDesign;
 use crate::gears::involute::{GearSpec, Involute};
 use crate::gears::mesh::{CutGear, Mesh, rack_root_form_diameter_mm, working_pressure_angle};
@@ -126,7 +127,7 @@ pub fn input<'a>(
     let LoadPoint { torque_nm, speed_rpm, cycles, k_a, beyond } = at;
     let rack = &d.basic_rack;
     let q = d.quality.index();
-    let over = |k: &str| d.overrides.get(k).unwrap_or(none);
+    let over = |k: PairScope| d.overrides.get(&k).unwrap_or(none);
     let gi = |gear, pinion: bool, cycles| {
         let mat = if pinion { &d.pinion_material } else { &d.wheel_material };
         let own = &d.gears[usize::from(!pinion)];
@@ -140,7 +141,7 @@ pub fn input<'a>(
             root_rz_um: own.root_roughness_rz_um,
             load_cycles: cycles,
             alternating_bending: false,
-            overrides: over(if pinion { "pinion" } else { "wheel" }),
+            overrides: over(if pinion { PairScope::Pinion } else { PairScope::Wheel }),
             blank: own.blank,
             tolerances: own.tolerances,
         }

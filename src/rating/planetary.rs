@@ -12,7 +12,7 @@ use serde::Serialize;
 use crate::check::{Check, Note};
 
 use crate::design::stage::StageGear;
-use crate::design::{BasicRack, Design, MaterialChoice, PlanetaryKv, PlanetarySpec, RatingSettings};
+use crate::design::{BasicRack, Design, MaterialChoice, PlanetaryKv, PlanetarySpec, RatingSettings, StageScope};
 use crate::gears::kinematics;
 use crate::gears::stage::GearSet;
 use crate::ids::{GearId, MeshId, Side};
@@ -331,24 +331,24 @@ pub(crate) fn stage_pair_inputs<'a>(
 ) -> [PairInput<'a>; 2] {
     let r = c.rating;
     let mats = c.materials;
-    let over = |scope: &str| r.overrides.get(scope).unwrap_or(none);
-    let gi = |cut, m, idx: usize, cycles, alt, scope| gear_input(c, cut, m, idx, cycles, alt, over(scope));
+    let over = |scope: StageScope| r.overrides.get(&scope).unwrap_or(none);
+    let gi = |cut, m, idx: usize, cycles, alt, gear: GearId| gear_input(c, cut, m, idx, cycles, alt, over(gear.into()));
     let mut sp_in = pair_input(
         c,
-        gi(g.sun.cut, &mats.sun, 0, cycles[0], false, "sun"),
-        gi(g.planet.cut, &mats.planet, 1, cycles[1], true, "planet"),
+        gi(g.sun.cut, &mats.sun, 0, cycles[0], false, GearId::Sun),
+        gi(g.planet.cut, &mats.planet, 1, cycles[1], true, GearId::Planet),
         g.sun_planet.clone(),
-        over("sun_planet"),
+        over(MeshId::SunPlanet.into()),
     );
     sp_in.f_t_n = f_t;
     sp_in.n1_rpm = sp.sun_relative_rpm;
     sp_in.dynamics = Dynamics::SunPlanet { planets: g.planets };
     let mut pr_in = pair_input(
         c,
-        gi(g.planet.cut, &mats.planet, 1, cycles[1], true, "planet"),
-        gi(g.ring.cut, &mats.ring, 2, cycles[2], false, "ring"),
+        gi(g.planet.cut, &mats.planet, 1, cycles[1], true, GearId::Planet),
+        gi(g.ring.cut, &mats.ring, 2, cycles[2], false, GearId::Ring),
         g.planet_ring.clone(),
-        over("planet_ring"),
+        over(MeshId::PlanetRing.into()),
     );
     pr_in.f_t_n = f_t;
     pr_in.n1_rpm = sp.planet_relative_rpm;
