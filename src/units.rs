@@ -77,6 +77,26 @@ pub fn hours_for_cycles(cycles: f64, speed_rpm: f64) -> f64 {
 
 /// Seconds in one hour.
 pub const S_PER_H: f64 = 3600.0;
+/// Seconds in one minute.
+pub const S_PER_MIN: f64 = 60.0;
+/// Radians in one revolution: 2π.
+pub const RAD_PER_REV: f64 = 2.0 * PI;
+/// mm/min in one m/s: a circumference in mm times a speed in 1/min is this many m/s times
+/// 60 000.
+pub const MM_PER_MIN_PER_M_S: f64 = MM_PER_M * S_PER_MIN;
+
+/// rad/s of a speed in 1/min, ω = n · 2π / 60, in that order. The same conversion as
+/// [`rpm_to_rad_s`] (n / (30/π)), which rounds differently in the last bit; the mesh loss has
+/// always used this order, and keeps its bits.
+pub fn rev_per_min_to_rad_s(n_rpm: f64) -> f64 {
+    n_rpm * RAD_PER_REV / S_PER_MIN
+}
+
+/// The speed in m/s of a circle of `circumference_mm` (π d) turning at `speed_rpm`:
+/// v = π d n / 60 000 (ISO 6336-1:2006, the pitch line velocity v with d in mm, n in 1/min).
+pub fn circumferential_speed_m_s(circumference_mm: f64, speed_rpm: f64) -> f64 {
+    circumference_mm * speed_rpm / MM_PER_MIN_PER_M_S
+}
 /// Square millimetres in one square metre.
 pub const MM2_PER_M2: f64 = 1.0e6;
 /// kg/mm³ in one kg/m³ (a density in the standards' mm): 10⁻⁹.
@@ -145,5 +165,23 @@ mod tests {
         assert_relative_eq!(S_PER_H, 60.0 * 60.0);
         assert_relative_eq!(MM2_PER_M2, MM_PER_M * MM_PER_M);
         assert_relative_eq!(KG_MM3_PER_KG_M3, 1.0 / (MM_PER_M * MM_PER_M * MM_PER_M));
+    }
+
+    #[test]
+    fn speeds_by_hand_in_the_order_the_formulas_wrote() {
+        // 60 1/min is one revolution a second: 2π rad/s. A 100 mm circle (π · 100 mm) at
+        // 600 1/min moves π · 100 · 600 mm/min = π · 100 · 600 / 60 000 m/s = π m/s.
+        assert_relative_eq!(rev_per_min_to_rad_s(60.0), 2.0 * PI, max_relative = 1e-15);
+        assert_relative_eq!(circumferential_speed_m_s(PI * 100.0, 600.0), PI, max_relative = 1e-15);
+        // The mesh loss and K_v wrote n·π/30 and π d n / 60 000 inline; the named conversions
+        // keep those bits (n·2π/60 rounds as n·π/30: doubling is exact), which the outputs'
+        // byte-identity relies on. rpm_to_rad_s, n / (30/π), differs in the last bit for some n.
+        let mut last_bit_differs = false;
+        for n in [1.0, 7.3, 344.0, 1234.567, 2546.479, 9000.0, 1e-3, 3.3e5] {
+            assert_eq!(rev_per_min_to_rad_s(n).to_bits(), (n * PI / 30.0).to_bits(), "{n}");
+            assert_eq!(circumferential_speed_m_s(PI * 57.0, n).to_bits(), (PI * 57.0 * n / 60_000.0).to_bits(), "{n}");
+            last_bit_differs |= rpm_to_rad_s(n).to_bits() != (n * PI / 30.0).to_bits();
+        }
+        assert!(last_bit_differs, "rpm_to_rad_s could replace rev_per_min_to_rad_s");
     }
 }

@@ -116,10 +116,10 @@ pub(crate) fn mesh_loss(
     let e2 = g.z2 / (2.0 * std::f64::consts::PI) * (tan_a(1) - tw); // signed z2: positive for both kinds
     let h_v = loss_factor_h_v(g.z1, g.z2 / g.z1, g.beta_b, (e1, e2));
     let t = t1_nm.abs();
-    let omega = n1_rpm.abs() * std::f64::consts::PI / 30.0;
+    let omega = crate::units::rev_per_min_to_rad_s(n1_rpm.abs());
     let p_roll = t * omega / crate::units::W_PER_KW;
     let f_bt = crate::units::tangential_force_n(t, g.base_diameters_mm[0]); // N
-    let v_t = std::f64::consts::PI * g.working_diameters_mm[0] * n1_rpm.abs() / 60_000.0; // m/s
+    let v_t = crate::units::circumferential_speed_m_s(std::f64::consts::PI * g.working_diameters_mm[0], n1_rpm.abs()); // m/s
     let v_sum = 2.0 * v_t * g.alpha_wt.sin();
     let (r1, r2) =
         (0.5 * g.working_diameters_mm[0] * g.alpha_wt.sin(), 0.5 * g.working_diameters_mm[1] * g.alpha_wt.sin());
@@ -206,7 +206,7 @@ pub(crate) fn stage_loss(
         mesh_loss(crate::ids::MeshId::PlanetRing.into(), &pr_geo, t_p, sp.planet_relative_rpm, f),
     ];
     let k = f64::from(g.teeth.ring) / f64::from(g.teeth.sun);
-    let w = |n: f64| n * std::f64::consts::PI / 30.0;
+    let w = crate::units::rev_per_min_to_rad_s;
     let p_in: f64 = [(t_sun_nm, sp.sun_rpm), (k * t_sun_nm, sp.ring_rpm), (-(1.0 + k) * t_sun_nm, sp.carrier_rpm)]
         .iter()
         .map(|(t, n)| (t * w(*n) / crate::units::W_PER_KW).max(0.0))

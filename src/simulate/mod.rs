@@ -378,6 +378,12 @@ pub const SHARED_SHAFT_SYNC_RAD_S: f64 = 5.0;
 /// a drive's speed limiter, which the paper does not describe).
 pub const STEERING_SPEED_LIMIT_BAND: f64 = 0.02;
 
+/// The time in which the steering motor, off with no clutch closed (Table 5), brings its free
+/// shaft to rest: it applies −J ω / 50 ms, so that the next engagement starts from a standing
+/// shaft. Assumed (no source: the paper does not describe the motor's behaviour when off; a
+/// servo drive's stop ramp is of this order), and short beside a steering manoeuvre's seconds.
+pub const STEERING_STOP_TIME_S: f64 = 0.05;
+
 /// The band of the settling time, ± 2 % of the final value (the usual control-engineering
 /// definition; Åström & Murray, *Feedback Systems*, 2008, sec. 5.3).
 pub const SETTLING_BAND: f64 = 0.02;

@@ -13,8 +13,8 @@ use crate::vehicle::coupling::{self, Mode, SideDemand, SideJudgement};
 use super::control::{self, FuzzyPid, slip_ratio};
 use super::plant::{self, ConstraintCache, Constraints, Diagnostics, ELEMENTS, Inputs, Params, Q0, R, U};
 use super::{
-    PeakPoint, PeakSide, SETTLING_BAND, SHARED_SHAFT_SYNC_RAD_S, STEERING_SPEED_LIMIT_BAND, Sample, SidePeaks,
-    SideSample, SimError, Summary, TimeAtLevel, feed_forward, mode_index, slip_control_weight,
+    PeakPoint, PeakSide, SETTLING_BAND, SHARED_SHAFT_SYNC_RAD_S, STEERING_SPEED_LIMIT_BAND, STEERING_STOP_TIME_S,
+    Sample, SidePeaks, SideSample, SimError, Summary, TimeAtLevel, feed_forward, mode_index, slip_control_weight,
 };
 
 /// What a run holds fixed: the design, the manoeuvre, the plant, the step.
@@ -408,7 +408,7 @@ impl State {
         if k.engaged.iter().all(|e| !e[0] && !e[1]) {
             // No clutch closed: the steering motor is off (Table 5) and brings its shaft to
             // rest within 50 ms, so that the next engagement starts from a standing shaft.
-            steer_cmd = -p.j_steer * w_st / 0.05;
+            steer_cmd = -p.j_steer * w_st / STEERING_STOP_TIME_S;
         }
         // The steering motor's drive limits its speed: a torque that would speed the shaft up
         // fades to zero over the last STEERING_SPEED_LIMIT_BAND of its top speed, as a drive's

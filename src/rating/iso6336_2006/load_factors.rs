@@ -143,7 +143,7 @@ impl Prepared {
     /// replaces the computed K_v without a note.
     pub fn rate(&self, g: &Geometry, load: &PairLoad, k_v_forced: Option<f64>, c: &mut Rec) -> LoadFactors {
         let f_t = load.f_t_n;
-        let v = g.pi_d1 * load.n1_rpm.abs() / 60_000.0; // pitch line velocity, m/s
+        let v = crate::units::circumferential_speed_m_s(g.pi_d1, load.n1_rpm.abs()); // pitch line velocity, m/s
         c.set(Symbol::FTN, f_t);
         // Nominal axial and radial loads at the reference circle: F_t tan β, F_t tan α_t.
         c.set(Symbol::FAN, f_t * g.tan_beta);
