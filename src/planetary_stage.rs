@@ -9,7 +9,7 @@ use serde::Serialize;
 use crate::check::{Check, safety_text};
 use crate::design::stage::{Member, StageDesign};
 use crate::gears::kinematics;
-use crate::gears::stage::{FaceWidths, GearSet, build};
+use crate::gears::stage::{ConditionKind, FaceWidths, GearSet, build};
 use crate::rating::planetary::{Governing, KGammaNote, RatingRow, StageContext, governing_rows, rate_point};
 
 /// The stage's analysis.
@@ -208,7 +208,7 @@ fn built_set(d: &StageDesign, checks: &mut Vec<Check>, notes: &mut Vec<crate::ch
     });
     for c in &g.conditions {
         // The ratio condition compares with the target the design did not state: skipped.
-        if c.name == "ratio" {
+        if c.kind == ConditionKind::Ratio {
             continue;
         }
         checks.push(c.within("gear set"));

@@ -19,7 +19,8 @@ use serde::Serialize;
 
 use crate::design::{PhasingPreference, PlanetarySpec, RingTip, SearchObjective, Teeth};
 use crate::gears::phasing::PhasingClass;
-use crate::gears::stage::GearSet;
+use crate::gears::stage::{ConditionKind, GearSet};
+use crate::ids::{GearId, MeshId};
 
 /// One term of a score.
 #[derive(Debug, Clone, Serialize)]
@@ -159,66 +160,61 @@ pub(crate) fn describe(objective: SearchObjective) -> &'static str {
     }
 }
 
-/// The remedies for a condition that fails (by its name), naming the design keys.
-pub(crate) fn remedy(condition: &str, p: &PlanetarySpec) -> String {
+/// The remedies for a condition that fails, naming the design keys.
+pub(crate) fn remedy(condition: ConditionKind, p: &PlanetarySpec) -> String {
+    use ConditionKind as K;
+    use GearId::{Planet, Ring};
+    use MeshId::PlanetRing;
     let ring_tip = if p.ring_tip == RingTip::None {
         "correct the ring's tip (planetary.ring_tip_correction = \"handbook\"), "
     } else {
         ""
     };
-    if condition.contains("planet–ring") && (condition.starts_with("contact on the involute: planet")) {
-        format!(
+    match condition {
+        K::ContactOnInvolute(Planet, PlanetRing) => format!(
             "{ring_tip}a positive planet profile shift (planetary.profile_shift_planet) or a smaller rack root radius (basic_rack.root_radius_coefficient, lowering the planet's form diameter)"
-        )
-    } else if condition.starts_with("involute interference planet–ring")
-        || condition.starts_with("tip overlap interference")
-        || condition.starts_with("ring tip outside")
-        || condition.starts_with("contact on the involute: ring")
-    {
-        format!(
+        ),
+        K::InvoluteInterference(PlanetRing)
+        | K::TipOverlapPlanetRing
+        | K::RingTipOutsideBase
+        | K::ContactOnInvolute(Ring, _) => format!(
             "{ring_tip}a positive planet profile shift (planetary.profile_shift_planet), more planet teeth, or a ring cutter with more teeth (planetary.ring_cutter_teeth)"
-        )
-    } else if condition.starts_with("contact on the involute") {
-        "a smaller rack root radius (basic_rack.root_radius_coefficient), a profile shift of the gear (planetary.profile_shift_sun, planetary.profile_shift_planet) or a shorter mating tip".into()
-    } else if condition.starts_with("undercut") {
-        "more sun teeth (planetary.min_sun_teeth) or a positive profile shift (planetary.profile_shift_sun, planetary.profile_shift_planet)".into()
-    } else if condition.starts_with("tip thickness") {
-        "a smaller positive profile shift, a larger module with fewer teeth, or a lower planetary.min_tip_thickness_modules".into()
-    } else if condition.starts_with("adjacency") {
-        "fewer planets, a smaller planet (a lower ratio) or a smaller planetary.min_planet_tip_gap_mm".into()
-    } else if condition.starts_with("assembly") {
-        "accept unequal spacing (planetary.spacing = \"opposed_pairs\" or \"any\") or another number of planets".into()
-    } else if condition.starts_with("concentricity") {
-        "leave planetary.profile_shift_ring unset (it is then chosen to close the centre distances) or widen planetary.concentricity_tolerance_mm to the carrier's manufacturing tolerance".into()
-    } else if condition.starts_with("ring diameter") {
-        "a smaller module (planetary.normal_module_mm) or a larger planetary.max_ring_reference_diameter_mm".into()
-    } else if condition.starts_with("contact ratio") {
-        "more teeth at a smaller module, or a helix angle (planetary.helix_angle_deg)".into()
-    } else if condition.starts_with("tip clearance") {
-        "a deeper rack dedendum (basic_rack.dedendum_coefficient) or a tip shortening".into()
-    } else if condition.starts_with("profile shift") {
-        "a larger planetary.max_profile_shift or a centre distance nearer the reference one".into()
-    } else if condition.starts_with("ratio") {
-        "a wider planetary.ratio_tolerance_pct".into()
-    } else if condition.starts_with("sun teeth") {
-        "a lower planetary.min_sun_teeth".into()
-    } else {
-        "another module (planetary.normal_module_mm or planetary.module_series) or wider tooth-count bounds".into()
+        ),
+        K::ContactOnInvolute(..) => "a smaller rack root radius (basic_rack.root_radius_coefficient), a profile shift of the gear (planetary.profile_shift_sun, planetary.profile_shift_planet) or a shorter mating tip".into(),
+        K::Undercut(_) => "more sun teeth (planetary.min_sun_teeth) or a positive profile shift (planetary.profile_shift_sun, planetary.profile_shift_planet)".into(),
+        K::TipThickness(_) => "a smaller positive profile shift, a larger module with fewer teeth, or a lower planetary.min_tip_thickness_modules".into(),
+        K::Adjacency => "fewer planets, a smaller planet (a lower ratio) or a smaller planetary.min_planet_tip_gap_mm".into(),
+        K::Assembly => "accept unequal spacing (planetary.spacing = \"opposed_pairs\" or \"any\") or another number of planets".into(),
+        K::Concentricity => "leave planetary.profile_shift_ring unset (it is then chosen to close the centre distances) or widen planetary.concentricity_tolerance_mm to the carrier's manufacturing tolerance".into(),
+        K::RingDiameter => "a smaller module (planetary.normal_module_mm) or a larger planetary.max_ring_reference_diameter_mm".into(),
+        K::ContactRatio(_) => "more teeth at a smaller module, or a helix angle (planetary.helix_angle_deg)".into(),
+        K::TipClearance(_) => "a deeper rack dedendum (basic_rack.dedendum_coefficient) or a tip shortening".into(),
+        K::ProfileShift(_) => "a larger planetary.max_profile_shift or a centre distance nearer the reference one".into(),
+        K::Ratio => "a wider planetary.ratio_tolerance_pct".into(),
+        K::SunTeeth => "a lower planetary.min_sun_teeth".into(),
+        K::InvoluteInterference(MeshId::SunPlanet) | K::NotBuilt => {
+            "another module (planetary.normal_module_mm or planetary.module_series) or wider tooth-count bounds".into()
+        }
     }
 }
 
 /// The advice when no candidate meets every condition: first the conditions that are the only
 /// one some candidates fail (fixing that one passes them), then the most frequent first
 /// failures, each with its count and its remedies.
-pub fn advice(sole: &[(String, usize)], first: &[(String, usize)], total: usize, p: &PlanetarySpec) -> String {
+pub fn advice(
+    sole: &[(ConditionKind, usize)],
+    first: &[(ConditionKind, usize)],
+    total: usize,
+    p: &PlanetarySpec,
+) -> String {
     let mut parts: Vec<String> =
-        sole.iter().take(3).map(|(name, n)| format!("{n} of {total} fail only {name}: {}", remedy(name, p))).collect();
+        sole.iter().take(3).map(|(name, n)| format!("{n} of {total} fail only {name}: {}", remedy(*name, p))).collect();
     parts.extend(
         first
             .iter()
             .filter(|(name, _)| !sole.iter().take(3).any(|(s, _)| s == name))
             .take(3)
-            .map(|(name, n)| format!("{name} fails first in {n} of {total}: {}", remedy(name, p))),
+            .map(|(name, n)| format!("{name} fails first in {n} of {total}: {}", remedy(*name, p))),
     );
     parts.join("; ")
 }
@@ -236,5 +232,42 @@ mod tests {
         // 21/43/108: 43 is prime: (1, 1). 24/36/96: gcd(24, 36) = 12, gcd(36, 96) = 12.
         assert_eq!(common_factors(Teeth { sun: 21, planet: 43, ring: 108 }), (1, 1));
         assert_eq!(common_factors(Teeth { sun: 24, planet: 36, ring: 96 }), (12, 12));
+    }
+
+    #[test]
+    fn remedies_follow_the_failing_condition_and_its_gear_and_mesh() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
+        let mut p =
+            crate::design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap().planetary;
+        use ConditionKind as K;
+        use GearId::{Planet, Ring, Sun};
+        use MeshId::{PlanetRing, SunPlanet};
+        // The planet's contact in the internal mesh: its shift or the rack's root radius; in the
+        // external mesh the general remedy for contact below the form circle.
+        assert!(
+            remedy(K::ContactOnInvolute(Planet, PlanetRing), &p)
+                .contains("basic_rack.root_radius_coefficient, lowering")
+        );
+        assert!(remedy(K::ContactOnInvolute(Planet, SunPlanet), &p).ends_with("or a shorter mating tip"));
+        assert!(remedy(K::ContactOnInvolute(Sun, SunPlanet), &p).ends_with("or a shorter mating tip"));
+        // The ring's interferences: a ring cutter with more teeth.
+        for k in [
+            K::InvoluteInterference(PlanetRing),
+            K::TipOverlapPlanetRing,
+            K::RingTipOutsideBase,
+            K::ContactOnInvolute(Ring, PlanetRing),
+        ] {
+            assert!(remedy(k, &p).contains("planetary.ring_cutter_teeth"), "{k}");
+        }
+        // The external mesh's interference and a stage that cannot be built: another module.
+        assert!(remedy(K::InvoluteInterference(SunPlanet), &p).starts_with("another module"));
+        assert!(remedy(K::NotBuilt, &p).starts_with("another module"));
+        assert_eq!(remedy(K::Ratio, &p), "a wider planetary.ratio_tolerance_pct");
+        assert!(remedy(K::Adjacency, &p).starts_with("fewer planets"));
+        assert!(remedy(K::Concentricity, &p).contains("planetary.concentricity_tolerance_mm"));
+        // An uncorrected ring tip is named first where the ring's tip is to blame.
+        p.ring_tip = RingTip::None;
+        assert!(remedy(K::TipOverlapPlanetRing, &p).starts_with("correct the ring's tip"));
+        assert!(!remedy(K::Undercut(Sun), &p).starts_with("correct the ring's tip"));
     }
 }

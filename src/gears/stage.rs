@@ -4,6 +4,8 @@
 //! of the planets at their smallest gap, undercut, tip thickness, contact ratio, clearances,
 //! and the internal mesh's interference checks; and the planets' mesh phasing.
 
+use std::fmt;
+
 use serde::Serialize;
 
 use crate::check::Check;
@@ -16,7 +18,7 @@ use crate::gears::mesh::{
     working_pressure_angle,
 };
 use crate::gears::phasing::{self, Phasing, Positions};
-use crate::ids::{GearKind, MeshId};
+use crate::ids::{GearId, GearKind, MeshId};
 use crate::units::DEG_PER_RAD;
 
 pub use crate::error::StageError;
@@ -28,11 +30,147 @@ pub use crate::error::StageError;
 /// s_R / h_t >= 1.2, about 2.7 m_n for h_t = 2.25 m_n; 3.5 m_n keeps a margin on it).
 pub const MIN_RIM_MODULES: f64 = 3.5;
 
-/// One judged condition of the stage: the crate's one [`Check`] type.
-pub type Condition = Check;
+/// Which condition of the stage a [`Condition`] judges (or, [`ConditionKind::NotBuilt`], that
+/// the tooth search could not build a candidate's stage at all). Displays, serialises and
+/// orders as its name, the text the checks, the JSON `conditions` and the search's failure
+/// counts print.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ConditionKind {
+    /// The ratio against `planetary.target_ratio`: `ratio`.
+    Ratio,
+    /// Equal working centre distances of both meshes: `concentricity`.
+    Concentricity,
+    /// A gear's profile shift within `planetary.max_profile_shift`: `profile shift sun`.
+    ProfileShift(GearId),
+    /// The planets assemble at a spacing the design accepts: `assembly`.
+    Assembly,
+    /// Neighbouring planets' tips keep their gap: `adjacency`.
+    Adjacency,
+    /// An external gear's profile shift above its undercut limit: `undercut sun`.
+    Undercut(GearId),
+    /// `planetary.min_sun_teeth`: `sun teeth`.
+    SunTeeth,
+    /// `planetary.max_ring_reference_diameter_mm`: `ring diameter`.
+    RingDiameter,
+    /// A gear's normal tip thickness: `tip thickness ring`.
+    TipThickness(GearId),
+    /// The ring's tip circle outside its base circle: `ring tip outside its base circle`.
+    RingTipOutsideBase,
+    /// A mesh's contact ratio: `contact ratio sun–planet`.
+    ContactRatio(MeshId),
+    /// A mesh's tip clearances: `tip clearance planet–ring`.
+    TipClearance(MeshId),
+    /// A mesh's involute interference: `involute interference planet–ring`.
+    InvoluteInterference(MeshId),
+    /// Contact of a gear of a mesh on its involute, above (the ring: below) its root form
+    /// circle: `contact on the involute: ring in planet–ring`.
+    ContactOnInvolute(GearId, MeshId),
+    /// The planet–ring tip overlap (G_s): `tip overlap interference planet–ring`.
+    TipOverlapPlanetRing,
+    /// Not a condition of a built set: the search's reason for a candidate whose stage could
+    /// not be built: `stage not built`.
+    NotBuilt,
+}
 
-fn cond(name: impl Into<String>, pass: bool, detail: impl Into<String>) -> Condition {
-    Check::new(name, pass, detail)
+impl ConditionKind {
+    /// The name printed in checks and reports.
+    pub fn name(self) -> &'static str {
+        use ConditionKind as K;
+        use GearId::{Planet, Ring, Sun};
+        use MeshId::{PlanetRing, SunPlanet};
+        match self {
+            K::Ratio => "ratio",
+            K::Concentricity => "concentricity",
+            K::ProfileShift(Sun) => "profile shift sun",
+            K::ProfileShift(Planet) => "profile shift planet",
+            K::ProfileShift(Ring) => "profile shift ring",
+            K::Assembly => "assembly",
+            K::Adjacency => "adjacency",
+            K::Undercut(Sun) => "undercut sun",
+            K::Undercut(Planet) => "undercut planet",
+            K::Undercut(Ring) => "undercut ring",
+            K::SunTeeth => "sun teeth",
+            K::RingDiameter => "ring diameter",
+            K::TipThickness(Sun) => "tip thickness sun",
+            K::TipThickness(Planet) => "tip thickness planet",
+            K::TipThickness(Ring) => "tip thickness ring",
+            K::RingTipOutsideBase => "ring tip outside its base circle",
+            K::ContactRatio(SunPlanet) => "contact ratio sun–planet",
+            K::ContactRatio(PlanetRing) => "contact ratio planet–ring",
+            K::TipClearance(SunPlanet) => "tip clearance sun–planet",
+            K::TipClearance(PlanetRing) => "tip clearance planet–ring",
+            K::InvoluteInterference(SunPlanet) => "involute interference sun–planet",
+            K::InvoluteInterference(PlanetRing) => "involute interference planet–ring",
+            K::ContactOnInvolute(Sun, SunPlanet) => "contact on the involute: sun in sun–planet",
+            K::ContactOnInvolute(Planet, SunPlanet) => "contact on the involute: planet in sun–planet",
+            K::ContactOnInvolute(Ring, SunPlanet) => "contact on the involute: ring in sun–planet",
+            K::ContactOnInvolute(Sun, PlanetRing) => "contact on the involute: sun in planet–ring",
+            K::ContactOnInvolute(Planet, PlanetRing) => "contact on the involute: planet in planet–ring",
+            K::ContactOnInvolute(Ring, PlanetRing) => "contact on the involute: ring in planet–ring",
+            K::TipOverlapPlanetRing => "tip overlap interference planet–ring",
+            K::NotBuilt => "stage not built",
+        }
+    }
+
+    /// Whether a failure of this condition makes the set impossible to assemble as one stage:
+    /// the meshes are not concentric (no common centre distance) or neighbouring planets
+    /// collide (their tips overlap).
+    pub fn blocks_assembly(self) -> bool {
+        matches!(self, ConditionKind::Concentricity | ConditionKind::Adjacency)
+    }
+}
+
+impl fmt::Display for ConditionKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl Ord for ConditionKind {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.name().cmp(other.name())
+    }
+}
+
+impl PartialOrd for ConditionKind {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Serialize for ConditionKind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+/// One judged condition of the stage: the crate's one [`Check`] with the kind of condition it
+/// judges, which code acting on a condition matches on (the check's name is the kind's name,
+/// empty in a quiet run like every explanatory text). Reads as its check, and serialises as it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Condition {
+    /// Which condition.
+    pub kind: ConditionKind,
+    /// The judgement.
+    pub check: Check,
+}
+
+impl std::ops::Deref for Condition {
+    type Target = Check;
+    fn deref(&self) -> &Check {
+        &self.check
+    }
+}
+
+impl Serialize for Condition {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.check.serialize(s)
+    }
+}
+
+fn cond(kind: ConditionKind, pass: bool, detail: impl Into<String>) -> Condition {
+    let name = if crate::quiet::quiet() { String::new() } else { kind.name().to_owned() };
+    Condition { kind, check: Check::new(name, pass, detail) }
 }
 
 /// One gear as reported (diameters as magnitudes).
@@ -140,7 +278,7 @@ impl GearSet {
     /// are not concentric (no common centre distance) or neighbouring planets collide (their
     /// tips overlap). Such a set is neither rated nor drawn.
     pub(crate) fn blocking_failure(&self) -> Option<&Condition> {
-        self.conditions.iter().find(|c| !c.pass && (c.name == "concentricity" || c.name == "adjacency"))
+        self.conditions.iter().find(|c| !c.pass && c.kind.blocks_assembly())
     }
 }
 
@@ -491,7 +629,7 @@ fn ratio_and_concentricity(
     let err = (ratio / p.target_ratio - 1.0) * 100.0;
     let ratio_ok = err.abs() <= p.ratio_tolerance_pct + 1e-12;
     c.push(cond(
-        "ratio",
+        ConditionKind::Ratio,
         ratio_ok,
         crate::detail!(
             "i = 1 + {}/{} = {}, |error| = {} % {} {} % (planetary.ratio_tolerance_pct; error {err:+.3} %)",
@@ -508,7 +646,7 @@ fn ratio_and_concentricity(
     let tol = p.concentricity_tolerance_mm;
     let concentric = gap_a <= tol;
     c.push(cond(
-        "concentricity",
+        ConditionKind::Concentricity,
         concentric,
         crate::detail!(
             "a_w sun–planet {} mm, planet–ring {} mm: |Δa_w| = {} mm {} {tol} mm (planetary.concentricity_tolerance_mm){}",
@@ -540,10 +678,10 @@ fn ratio_and_concentricity(
 
 /// Each gear's profile shift against planetary.max_profile_shift.
 fn shift_limits(p: &PlanetarySpec, [xs, xp, xr]: [f64; 3], c: &mut Vec<Condition>) {
-    for (name, x) in [("sun", xs), ("planet", xp), ("ring", xr)] {
+    for (name, x) in [(GearId::Sun, xs), (GearId::Planet, xp), (GearId::Ring, xr)] {
         if x.abs() > p.max_profile_shift + 1e-12 {
             c.push(cond(
-                crate::detail!("profile shift {name}"),
+                ConditionKind::ProfileShift(name),
                 false,
                 crate::detail!("x = {} exceeds ±{} (planetary.max_profile_shift)", Fixed(x, 4), p.max_profile_shift),
             ));
@@ -563,7 +701,7 @@ fn assembly(p: &PlanetarySpec, t: Teeth, planets: u32, c: &mut Vec<Condition>) -
     let angles =
         || positions.angles_deg.iter().map(|a| crate::detail!("{}", Fixed(*a, 3))).collect::<Vec<_>>().join(", ");
     c.push(cond(
-        "assembly",
+        ConditionKind::Assembly,
         assembles,
         match (&why, positions.spacing) {
             (None, phasing::Spacing::Equal) => crate::detail!(
@@ -605,7 +743,7 @@ fn adjacency(
     let gap = span - d_a_planet_mm;
     let adjacent_ok = planets < 2 || gap >= p.min_planet_tip_gap_mm;
     c.push(cond(
-        "adjacency",
+        ConditionKind::Adjacency,
         adjacent_ok,
         crate::detail!(
             "2 a_w sin(Δθ_min/2) − d_a,planet = {} − {} = {} mm {} min {} mm (Δθ_min = {}°)",
@@ -634,11 +772,11 @@ fn gear_conditions(
     [sun_r, planet_r, ring_r]: [&GearReport; 3],
     c: &mut Vec<Condition>,
 ) {
-    for g in [("sun", sun_r), ("planet", planet_r)] {
+    for g in [(GearId::Sun, sun_r), (GearId::Planet, planet_r)] {
         if let Some(xmin) = g.1.undercut_limit_shift {
             let ok = g.1.profile_shift >= xmin - 1e-12;
             c.push(cond(
-                crate::detail!("undercut {}", g.0),
+                ConditionKind::Undercut(g.0),
                 ok,
                 crate::detail!(
                     "x = {} {} x_min = {}",
@@ -651,7 +789,7 @@ fn gear_conditions(
     }
     if t.sun < p.min_sun_teeth {
         c.push(cond(
-            "sun teeth",
+            ConditionKind::SunTeeth,
             false,
             crate::detail!("z_sun = {} < planetary.min_sun_teeth = {}", t.sun, p.min_sun_teeth),
         ));
@@ -659,7 +797,7 @@ fn gear_conditions(
     if let Some(max) = p.max_ring_reference_diameter_mm {
         let ok = ring_r.reference_diameter_mm <= max;
         c.push(cond(
-            "ring diameter",
+            ConditionKind::RingDiameter,
             ok,
             crate::detail!(
                 "d_ring = {} mm {} max {max} mm (planetary.max_ring_reference_diameter_mm)",
@@ -668,11 +806,11 @@ fn gear_conditions(
             ),
         ));
     }
-    for (name, g) in [("sun", sun_r), ("planet", planet_r), ("ring", ring_r)] {
+    for (name, g) in [(GearId::Sun, sun_r), (GearId::Planet, planet_r), (GearId::Ring, ring_r)] {
         let min = p.min_tip_thickness_modules * m_n;
         let ok = g.tip_normal_thickness_mm >= min;
         c.push(cond(
-            crate::detail!("tip thickness {name}"),
+            ConditionKind::TipThickness(name),
             ok,
             crate::detail!(
                 "s_an = {} mm {} min {} mm = {} m_n",
@@ -685,7 +823,7 @@ fn gear_conditions(
     }
     let ok = ring_r.tip_diameter_mm > ring_r.base_diameter_mm;
     c.push(cond(
-        "ring tip outside its base circle",
+        ConditionKind::RingTipOutsideBase,
         ok,
         crate::detail!(
             "d_a,ring = {} mm {} d_b,ring = {} mm",
@@ -700,12 +838,11 @@ fn gear_conditions(
 /// each gear's involute, and the planet–ring tip overlap.
 fn mesh_conditions(beta: f64, meshes: [(MeshId, &Mesh, [&GearReport; 2]); 2], c: &mut Vec<Condition>) {
     for (id, m, reports) in meshes {
-        let name = id.label();
         let eps = if beta > 0.0 { m.contact_ratio_gamma } else { m.contact_ratio_alpha };
         let alpha_ok = m.contact_ratio_alpha >= 1.0;
         let ok = alpha_ok || (beta > 0.0 && eps >= 1.2);
         c.push(cond(
-            crate::detail!("contact ratio {name}"),
+            ConditionKind::ContactRatio(id),
             ok,
             crate::detail!(
                 "ε_α = {} {} 1, ε_β = {}{}",
@@ -725,7 +862,7 @@ fn mesh_conditions(beta: f64, meshes: [(MeshId, &Mesh, [&GearReport; 2]); 2], c:
         ));
         let rel0 = |v: f64| if v > 0.0 { ">" } else { "<=" };
         c.push(cond(
-            crate::detail!("tip clearance {name}"),
+            ConditionKind::TipClearance(id),
             m.tip_clearances_mm.iter().all(|c| *c > 0.0),
             crate::detail!(
                 "{} mm {} 0 and {} mm {} 0",
@@ -737,7 +874,7 @@ fn mesh_conditions(beta: f64, meshes: [(MeshId, &Mesh, [&GearReport; 2]); 2], c:
         ));
         let ok = m.involute_interference_margin_mm >= -1e-9;
         c.push(cond(
-            crate::detail!("involute interference {name}"),
+            ConditionKind::InvoluteInterference(id),
             ok,
             crate::detail!(
                 "margin along the line of action {} mm {} 0",
@@ -757,7 +894,7 @@ fn mesh_conditions(beta: f64, meshes: [(MeshId, &Mesh, [&GearReport; 2]); 2], c:
                     (true, false) => ">",
                 };
                 c.push(cond(
-                    crate::detail!("contact on the involute: {gname} in {name}"),
+                    ConditionKind::ContactOnInvolute(gname, id),
                     ok,
                     crate::detail!(
                         "active root diameter d_Nf = {} mm {rel} root form diameter d_Ff = {} mm",
@@ -770,7 +907,7 @@ fn mesh_conditions(beta: f64, meshes: [(MeshId, &Mesh, [&GearReport; 2]); 2], c:
     }
     if let Some(gs) = meshes[1].1.tip_overlap_g_s {
         c.push(cond(
-            "tip overlap interference planet–ring",
+            ConditionKind::TipOverlapPlanetRing,
             gs >= 0.0,
             crate::detail!("G_s = {} {} 0", Fixed(gs, 4), if gs >= 0.0 { ">=" } else { "<" }),
         ));
@@ -845,5 +982,53 @@ mod tests {
             e.to_string(),
             "centre distance 60 mm is below the spur value 67.500 mm of 17 + 37 teeth at m_n = 2.5 mm"
         );
+    }
+
+    #[test]
+    fn conditions_carry_their_kind_and_print_its_name() {
+        // The names the checks, the JSON `conditions` and tests/paper_table7.rs have printed
+        // since before the kinds (`ratio`, `concentricity`, `contact on the involute: planet in
+        // sun–planet`, `tip overlap interference planet–ring`, ...); tests/paper_table7.rs finds
+        // the ring's contact on the involute of the paper's stage by its name.
+        let d = ngw();
+        let w = FaceWidths { sun_mm: 43.0, planet_mm: 48.0, ring_mm: 43.0 };
+        let g = build(&d.planetary, &d.basic_rack, TEETH, 3, 2.5, w).unwrap();
+        let name = |k: ConditionKind| g.conditions.iter().find(|c| c.kind == k).map(|c| c.name.clone());
+        use GearId::{Planet, Ring, Sun};
+        use MeshId::{PlanetRing, SunPlanet};
+        for (kind, text) in [
+            (ConditionKind::Ratio, "ratio"),
+            (ConditionKind::Concentricity, "concentricity"),
+            (ConditionKind::Assembly, "assembly"),
+            (ConditionKind::Adjacency, "adjacency"),
+            (ConditionKind::Undercut(Sun), "undercut sun"),
+            (ConditionKind::TipThickness(Ring), "tip thickness ring"),
+            (ConditionKind::RingTipOutsideBase, "ring tip outside its base circle"),
+            (ConditionKind::ContactRatio(SunPlanet), "contact ratio sun–planet"),
+            (ConditionKind::TipClearance(PlanetRing), "tip clearance planet–ring"),
+            (ConditionKind::InvoluteInterference(PlanetRing), "involute interference planet–ring"),
+            (ConditionKind::ContactOnInvolute(Planet, SunPlanet), "contact on the involute: planet in sun–planet"),
+            (ConditionKind::TipOverlapPlanetRing, "tip overlap interference planet–ring"),
+        ] {
+            assert_eq!(name(kind).as_deref(), Some(text), "{kind:?}");
+            assert_eq!(serde_json::to_string(&kind).unwrap(), format!("\"{text}\""));
+        }
+        // A condition serialises as its check: name, pass, detail and nothing else.
+        let v = serde_json::to_value(&g.conditions[0]).unwrap();
+        assert_eq!(v.as_object().unwrap().keys().collect::<Vec<_>>(), ["detail", "name", "pass"]);
+    }
+
+    #[test]
+    fn colliding_planets_block_the_set_in_a_quiet_run_too() {
+        // Six planets on a_w = 70 mm: neighbours 60° apart are 2 · 70 · sin 30° = 70 mm apart,
+        // less than the planet's tip diameter (about 37 · 2.59 + 2 · 2.5 ≈ 100 mm): they collide.
+        // A quiet run leaves the names empty; the set is still found blocking, by its kind.
+        let d = ngw();
+        let w = FaceWidths { sun_mm: 43.0, planet_mm: 48.0, ring_mm: 43.0 };
+        let g = crate::quiet::with_quiet(|| build(&d.planetary, &d.basic_rack, TEETH, 6, 2.5, w)).unwrap();
+        let b = g.blocking_failure().expect("adjacency fails");
+        assert_eq!((b.kind, b.name.as_str(), b.pass), (ConditionKind::Adjacency, "", false));
+        let g = build(&d.planetary, &d.basic_rack, TEETH, 3, 2.5, w).unwrap();
+        assert!(g.blocking_failure().is_none());
     }
 }

@@ -10,7 +10,7 @@ use crate::design::{Design, MAX_SEARCH_CANDIDATES, RingDiameterKind, SearchObjec
 use crate::error::SizingError;
 use crate::gears::ranking::{self, Rater, Score, StrengthMargin};
 use crate::gears::sizing::{self, Sizing, SizingInputs};
-use crate::gears::stage::{self, FaceWidths, GearSet};
+use crate::gears::stage::{self, ConditionKind, FaceWidths, GearSet};
 
 /// The torque the sun must carry and the load case that sets it.
 #[derive(Debug, Clone, Serialize)]
@@ -212,10 +212,10 @@ pub struct Ranked {
     /// How many of the feasible ones were rated and miss a minimum safety.
     pub weak: usize,
     /// Of those that do not: the condition each fails first, with how many, most first.
-    pub first_failures: Vec<(String, usize)>,
+    pub first_failures: Vec<(ConditionKind, usize)>,
     /// Conditions that are the only one a candidate fails, with how many: what fixing that
     /// one condition would gain, most first.
-    pub sole_failures: Vec<(String, usize)>,
+    pub sole_failures: Vec<(ConditionKind, usize)>,
 }
 
 /// A tooth-count set of the search, known before it is sized or built.
@@ -332,8 +332,8 @@ pub(crate) fn candidates_rated(
     sun: &SunLoad,
     rater: Option<Rater>,
 ) -> Ranked {
-    let mut failures: std::collections::BTreeMap<String, usize> = std::collections::BTreeMap::new();
-    let mut sole: std::collections::BTreeMap<String, usize> = std::collections::BTreeMap::new();
+    let mut failures: std::collections::BTreeMap<ConditionKind, usize> = std::collections::BTreeMap::new();
+    let mut sole: std::collections::BTreeMap<ConditionKind, usize> = std::collections::BTreeMap::new();
     let mut out = Ranked::default();
     let mut kept: Vec<(RankKey, Candidate)> = Vec::with_capacity(2 * KEPT_CANDIDATES);
     let mut order: Vec<usize> = Vec::with_capacity(2 * KEPT_CANDIDATES);
@@ -352,16 +352,12 @@ pub(crate) fn candidates_rated(
         out.feasible += usize::from(c.feasible);
         out.weak += usize::from(c.feasible && c.strength_ok() == Some(false));
         if !c.feasible {
-            let name = c
-                .gear_set
-                .as_ref()
-                .and_then(|g| g.first_failure())
-                .map_or_else(|| "stage not built".to_string(), |f| f.name.clone());
+            let name = c.gear_set.as_ref().and_then(|g| g.first_failure()).map_or(ConditionKind::NotBuilt, |f| f.kind);
             *failures.entry(name).or_insert(0) += 1;
             if let Some(g) = &c.gear_set {
                 let mut failing = g.conditions.iter().filter(|k| !k.pass);
                 if let (Some(only), None) = (failing.next(), failing.next()) {
-                    *sole.entry(only.name.clone()).or_insert(0) += 1;
+                    *sole.entry(only.kind).or_insert(0) += 1;
                 }
             }
         }
@@ -372,8 +368,8 @@ pub(crate) fn candidates_rated(
     }
     cut(&mut kept, &mut order);
     out.kept = kept.into_iter().map(|(_, c)| c).collect();
-    let by_count = |m: std::collections::BTreeMap<String, usize>| {
-        let mut f: Vec<(String, usize)> = m.into_iter().collect();
+    let by_count = |m: std::collections::BTreeMap<ConditionKind, usize>| {
+        let mut f: Vec<(ConditionKind, usize)> = m.into_iter().collect();
         f.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
         f
     };
@@ -669,9 +665,9 @@ pub struct GearStage {
     /// The objective that ranked the list.
     pub objective: SearchObjective,
     /// Of the candidates that fail: the condition each fails first, with how many, most first.
-    pub first_failures: Vec<(String, usize)>,
+    pub first_failures: Vec<(ConditionKind, usize)>,
     /// Conditions that are the only one some candidates fail, with how many, most first.
-    pub sole_failures: Vec<(String, usize)>,
+    pub sole_failures: Vec<(ConditionKind, usize)>,
     /// When nothing is feasible: the most frequent first failures and the remedies for each.
     pub advice: String,
 }
