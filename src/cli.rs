@@ -7,6 +7,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use coupler_design::report::document::SectionId;
 
 /// Designs and checks the power-coupling device of a dual-motor tracked vehicle's steering
 /// system: load cases, coupling modes, NGW gear set, ISO 6336 rating, clutches and brake.
@@ -245,14 +246,47 @@ pub struct CheckArgs {
     pub format: Format,
     /// Detail sections after the summary (loads, coupling, gears, ratings, clutches, life,
     /// notes, checks, ...; the summary lists the design's), comma-separated or repeated, or all.
-    #[arg(long, value_delimiter = ',', value_name = "SECTION|all")]
-    pub detail: Vec<String>,
+    #[arg(long, value_enum, value_delimiter = ',', value_name = "SECTION|all", hide_possible_values = true)]
+    pub detail: Vec<DetailSection>,
     /// Print the verdict line only (the exit code says the same).
     #[arg(short, long, conflicts_with = "detail")]
     pub quiet: bool,
     /// Colour pass, FAIL and warnings: auto (a terminal, unless NO_COLOR is set), always, never.
     #[arg(long, value_enum, default_value_t = ColorChoice::Auto)]
     pub color: ColorChoice,
+}
+
+/// A `--detail` name: a report section (its [`SectionId`] name) or `all`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DetailSection {
+    /// Every section.
+    All,
+    /// One section.
+    Section(SectionId),
+}
+
+/// Every `--detail` name: the sections in the report's order, then `all`.
+const DETAIL_SECTIONS: [DetailSection; SectionId::DETAIL.len() + 1] = {
+    let mut out = [DetailSection::All; SectionId::DETAIL.len() + 1];
+    let mut i = 0;
+    while i < SectionId::DETAIL.len() {
+        out[i] = DetailSection::Section(SectionId::DETAIL[i]);
+        i += 1;
+    }
+    out
+};
+
+impl ValueEnum for DetailSection {
+    fn value_variants<'a>() -> &'a [Self] {
+        &DETAIL_SECTIONS
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(match self {
+            DetailSection::All => "all",
+            DetailSection::Section(s) => s.as_str(),
+        }))
+    }
 }
 
 /// When to colour the terminal output.
@@ -440,5 +474,36 @@ mod tests {
         assert_eq!(value_name(&SweepObjective::MaxMinLifeH), "max_min_life_h");
         assert_eq!(value_name(&TeethObjective::HuntingTooth), "hunting_tooth");
         assert_eq!(value_name(&Spacing::OpposedPairs), "opposed_pairs");
+    }
+
+    #[test]
+    fn detail_takes_the_section_names_and_all() {
+        // The names the report's sections carry (docs: `check --detail loads,ratings`, `all`).
+        let parse = |args: &[&str]| {
+            Cli::try_parse_from(args).map(|c| match c.command {
+                Command::Check(a) => a.detail,
+                _ => unreachable!(),
+            })
+        };
+        let d =
+            parse(&["coupler-design", "check", "x.toml", "--detail", "loads,ratings", "--detail", "clutches"]).unwrap();
+        assert_eq!(
+            d,
+            [
+                DetailSection::Section(SectionId::Loads),
+                DetailSection::Section(SectionId::Ratings),
+                DetailSection::Section(SectionId::Clutches)
+            ]
+        );
+        assert_eq!(parse(&["coupler-design", "check", "x.toml", "--detail", "all"]).unwrap(), [DetailSection::All]);
+        // A name no report has is clap's usage error (exit 2), listing every name; the summary
+        // is no detail section, and names are exact (no case folding, as before).
+        for bad in ["nosuch", "summary", "Loads", "devices"] {
+            let e = parse(&["coupler-design", "check", "x.toml", "--detail", bad]).unwrap_err();
+            assert_eq!(e.exit_code(), 2, "{bad}");
+            let text = e.to_string();
+            assert!(text.contains(&format!("invalid value '{bad}' for '--detail <SECTION|all>'")), "{text}");
+            assert!(text.contains("[possible values: loads, coupling, motor, torques, gears, ratings, drawings, scuffing, efficiency, clutches, life, simulation, notes, checks, all]"), "{text}");
+        }
     }
 }

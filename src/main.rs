@@ -14,8 +14,9 @@ use std::process::ExitCode;
 use clap::{CommandFactory, Parser};
 
 use cli::{
-    CheckArgs, Cli, ColorChoice, Command, CompletionsArgs, FileFormat, Format, LoadsArgs, ManArgs, ReportArgs,
-    ReportFormat, SimulateArgs, SimulateFormat, SweepFormat, SweepObjective, TeethArgs, WhatifArgs, WhatifMergeArgs,
+    CheckArgs, Cli, ColorChoice, Command, CompletionsArgs, DetailSection, FileFormat, Format, LoadsArgs, ManArgs,
+    ReportArgs, ReportFormat, SimulateArgs, SimulateFormat, SweepFormat, SweepObjective, TeethArgs, WhatifArgs,
+    WhatifMergeArgs,
 };
 use coupler_design::error::{Error, UsageError};
 use coupler_design::whatif::{self, Objective};
@@ -251,10 +252,11 @@ fn terminal_view(args: &CheckArgs, doc: &report::document::Document) -> Result<S
         View::Quiet
     } else if args.detail.is_empty() {
         View::Summary(Detail::None)
-    } else if args.detail.iter().any(|d| d == "all") {
+    } else if args.detail.contains(&DetailSection::All) {
         View::Summary(Detail::All)
     } else {
-        View::Summary(Detail::Sections(args.detail.clone()))
+        let ids = args.detail.iter().filter_map(|d| if let DetailSection::Section(s) = d { Some(*s) } else { None });
+        View::Summary(Detail::Sections(ids.collect()))
     };
     let color = match args.color {
         ColorChoice::Always => true,
@@ -267,7 +269,7 @@ fn terminal_view(args: &CheckArgs, doc: &report::document::Document) -> Result<S
     let t = Terminal { view, color, width: report::terminal::DEFAULT_WIDTH };
     t.check_detail(doc).map_err(|u| UsageError::BadFlag {
         flag: "--detail".into(),
-        value: u.name,
+        value: u.section.to_string(),
         message: format!("no such section in this design; allowed: {}, all", u.known.join(", ")),
     })?;
     Ok(report::render_text(&t, doc))

@@ -157,6 +157,25 @@ pub enum SectionId {
 }
 
 impl SectionId {
+    /// The sections `check --detail` may name, in the order a drivetrain's report lists them:
+    /// every one but the summary, which `check` always shows first.
+    pub const DETAIL: [SectionId; 14] = [
+        SectionId::Loads,
+        SectionId::Coupling,
+        SectionId::Motor,
+        SectionId::Torques,
+        SectionId::Gears,
+        SectionId::Ratings,
+        SectionId::Drawings,
+        SectionId::Scuffing,
+        SectionId::Efficiency,
+        SectionId::Clutches,
+        SectionId::Life,
+        SectionId::Simulation,
+        SectionId::Notes,
+        SectionId::Checks,
+    ];
+
     /// The name: `summary`, `loads`, `coupling`, ...
     pub fn as_str(self) -> &'static str {
         match self {

@@ -10,7 +10,7 @@ use comfy_table::{CellAlignment, ContentArrangement};
 use unicode_width::UnicodeWidthStr;
 
 use crate::Analysis;
-use crate::report::document::{self, Align, Block, Document, Section, Table};
+use crate::report::document::{self, Align, Block, Document, Section, SectionId, Table};
 use crate::report::format;
 use crate::report::{Exporter, Rendered};
 
@@ -26,8 +26,8 @@ pub enum Detail {
     None,
     /// Every section.
     All,
-    /// These sections (ids), in the document's order.
-    Sections(Vec<String>),
+    /// These sections, shown in the document's order.
+    Sections(Vec<SectionId>),
 }
 
 /// What the terminal shows.
@@ -58,11 +58,11 @@ impl Default for Terminal {
     }
 }
 
-/// A `--detail` name that the document has no section of.
+/// A `--detail` section that the document does not have.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct UnknownSection {
-    /// The name given.
-    pub name: String,
+    /// The section asked for.
+    pub section: SectionId,
     /// The sections the document has.
     pub known: Vec<&'static str>,
 }
@@ -78,7 +78,7 @@ impl Terminal {
         if let View::Summary(Detail::Sections(names)) = &self.view {
             let known = Self::section_ids(doc);
             if let Some(bad) = names.iter().find(|n| !known.contains(&n.as_str())) {
-                return Err(UnknownSection { name: bad.clone(), known });
+                return Err(UnknownSection { section: *bad, known });
             }
         }
         Ok(())
@@ -107,7 +107,7 @@ impl Terminal {
                     .filter(|s| match detail {
                         Detail::None => false,
                         Detail::All => true,
-                        Detail::Sections(ids) => ids.iter().any(|i| i == s.id.as_str()),
+                        Detail::Sections(ids) => ids.contains(&s.id),
                     })
                     .collect();
                 for s in &shown {
