@@ -207,7 +207,7 @@ impl fmt::Display for SectionId {
 /// A part of the report: one stage of the pipeline (loads, gears, ratings, devices, life, ...).
 #[derive(Debug, Clone)]
 pub struct Section {
-    /// A short name, used by `check --detail` (`loads`, `ratings`, `devices`).
+    /// A short name, used by `check --detail` (`loads`, `ratings`, `clutches`).
     pub id: SectionId,
     /// The heading; empty when the section runs on from the one before.
     pub title: String,
