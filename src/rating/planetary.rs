@@ -12,7 +12,7 @@ use serde::Serialize;
 use crate::check::{Check, Note};
 
 use crate::design::stage::StageGear;
-use crate::design::{BasicRack, Design, MaterialChoice, PlanetaryKv, PlanetarySpec, RatingSettings};
+use crate::design::{BasicRack, Design, MaterialChoice, PlanetaryKv, PlanetarySpec, RatingSettings, StageScope};
 use crate::gears::kinematics;
 use crate::gears::stage::GearSet;
 use crate::ids::{GearId, MeshId, Side};
@@ -51,6 +51,34 @@ pub struct RatingRow {
     pub factors: Factors,
 }
 
+// The finiteness audit's first walk over the rows (`crate::finite::Finite`): every field
+// named, so that a field added fails to compile here until it is checked.
+impl crate::finite::Finite for RatingRow {
+    fn is_finite(&self) -> bool {
+        let RatingRow {
+            mesh: _,
+            load_case: _,
+            side: _,
+            gear: _,
+            sigma_h_mpa,
+            sigma_hp_mpa,
+            s_h,
+            sigma_f_mpa,
+            sigma_fp_mpa,
+            s_f,
+            factors,
+        } = self;
+        [*sigma_h_mpa, *sigma_hp_mpa, *s_h, *sigma_f_mpa, *sigma_fp_mpa, *s_f].iter().all(|v| v.is_finite())
+            && crate::finite::Finite::is_finite(factors)
+    }
+}
+
+impl crate::finite::Finite for Factors {
+    fn is_finite(&self) -> bool {
+        self.all_finite()
+    }
+}
+
 /// The lowest safety of one gear in one mesh over all cases.
 #[derive(Debug, Clone, Serialize)]
 pub struct Governing {
@@ -83,6 +111,7 @@ pub struct Governing {
 #[derive(Debug, Clone, Serialize)]
 pub struct StageRating {
     /// Every row.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub rows: Vec<RatingRow>,
     /// Per mesh and gear, the governing case.
     pub governing: Vec<Governing>,
@@ -331,24 +360,24 @@ pub(crate) fn stage_pair_inputs<'a>(
 ) -> [PairInput<'a>; 2] {
     let r = c.rating;
     let mats = c.materials;
-    let over = |scope: &str| r.overrides.get(scope).unwrap_or(none);
-    let gi = |cut, m, idx: usize, cycles, alt, scope| gear_input(c, cut, m, idx, cycles, alt, over(scope));
+    let over = |scope: StageScope| r.overrides.get(&scope).unwrap_or(none);
+    let gi = |cut, m, idx: usize, cycles, alt, gear: GearId| gear_input(c, cut, m, idx, cycles, alt, over(gear.into()));
     let mut sp_in = pair_input(
         c,
-        gi(g.sun.cut, &mats.sun, 0, cycles[0], false, "sun"),
-        gi(g.planet.cut, &mats.planet, 1, cycles[1], true, "planet"),
+        gi(g.sun.cut, &mats.sun, 0, cycles[0], false, GearId::Sun),
+        gi(g.planet.cut, &mats.planet, 1, cycles[1], true, GearId::Planet),
         g.sun_planet.clone(),
-        over("sun_planet"),
+        over(MeshId::SunPlanet.into()),
     );
     sp_in.f_t_n = f_t;
     sp_in.n1_rpm = sp.sun_relative_rpm;
     sp_in.dynamics = Dynamics::SunPlanet { planets: g.planets };
     let mut pr_in = pair_input(
         c,
-        gi(g.planet.cut, &mats.planet, 1, cycles[1], true, "planet"),
-        gi(g.ring.cut, &mats.ring, 2, cycles[2], false, "ring"),
+        gi(g.planet.cut, &mats.planet, 1, cycles[1], true, GearId::Planet),
+        gi(g.ring.cut, &mats.ring, 2, cycles[2], false, GearId::Ring),
         g.planet_ring.clone(),
-        over("planet_ring"),
+        over(MeshId::PlanetRing.into()),
     );
     pr_in.f_t_n = f_t;
     pr_in.n1_rpm = sp.planet_relative_rpm;
