@@ -125,9 +125,17 @@ impl Given {
         (self.mask & bit != 0).then(|| self.values[(self.mask & (bit - 1)).count_ones() as usize])
     }
 
-    /// The given symbols and their values, in the symbols' order.
+    /// The given symbols and their values, in the symbols' order (the set bits of the mask).
     fn entries(&self) -> impl Iterator<Item = (Symbol, f64)> + '_ {
-        Symbol::ALL.iter().copied().filter(|s| self.mask & (1u128 << s.index()) != 0).zip(self.values.iter().copied())
+        let mut bits = self.mask;
+        std::iter::from_fn(move || {
+            (bits != 0).then(|| {
+                let i = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                Symbol::ALL[i]
+            })
+        })
+        .zip(self.values.iter().copied())
     }
 }
 
@@ -305,15 +313,19 @@ impl Mesh {
         [self.gears[0].bending.form, self.gears[1].bending.form]
     }
 
-    /// Rates one load case; `k_v` replaces the computed K_v (no note) when given. Each gear's
-    /// factors start as a copy of the mesh's, made when the mesh's are complete, so that no
-    /// factor array is zeroed only to be overwritten.
+    /// Rates one load case; `k_v` replaces the computed K_v (no note) when given. The result is
+    /// written in place (each gear's factors start as a copy of the mesh's), so that the
+    /// factor arrays are not moved about.
     pub fn rate(&self, load: &PairLoad, k_v: Option<f64>) -> PairRating {
-        let mut mesh_factors = Factors::new();
-        let mut notes = Vec::new();
+        let mut out = PairRating {
+            mesh_factors: Factors::new(),
+            gears: [empty(), empty()],
+            notes: Vec::new(),
+            resonance: Default::default(),
+        };
         let mut rec = Rec {
-            factors: &mut mesh_factors,
-            notes: &mut notes,
+            factors: &mut out.mesh_factors,
+            notes: &mut out.notes,
             over: &self.over[0],
             which: None,
             heads: &self.heads[0],
@@ -323,28 +335,27 @@ impl Mesh {
         // Method B has no contact ratio factor: Y_F is taken at the outer point of single tooth
         // contact, where the whole load acts (ISO 6336-3:2006 Eq. (2) carries no Y_ε).
         let y_beta = rec.put(Symbol::YBeta, self.y_beta);
-        let resonance = loads.resonance;
+        out.resonance = loads.resonance;
         let mesh = MeshState { loads, pitting, y_beta };
-        let gears = [
-            self.rate_gear(0, &mesh, load, &mesh_factors, &mut notes),
-            self.rate_gear(1, &mesh, load, &mesh_factors, &mut notes),
-        ];
-        PairRating { mesh_factors, gears, notes, resonance }
+        for i in 0..2 {
+            out.gears[i].factors.clone_from(&out.mesh_factors);
+            self.rate_gear(i, &mesh, load, &mut out.gears[i], &mut out.notes);
+        }
+        out
     }
 
-    /// One gear's contact and bending at this load case; its factors are the mesh's and its own.
+    /// One gear's contact and bending at this load case, into `out`.
     fn rate_gear(
         &self,
         i: usize,
         mesh: &MeshState,
         load: &PairLoad,
-        mesh_factors: &Factors,
+        out: &mut GearRating,
         notes: &mut Vec<crate::check::Note>,
-    ) -> GearRating {
+    ) {
         let g = &self.gears[i];
-        let mut factors = mesh_factors.clone();
         let mut rec = Rec {
-            factors: &mut factors,
+            factors: &mut out.factors,
             notes,
             over: &self.over[1 + i],
             which: Some(g.which),
@@ -354,15 +365,20 @@ impl Mesh {
         let zbd = if i == 0 { mesh.pitting.z_b } else { mesh.pitting.z_d };
         let h = g.pitting.rate(&g.life, zbd, mesh, n, self.s_min.0, &mut rec);
         let f = g.bending.rate(&g.life, &self.geo, mesh, load, n, self.s_min.1, &mut rec);
-        GearRating {
-            sigma_h_mpa: h.sigma_mpa,
-            sigma_hp_mpa: h.permissible_mpa,
-            s_h: h.safety,
-            sigma_f_mpa: f.sigma_mpa,
-            sigma_fp_mpa: f.permissible_mpa,
-            s_f: f.safety,
-            factors,
-        }
+        (out.sigma_h_mpa, out.sigma_hp_mpa, out.s_h) = (h.sigma_mpa, h.permissible_mpa, h.safety);
+        (out.sigma_f_mpa, out.sigma_fp_mpa, out.s_f) = (f.sigma_mpa, f.permissible_mpa, f.safety);
+    }
+}
+
+fn empty() -> GearRating {
+    GearRating {
+        sigma_h_mpa: 0.0,
+        sigma_hp_mpa: 0.0,
+        s_h: 0.0,
+        sigma_f_mpa: 0.0,
+        sigma_fp_mpa: 0.0,
+        s_f: 0.0,
+        factors: Factors::new(),
     }
 }
 
