@@ -7,9 +7,11 @@
 //! Here: the ISO 54 module series, the Y_Fa / Y_Sa table, the fuzzy PID rule base, ISO 3
 //! preferred numbers and interpolation; in the submodules the gear materials, the friction
 //! materials, the clutch and brake catalogues and the DIN 3967 and ISO 286 fit tables (`fits`,
-//! tested with their user, `gears::tolerances`).
+//! read by `fit_tables`, whose strict parse `build.rs` runs on the bundled files to write them
+//! into the binary as constants: a broken fit table stops the build).
 
 pub mod catalogues;
+pub mod fit_tables;
 pub mod fits;
 pub mod friction_materials;
 pub mod gear_materials;
@@ -206,6 +208,12 @@ mod tests {
         assert!(!r.source.is_empty());
         let p: PreferredNumbers = toml::from_str(PREFERRED_NUMBERS_TOML).unwrap();
         assert!(p.source.contains("ISO 3"));
+        // The fit tables: build.rs read them into the binary with this reader (a broken file
+        // stops the build); here the files are read again and must be what the binary holds.
+        let din = fit_tables::parse_din3967("standards/din3967.toml", fits::DIN3967_TOML).unwrap();
+        assert!(din.source.contains("DIN 3967") && din == *fits::din3967());
+        let iso = fit_tables::parse_iso286("standards/iso286.toml", fits::ISO286_TOML).unwrap();
+        assert!(iso.source.contains("ISO 286") && iso == *fits::iso286());
         // R10 is 10^(k/10) rounded: 1.00, 1.25, 1.60, 2.00, 2.50, 3.15, 4.00, 5.00, 6.30, 8.00.
         assert_eq!(preferred_series("R10").unwrap(), [1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0]);
         for s in ["R10", "R20", "R40"] {
