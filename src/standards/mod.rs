@@ -21,9 +21,12 @@ use serde::Deserialize;
 
 /// ISO 54:1996 normal module series.
 #[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ModuleSeries {
     /// Where the values come from.
     pub source: String,
+    /// The unit of both series, as the file names it (`mm`).
+    pub unit: String,
     /// Series I (preferred), mm.
     pub first_mm: Vec<f64>,
     /// Series II, mm.
@@ -32,9 +35,16 @@ pub struct ModuleSeries {
 
 /// Y_Fa and Y_Sa against z_v.
 #[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ToothFormTable {
     /// Where the values come from.
     pub source: String,
+    /// The unit of `z_v`, as the file names it (`1`: a number).
+    pub unit_z_v: String,
+    /// The unit of `y_fa` (`1`).
+    pub unit_y_fa: String,
+    /// The unit of `y_sa` (`1`).
+    pub unit_y_sa: String,
     /// Virtual number of teeth (increasing).
     pub z_v: Vec<f64>,
     /// Tooth form factor.
@@ -55,6 +65,7 @@ pub fn module_series() -> &'static ModuleSeries {
     CELL.get_or_init(|| {
         toml::from_str(MODULE_SERIES_TOML).unwrap_or_else(|_| ModuleSeries {
             source: "unavailable".into(),
+            unit: "mm".into(),
             first_mm: Vec::new(),
             second_mm: Vec::new(),
         })
@@ -67,6 +78,9 @@ pub(crate) fn tooth_form() -> &'static ToothFormTable {
     CELL.get_or_init(|| {
         toml::from_str(TOOTH_FORM_TOML).unwrap_or_else(|_| ToothFormTable {
             source: "unavailable".into(),
+            unit_z_v: "1".into(),
+            unit_y_fa: "1".into(),
+            unit_y_sa: "1".into(),
             z_v: Vec::new(),
             y_fa: Vec::new(),
             y_sa: Vec::new(),
@@ -86,6 +100,7 @@ pub(crate) fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
 
 /// The fuzzy self-tuning PID rule base (`standards/fuzzy_pid.toml`).
 #[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FuzzyRuleBase {
     /// Where the rules come from.
     pub source: String,
@@ -170,9 +185,10 @@ mod tests {
     fn every_table_parses_and_is_monotonic() {
         let m: ModuleSeries = toml::from_str(MODULE_SERIES_TOML).unwrap();
         assert!(increasing(&m.first_mm) && increasing(&m.second_mm));
-        assert!(m.source.contains("ISO 54"));
+        assert!(m.source.contains("ISO 54") && m.unit == "mm");
         let t: ToothFormTable = toml::from_str(TOOTH_FORM_TOML).unwrap();
         assert!(increasing(&t.z_v));
+        assert_eq!([t.unit_z_v.as_str(), &t.unit_y_fa, &t.unit_y_sa], ["1"; 3]);
         assert_eq!(t.z_v.len(), t.y_fa.len());
         assert_eq!(t.z_v.len(), t.y_sa.len());
         // Y_Fa falls and Y_Sa rises with the number of teeth.
