@@ -9,6 +9,20 @@
 #[allow(dead_code)]
 #[path = "src/standards/fit_tables.rs"]
 mod fit_tables;
+// The other bundled tables' readers, run here on the same embedded text the program parses at
+// run time: a broken table stops the build instead of reading as empty.
+#[allow(dead_code)]
+#[path = "src/standards/catalogues.rs"]
+mod catalogues;
+#[allow(dead_code)]
+#[path = "src/standards/friction_materials.rs"]
+mod friction_materials;
+#[allow(dead_code)]
+#[path = "src/standards/gear_materials.rs"]
+mod gear_materials;
+#[allow(dead_code)]
+#[path = "src/standards/tables.rs"]
+mod tables;
 
 use std::fmt::Write as _;
 
@@ -18,9 +32,10 @@ const DIN3967: &str = "standards/din3967.toml";
 const ISO286: &str = "standards/iso286.toml";
 
 fn main() {
-    for path in [DIN3967, ISO286, "src/standards/fit_tables.rs"] {
+    for path in [DIN3967, ISO286, "standards", "src/standards"] {
         println!("cargo::rerun-if-changed={path}");
     }
+    let others = other_tables();
     let read = |path: &str| {
         std::fs::read_to_string(path).unwrap_or_else(|e| {
             eprintln!("{path}: cannot read the bundled table: {e}");
@@ -32,12 +47,21 @@ fn main() {
     let (din, iso) = match (din, iso) {
         (Ok(din), Ok(iso)) => (din, iso),
         (din, iso) => {
-            for e in [din.err(), iso.err()].into_iter().flatten() {
+            for e in [din.err().map(|e| e.to_string()), iso.err().map(|e| e.to_string())].into_iter().flatten() {
+                eprintln!("{e}");
+            }
+            for e in others {
                 eprintln!("{e}");
             }
             std::process::exit(1)
         }
     };
+    if !others.is_empty() {
+        for e in others {
+            eprintln!("{e}");
+        }
+        std::process::exit(1)
+    }
     let mut out = String::from("// Written by build.rs from standards/din3967.toml and standards/iso286.toml.\n");
     din3967(&mut out, &din);
     iso286(&mut out, &iso);
@@ -50,6 +74,50 @@ fn main() {
         eprintln!("{}: cannot write the fit tables: {e}", target.display());
         std::process::exit(1)
     }
+}
+
+/// Every other bundled table read with the reader the program uses: the problems, each with its
+/// file.
+fn other_tables() -> Vec<String> {
+    let mut out = Vec::new();
+    let mut keep = |r: Result<(), String>| out.extend(r.err());
+    keep(
+        tables::parse_module_series("standards/module_series.toml", tables::MODULE_SERIES_TOML)
+            .map(drop)
+            .map_err(|e| e.to_string()),
+    );
+    keep(
+        tables::parse_tooth_form("standards/tooth_form_factor.toml", tables::TOOTH_FORM_TOML)
+            .map(drop)
+            .map_err(|e| e.to_string()),
+    );
+    keep(
+        tables::parse_fuzzy_pid("standards/fuzzy_pid.toml", tables::FUZZY_PID_TOML)
+            .map(drop)
+            .map_err(|e| e.to_string()),
+    );
+    keep(
+        tables::parse_preferred_numbers("standards/preferred_numbers.toml", tables::PREFERRED_NUMBERS_TOML)
+            .map(drop)
+            .map_err(|e| e.to_string()),
+    );
+    keep(
+        friction_materials::parse("standards/friction_materials.toml", friction_materials::FRICTION_TOML)
+            .map(drop)
+            .map_err(|e| e.to_string()),
+    );
+    keep(
+        gear_materials::parse(gear_materials::MATERIALS_TOML)
+            .map(drop)
+            .map_err(|e| format!("standards/materials.toml: {e}")),
+    );
+    for (path, text) in [
+        ("standards/catalogues/em_clutches_generic.toml", catalogues::CLUTCH_CATALOGUE_TOML),
+        ("standards/catalogues/em_brakes_generic.toml", catalogues::BRAKE_CATALOGUE_TOML),
+    ] {
+        keep(catalogues::parse_catalogue(text).map(drop).map_err(|e| format!("{path}: {e}")));
+    }
+    out
 }
 
 /// `Cow::Borrowed("…")`: `{:?}` writes a valid Rust string literal.

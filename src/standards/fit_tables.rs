@@ -338,7 +338,7 @@ pub struct TableProblem {
 }
 
 impl TableProblem {
-    fn new(key: impl Into<String>, value: Option<String>, message: impl Into<String>) -> TableProblem {
+    pub(crate) fn new(key: impl Into<String>, value: Option<String>, message: impl Into<String>) -> TableProblem {
         TableProblem { key: key.into(), value, message: message.into() }
     }
 }
@@ -352,9 +352,9 @@ impl fmt::Display for TableProblem {
     }
 }
 
-/// Why a fit table cannot be read.
+/// Why a bundled table (a fit table, the module series, ...) cannot be read.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum FitTableError {
+pub enum TableError {
     /// Not TOML, or not the table's format (a missing or unknown key, an unknown `table`): the
     /// toml crate's message with its line and caret.
     #[error("{path}: {message}")]
@@ -375,26 +375,26 @@ pub enum FitTableError {
 }
 
 /// Parses and checks a DIN 3967 table (`path` names it in the messages).
-pub fn parse_din3967(path: &str, text: &str) -> Result<Din3967, FitTableError> {
+pub fn parse_din3967(path: &str, text: &str) -> Result<Din3967, TableError> {
     let t: Din3967 = from_toml(path, text)?;
     checked(path, t.problems()).map(|()| t)
 }
 
 /// Parses and checks an ISO 286 table (`path` names it in the messages).
-pub fn parse_iso286(path: &str, text: &str) -> Result<Iso286, FitTableError> {
+pub fn parse_iso286(path: &str, text: &str) -> Result<Iso286, TableError> {
     let t: Iso286 = from_toml(path, text)?;
     checked(path, t.problems()).map(|()| t)
 }
 
-fn from_toml<T: serde::de::DeserializeOwned>(path: &str, text: &str) -> Result<T, FitTableError> {
+pub(crate) fn from_toml<T: serde::de::DeserializeOwned>(path: &str, text: &str) -> Result<T, TableError> {
     toml::from_str(text)
-        .map_err(|e| FitTableError::Format { path: path.to_string(), message: e.to_string().trim_end().to_string() })
+        .map_err(|e| TableError::Format { path: path.to_string(), message: e.to_string().trim_end().to_string() })
 }
 
-fn checked(path: &str, problems: Vec<TableProblem>) -> Result<(), FitTableError> {
+pub(crate) fn checked(path: &str, problems: Vec<TableProblem>) -> Result<(), TableError> {
     match problems.is_empty() {
         true => Ok(()),
-        false => Err(FitTableError::Invalid { path: path.to_string(), problems }),
+        false => Err(TableError::Invalid { path: path.to_string(), problems }),
     }
 }
 

@@ -11,7 +11,7 @@ use std::borrow::Cow;
 use serde::Serialize;
 
 pub use super::fit_tables::{
-    Din3967, Din3967Checked, Din3967Row, DinCell, DinTable, FitTableError, IT_GRADES, Iso286, ItRow, TableProblem,
+    Din3967, Din3967Checked, Din3967Row, DinCell, DinTable, IT_GRADES, Iso286, ItRow, TableError, TableProblem,
     parse_din3967, parse_iso286,
 };
 use crate::error::FitError;

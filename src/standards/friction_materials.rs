@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::fit_tables::{TableError, from_toml};
+
 /// A friction material row of `standards/friction_materials.toml`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -43,8 +45,14 @@ struct MaterialFile {
 
 /// The bundled friction materials.
 pub const FRICTION_TOML: &str = include_str!("../../standards/friction_materials.toml");
-/// The friction materials, parsed once (`standards::tests` loads the bundled file strictly).
+/// Parses a friction material file (unknown fields refused; `path` names it in the message).
+pub fn parse(path: &str, text: &str) -> Result<Vec<FrictionMaterial>, TableError> {
+    from_toml::<MaterialFile>(path, text).map(|f| f.material)
+}
+
+/// The friction materials, parsed once (build.rs runs the same parse on the same file, so a
+/// broken file stops the build and the fallback is never taken).
 pub fn friction_materials() -> &'static [FrictionMaterial] {
     static CELL: std::sync::OnceLock<Vec<FrictionMaterial>> = std::sync::OnceLock::new();
-    CELL.get_or_init(|| toml::from_str::<MaterialFile>(FRICTION_TOML).map(|f| f.material).unwrap_or_default())
+    CELL.get_or_init(|| parse("standards/friction_materials.toml", FRICTION_TOML).unwrap_or_default())
 }

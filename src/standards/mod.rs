@@ -1,8 +1,9 @@
 //! Data tables of `standards/`, embedded with `include_str!` so the binary needs no data folder:
 //! the ground floor of the crate, imported by every stage and importing none. Each file names
-//! its source (a `source` field or its header); each table is parsed once, and a test loads
-//! every bundled table strictly, so that a broken one fails the build's tests loudly instead
-//! of reading as empty.
+//! its source (a `source` field or its header); each table is parsed once with a strict reader
+//! (unknown fields refused, axes checked). `build.rs` runs every one of those readers on the
+//! bundled files, so a broken bundled table stops the build with its file and cause instead of
+//! reading as empty at run time, and a test loads them all again.
 //!
 //! Here: the ISO 54 module series, the Y_Fa / Y_Sa table, the fuzzy PID rule base, ISO 3
 //! preferred numbers and interpolation; in the submodules the gear materials, the friction
@@ -16,54 +17,19 @@ pub mod fits;
 pub mod friction_materials;
 pub mod gear_materials;
 pub mod load_sharing;
+mod tables;
 
-use serde::Deserialize;
+pub use tables::{
+    FUZZY_PID_TOML, FuzzyRuleBase, MODULE_SERIES_TOML, ModuleSeries, PREFERRED_NUMBERS_TOML, PreferredNumbers,
+    TOOTH_FORM_TOML, ToothFormTable, parse_fuzzy_pid, parse_module_series, parse_preferred_numbers, parse_tooth_form,
+};
 
-/// ISO 54:1996 normal module series.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ModuleSeries {
-    /// Where the values come from.
-    pub source: String,
-    /// The unit of both series, as the file names it (`mm`).
-    pub unit: String,
-    /// Series I (preferred), mm.
-    pub first_mm: Vec<f64>,
-    /// Series II, mm.
-    pub second_mm: Vec<f64>,
-}
-
-/// Y_Fa and Y_Sa against z_v.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ToothFormTable {
-    /// Where the values come from.
-    pub source: String,
-    /// The unit of `z_v`, as the file names it (`1`: a number).
-    pub unit_z_v: String,
-    /// The unit of `y_fa` (`1`).
-    pub unit_y_fa: String,
-    /// The unit of `y_sa` (`1`).
-    pub unit_y_sa: String,
-    /// Virtual number of teeth (increasing).
-    pub z_v: Vec<f64>,
-    /// Tooth form factor.
-    pub y_fa: Vec<f64>,
-    /// Stress correction factor.
-    pub y_sa: Vec<f64>,
-}
-
-/// The bundled module series.
-pub const MODULE_SERIES_TOML: &str = include_str!("../../standards/module_series.toml");
-/// The bundled tooth form factor table.
-pub const TOOTH_FORM_TOML: &str = include_str!("../../standards/tooth_form_factor.toml");
-
-/// The module series, parsed once (the bundled file is checked by a test, so parsing cannot
-/// fail at run time unless the binary was built from a broken file).
+/// The module series, parsed once (build.rs runs the same parse on the same file, so a broken
+/// file stops the build and the fallback here is never taken).
 pub fn module_series() -> &'static ModuleSeries {
     static CELL: std::sync::OnceLock<ModuleSeries> = std::sync::OnceLock::new();
     CELL.get_or_init(|| {
-        toml::from_str(MODULE_SERIES_TOML).unwrap_or_else(|_| ModuleSeries {
+        parse_module_series("standards/module_series.toml", MODULE_SERIES_TOML).unwrap_or_else(|_| ModuleSeries {
             source: "unavailable".into(),
             unit: "mm".into(),
             first_mm: Vec::new(),
@@ -76,7 +42,7 @@ pub fn module_series() -> &'static ModuleSeries {
 pub(crate) fn tooth_form() -> &'static ToothFormTable {
     static CELL: std::sync::OnceLock<ToothFormTable> = std::sync::OnceLock::new();
     CELL.get_or_init(|| {
-        toml::from_str(TOOTH_FORM_TOML).unwrap_or_else(|_| ToothFormTable {
+        parse_tooth_form("standards/tooth_form_factor.toml", TOOTH_FORM_TOML).unwrap_or_else(|_| ToothFormTable {
             source: "unavailable".into(),
             unit_z_v: "1".into(),
             unit_y_fa: "1".into(),
@@ -98,34 +64,13 @@ pub(crate) fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
     Some(ys[i] + t * (ys[i + 1] - ys[i]))
 }
 
-/// The fuzzy self-tuning PID rule base (`standards/fuzzy_pid.toml`).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FuzzyRuleBase {
-    /// Where the rules come from.
-    pub source: String,
-    /// Linguistic terms, NB … PB.
-    pub terms: Vec<String>,
-    /// Their values, −3 … +3 (increasing).
-    pub values: Vec<f64>,
-    /// ΔK_p rules, rows e, columns ec.
-    pub delta_kp: Vec<Vec<String>>,
-    /// ΔK_i rules.
-    pub delta_ki: Vec<Vec<String>>,
-    /// ΔK_d rules.
-    pub delta_kd: Vec<Vec<String>>,
-}
-
-/// The bundled fuzzy rule base.
-pub const FUZZY_PID_TOML: &str = include_str!("../../standards/fuzzy_pid.toml");
-
-/// The three 7×7 rule tables as values (−3 … +3), [ΔK_p, ΔK_i, ΔK_d][e][ec]; a term that is not
-/// in `terms` reads as 0 (the bundled file is checked by a test).
+/// The three 7×7 rule tables as values (−3 … +3), [ΔK_p, ΔK_i, ΔK_d][e][ec]; the parse refuses
+/// a term that is not in `terms` (and build.rs runs it on the bundled file).
 pub(crate) fn fuzzy_pid_tables() -> &'static [[[f64; 7]; 7]; 3] {
     static CELL: std::sync::OnceLock<[[[f64; 7]; 7]; 3]> = std::sync::OnceLock::new();
     CELL.get_or_init(|| {
         let mut out = [[[0.0; 7]; 7]; 3];
-        if let Ok(r) = toml::from_str::<FuzzyRuleBase>(FUZZY_PID_TOML) {
+        if let Ok(r) = parse_fuzzy_pid("standards/fuzzy_pid.toml", FUZZY_PID_TOML) {
             for (t, table) in [&r.delta_kp, &r.delta_ki, &r.delta_kd].into_iter().enumerate() {
                 for (i, row) in table.iter().enumerate().take(7) {
                     for (j, term) in row.iter().enumerate().take(7) {
@@ -139,27 +84,11 @@ pub(crate) fn fuzzy_pid_tables() -> &'static [[[f64; 7]; 7]; 3] {
     })
 }
 
-/// ISO 3 preferred-number mantissas of one decade, [1, 10).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PreferredNumbers {
-    /// Where the values come from.
-    pub source: String,
-    /// Series R10.
-    pub r10: Vec<f64>,
-    /// Series R20.
-    pub r20: Vec<f64>,
-    /// Series R40.
-    pub r40: Vec<f64>,
-}
-
-/// ISO 3:1973 preferred numbers (`standards/preferred_numbers.toml`).
-pub const PREFERRED_NUMBERS_TOML: &str = include_str!("../../standards/preferred_numbers.toml");
-
 /// The preferred numbers, parsed once.
 pub(crate) fn preferred_numbers() -> Option<&'static PreferredNumbers> {
     static CELL: std::sync::OnceLock<Option<PreferredNumbers>> = std::sync::OnceLock::new();
-    CELL.get_or_init(|| toml::from_str(PREFERRED_NUMBERS_TOML).ok()).as_ref()
+    CELL.get_or_init(|| parse_preferred_numbers("standards/preferred_numbers.toml", PREFERRED_NUMBERS_TOML).ok())
+        .as_ref()
 }
 
 /// The mantissas of preferred-number series `name` (R10, R20 or R40), parsed once.
@@ -183,10 +112,10 @@ mod tests {
 
     #[test]
     fn every_table_parses_and_is_monotonic() {
-        let m: ModuleSeries = toml::from_str(MODULE_SERIES_TOML).unwrap();
+        let m = parse_module_series("standards/module_series.toml", MODULE_SERIES_TOML).unwrap();
         assert!(increasing(&m.first_mm) && increasing(&m.second_mm));
         assert!(m.source.contains("ISO 54") && m.unit == "mm");
-        let t: ToothFormTable = toml::from_str(TOOTH_FORM_TOML).unwrap();
+        let t = parse_tooth_form("standards/tooth_form_factor.toml", TOOTH_FORM_TOML).unwrap();
         assert!(increasing(&t.z_v));
         assert_eq!([t.unit_z_v.as_str(), &t.unit_y_fa, &t.unit_y_sa], ["1"; 3]);
         assert_eq!(t.z_v.len(), t.y_fa.len());
@@ -202,27 +131,23 @@ mod tests {
         let gears = gear_materials::parse(gear_materials::MATERIALS_TOML).unwrap();
         assert!(gears.len() >= 3 && gears.iter().all(|m| !m.source.is_empty()));
         assert_eq!(gear_materials::bundled().len(), gears.len());
-        #[derive(Deserialize)]
-        #[serde(deny_unknown_fields)]
-        struct Friction {
-            material: Vec<friction_materials::FrictionMaterial>,
-        }
-        let f: Friction = toml::from_str(friction_materials::FRICTION_TOML).unwrap();
-        assert!(!f.material.is_empty());
-        assert_eq!(friction_materials::friction_materials().len(), f.material.len());
+        let f = friction_materials::parse("standards/friction_materials.toml", friction_materials::FRICTION_TOML);
+        let f = f.unwrap();
+        assert!(!f.is_empty());
+        assert_eq!(friction_materials::friction_materials().len(), f.len());
         assert!(friction_materials::FRICTION_TOML.contains("Shigley"));
         for (brake, text) in [(false, catalogues::CLUTCH_CATALOGUE_TOML), (true, catalogues::BRAKE_CATALOGUE_TOML)] {
             let c = catalogues::parse_catalogue(text).unwrap();
             assert!(!c.source.is_empty() && !c.size.is_empty());
             assert_eq!(catalogues::bundled_catalogue(brake).unwrap().size.len(), c.size.len());
         }
-        let m: ModuleSeries = toml::from_str(MODULE_SERIES_TOML).unwrap();
-        assert!(!m.source.is_empty() && !module_series().first_mm.is_empty());
-        let t: ToothFormTable = toml::from_str(TOOTH_FORM_TOML).unwrap();
-        assert!(!t.source.is_empty() && !tooth_form().z_v.is_empty());
-        let r: FuzzyRuleBase = toml::from_str(FUZZY_PID_TOML).unwrap();
+        let m = parse_module_series("standards/module_series.toml", MODULE_SERIES_TOML).unwrap();
+        assert!(!m.source.is_empty() && module_series().first_mm == m.first_mm);
+        let t = parse_tooth_form("standards/tooth_form_factor.toml", TOOTH_FORM_TOML).unwrap();
+        assert!(!t.source.is_empty() && tooth_form().z_v == t.z_v);
+        let r = parse_fuzzy_pid("standards/fuzzy_pid.toml", FUZZY_PID_TOML).unwrap();
         assert!(!r.source.is_empty());
-        let p: PreferredNumbers = toml::from_str(PREFERRED_NUMBERS_TOML).unwrap();
+        let p = parse_preferred_numbers("standards/preferred_numbers.toml", PREFERRED_NUMBERS_TOML).unwrap();
         assert!(p.source.contains("ISO 3"));
         // The fit tables: build.rs read them into the binary with this reader (a broken file
         // stops the build); here the files are read again and must be what the binary holds.
@@ -248,7 +173,7 @@ mod tests {
 
     #[test]
     fn fuzzy_rule_base_is_complete() {
-        let r: FuzzyRuleBase = toml::from_str(FUZZY_PID_TOML).unwrap();
+        let r = parse_fuzzy_pid("standards/fuzzy_pid.toml", FUZZY_PID_TOML).unwrap();
         assert!(increasing(&r.values) && r.values.len() == 7 && r.terms.len() == 7);
         for t in [&r.delta_kp, &r.delta_ki, &r.delta_kd] {
             assert_eq!(t.len(), 7);
@@ -260,5 +185,33 @@ mod tests {
         assert_eq!(v[0][0][0], 3.0);
         assert_eq!(v[0][6][6], -3.0);
         assert_eq!(v[1][3][3], 0.0);
+    }
+
+    #[test]
+    fn the_small_tables_refuse_what_they_cannot_use() {
+        let ms =
+            "source = \"ISO 54:1996 Table 1\"\nunit = \"mm\"\nfirst_mm = [1.0, 1.25]\nsecond_mm = [1.125, 1.375]\n";
+        assert!(parse_module_series("m.toml", ms).is_ok());
+        let e = parse_module_series("m.toml", &ms.replace("[1.0, 1.25]", "[1.25, 1.0]")).unwrap_err();
+        assert_eq!(e.to_string(), "m.toml: first_mm: at least two values, increasing");
+        let e = parse_module_series("m.toml", &ms.replace("unit = \"mm\"", "unit = \"in\"")).unwrap_err();
+        assert_eq!(e.to_string(), "m.toml: unit = \"in\": the program reads this column in \"mm\"");
+        let e = parse_module_series("m.toml", &format!("{ms}third_mm = [1.0]\n")).unwrap_err().to_string();
+        assert!(e.contains("unknown field `third_mm`"), "{e}");
+        let tf = "source = \"s\"\nunit_z_v = \"1\"\nunit_y_fa = \"1\"\nunit_y_sa = \"1\"\nz_v = [17.0, 18.0]\ny_fa = [2.97, 2.91]\ny_sa = [1.52, 1.53]\n";
+        assert!(parse_tooth_form("t.toml", tf).is_ok());
+        let e = parse_tooth_form("t.toml", &tf.replace("y_sa = [1.52, 1.53]", "y_sa = [1.52]")).unwrap_err();
+        assert_eq!(e.to_string(), "t.toml: y_sa: holds 1 values; 2 needed, one per z_v");
+        // The bundled rule base with one cell misspelt: refused, not read as 0.
+        let bad = FUZZY_PID_TOML.replacen("\"PB\", \"PB\"", "\"PB\", \"BP\"", 1);
+        assert_ne!(bad, FUZZY_PID_TOML);
+        let e = parse_fuzzy_pid("f.toml", &bad).unwrap_err().to_string();
+        assert!(
+            e.starts_with("f.toml: delta_kp[0][1] = \"BP\": not a term; allowed NB, NM, NS, ZO, PS, PM, PB"),
+            "{e}"
+        );
+        let pn = "source = \"ISO 3\"\nr10 = [1.0, 1.25]\nr20 = [1.0, 1.12]\nr40 = [1.0, 10.0]\n";
+        let e = parse_preferred_numbers("p.toml", pn).unwrap_err();
+        assert_eq!(e.to_string(), "p.toml: r40: mantissas of one decade: each in [1, 10)");
     }
 }
