@@ -347,7 +347,7 @@ pub(super) fn read(root: &Section, name: String, description: String, kind: Devi
     });
     // The release keys are read on the device table before `read_device` finishes it.
     let wet_guess = match s.raw("kind").and_then(|v| v.as_str()) {
-        Some(k) => k != "dry_single_face",
+        Some(k) => super::PackKind::parse(k) != Some(super::PackKind::DrySingleFace),
         None => kind == DeviceKind::Clutch,
     };
     let release = read_release(&s, wet_guess);

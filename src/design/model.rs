@@ -10,7 +10,7 @@ pub use super::symbol::Symbol;
 use super::{device, duty, manoeuvre, manufacturing, pair, stage};
 use crate::ids::{GearId, MeshId};
 pub use crate::standards::catalogues::{Catalogue, CatalogueSize};
-pub use crate::standards::friction_materials::FrictionMaterial;
+pub use crate::standards::friction_materials::{FrictionMaterial, Lubrication};
 pub use crate::standards::gear_materials::{IsoClass, Material, Quality, Treatment};
 
 /// A whole design: vehicle, motors, manoeuvres, coupling device and planetary stage.
@@ -593,6 +593,36 @@ pub enum PackKind {
     DrySingleFace,
 }
 
+impl PackKind {
+    /// The values a device's `kind` allows.
+    pub const NAMES: &'static [&'static str] = &["wet_multi_plate", "dry_single_face"];
+
+    /// The name: `wet_multi_plate`, `dry_single_face`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PackKind::WetMultiPlate => "wet_multi_plate",
+            PackKind::DrySingleFace => "dry_single_face",
+        }
+    }
+
+    /// The kind a design names, if any.
+    pub fn parse(name: &str) -> Option<PackKind> {
+        match name {
+            "wet_multi_plate" => Some(PackKind::WetMultiPlate),
+            "dry_single_face" => Some(PackKind::DrySingleFace),
+            _ => None,
+        }
+    }
+
+    /// How the pack's friction material must run: in oil, or dry.
+    pub fn lubrication(self) -> Lubrication {
+        match self {
+            PackKind::WetMultiPlate => Lubrication::Wet,
+            PackKind::DrySingleFace => Lubrication::Dry,
+        }
+    }
+}
+
 /// A device's catalogue.
 #[derive(Debug, Clone, Serialize)]
 pub enum CatalogueChoice {
@@ -910,5 +940,30 @@ mod tests {
         let table: toml::Table = text.parse().unwrap();
         let e = super::super::from_table("designs/ngw.toml", &table, &dir).unwrap_err().to_string();
         assert!(e.contains("rating.overrides.sun_planet.z_nt"), "{e}");
+    }
+
+    #[test]
+    fn pack_kinds_by_name_and_the_lubrication_their_material_needs() {
+        // docs/design-file.md: `kind` "wet_multi_plate" or "dry_single_face".
+        for (k, name, lub) in [
+            (PackKind::WetMultiPlate, "wet_multi_plate", Lubrication::Wet),
+            (PackKind::DrySingleFace, "dry_single_face", Lubrication::Dry),
+        ] {
+            assert_eq!((k.as_str(), PackKind::parse(name), k.lubrication()), (name, Some(k), lub));
+            assert_eq!(serde_json::to_string(&k).unwrap(), format!("\"{name}\""));
+        }
+        assert_eq!(PackKind::NAMES, ["wet_multi_plate", "dry_single_face"]);
+        assert_eq!(PackKind::parse("wet"), None);
+        // A dry material in a wet pack is refused, naming both.
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs");
+        let mut table: toml::Table = std::fs::read_to_string(dir.join("ngw.toml")).unwrap().parse().unwrap();
+        let c1 = table.get_mut("clutch_1").and_then(|c| c.as_table_mut()).unwrap();
+        c1.insert("kind".into(), "wet_multi_plate".into());
+        c1.insert("friction_material".into(), "sintered_metal_dry".into());
+        let e = super::super::from_table("designs/ngw.toml", &table, &dir).unwrap_err().to_string();
+        assert!(
+            e.contains("clutch_1.friction_material = \"sintered_metal_dry\": a dry material does not suit a wet multi-plate pack"),
+            "{e}"
+        );
     }
 }

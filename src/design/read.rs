@@ -10,14 +10,8 @@ use super::{device, duty, manoeuvre, manufacturing, read_text_file};
 /// device's): its pack kind, friction material, catalogue and sizing limits.
 pub(crate) fn read_device(s: &Section, device: Device) -> Option<DeviceSpec> {
     let brake = matches!(device, Device::Brake1 | Device::Brake);
-    let kind = match s.choice(
-        "kind",
-        &["wet_multi_plate", "dry_single_face"],
-        Some(if brake { "dry_single_face" } else { "wet_multi_plate" }),
-    ) {
-        Some("dry_single_face") => PackKind::DrySingleFace,
-        _ => PackKind::WetMultiPlate,
-    };
+    let default = if brake { PackKind::DrySingleFace } else { PackKind::WetMultiPlate };
+    let kind = s.choice("kind", PackKind::NAMES, Some(default.as_str())).and_then(PackKind::parse).unwrap_or(default);
     let mut material = read_friction_material(s, kind);
     let catalogue = read_catalogue(s);
     let wet = kind == PackKind::WetMultiPlate;
@@ -62,8 +56,7 @@ fn read_friction_material(s: &Section, kind: PackKind) -> Option<FrictionMateria
     let mat_name = s.string_or("friction_material", default_mat);
     match mats.iter().find(|m| m.name == mat_name) {
         Some(m) => {
-            let wet = m.lubrication == "wet";
-            if wet != (kind == PackKind::WetMultiPlate) {
+            if m.lubrication != kind.lubrication() {
                 s.reader().problem(
                     s.key("friction_material"),
                     s.raw("friction_material"),

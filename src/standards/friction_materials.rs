@@ -3,6 +3,35 @@
 
 use serde::{Deserialize, Serialize};
 
+/// How a friction material runs: dry or in oil (`lubrication` of a row).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Lubrication {
+    /// In air.
+    Dry,
+    /// In oil.
+    Wet,
+}
+
+impl Lubrication {
+    /// Both, as the file names them.
+    pub const ALL: [Lubrication; 2] = [Lubrication::Dry, Lubrication::Wet];
+
+    /// The name: `dry`, `wet`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Lubrication::Dry => "dry",
+            Lubrication::Wet => "wet",
+        }
+    }
+}
+
+impl std::fmt::Display for Lubrication {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 /// A friction material row of `standards/friction_materials.toml`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -10,7 +39,7 @@ pub struct FrictionMaterial {
     /// Name.
     pub name: String,
     /// `dry` or `wet`.
-    pub lubrication: String,
+    pub lubrication: Lubrication,
     /// μ when slipping.
     pub mu_dynamic: f64,
     /// μ when holding.
@@ -46,5 +75,78 @@ pub const FRICTION_TOML: &str = include_str!("../../standards/friction_materials
 /// The friction materials, parsed once (`standards::tests` loads the bundled file strictly).
 pub fn friction_materials() -> &'static [FrictionMaterial] {
     static CELL: std::sync::OnceLock<Vec<FrictionMaterial>> = std::sync::OnceLock::new();
-    CELL.get_or_init(|| toml::from_str::<MaterialFile>(FRICTION_TOML).map(|f| f.material).unwrap_or_default())
+    CELL.get_or_init(|| parse("standards/friction_materials.toml", FRICTION_TOML).unwrap_or_default())
+}
+
+/// Why a friction material file cannot be read: every problem, one a line, each naming the
+/// file (and, for a value, its dotted key, the value and what is allowed).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{}", .0.join("\n"))]
+pub struct FrictionFileError(pub Vec<String>);
+
+/// Parses a friction material file shown as `file`. An unknown `lubrication` is named with its
+/// key and the values allowed (`file: material[1].lubrication = "damp": allowed "dry", "wet"`),
+/// every one at once; any other problem is the toml crate's, prefixed by the file.
+pub fn parse(file: &str, text: &str) -> Result<Vec<FrictionMaterial>, FrictionFileError> {
+    let fail = |e: toml::de::Error| FrictionFileError(vec![format!("{file}: {}", e.to_string().trim_end())]);
+    let table: toml::Table = toml::from_str(text).map_err(fail)?;
+    let rows = table.get("material").and_then(|m| m.as_array()).map_or(&[][..], |a| a.as_slice());
+    let allowed = Lubrication::ALL.map(|l| format!("\"{l}\"")).join(", ");
+    let problems: Vec<String> = rows
+        .iter()
+        .enumerate()
+        .filter_map(|(i, row)| {
+            let v = row.get("lubrication")?;
+            let known = v.as_str().is_some_and(|s| Lubrication::ALL.iter().any(|l| l.as_str() == s));
+            (!known).then(|| format!("{file}: material[{i}].lubrication = {v}: allowed {allowed}"))
+        })
+        .collect();
+    if !problems.is_empty() {
+        return Err(FrictionFileError(problems));
+    }
+    toml::from_str::<MaterialFile>(text).map(|f| f.material).map_err(fail)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unknown_lubrication_names_the_file_key_value_and_the_allowed_values() {
+        let row = |name: &str, lubrication: &str| {
+            FRICTION_TOML
+                .split("[[material]]")
+                .nth(1)
+                .unwrap()
+                .replace("sintered_bronze_wet", name)
+                .replace("lubrication = \"wet\"", &format!("lubrication = {lubrication}"))
+        };
+        let text = format!(
+            "[[material]]{}[[material]]{}[[material]]{}",
+            row("a", "\"wet\""),
+            row("b", "\"damp\""),
+            row("c", "3")
+        );
+        let e = parse("extra.toml", &text).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "extra.toml: material[1].lubrication = \"damp\": allowed \"dry\", \"wet\"\n\
+             extra.toml: material[2].lubrication = 3: allowed \"dry\", \"wet\""
+        );
+        let ok =
+            parse("extra.toml", &format!("[[material]]{}[[material]]{}", row("a", "\"wet\""), row("b", "\"dry\"")))
+                .unwrap();
+        assert_eq!(ok.iter().map(|m| m.lubrication).collect::<Vec<_>>(), [Lubrication::Wet, Lubrication::Dry]);
+        // Any other fault is the toml crate's, after the file's name.
+        assert!(parse("extra.toml", "[[material]]\nname = 1\n").unwrap_err().to_string().starts_with("extra.toml: "));
+    }
+
+    #[test]
+    fn the_bundled_table_names_its_lubrication_as_the_json_document_does() {
+        // standards/friction_materials.toml: `lubrication (dry | wet)`; the JSON row keeps it.
+        let m = friction_materials();
+        assert_eq!(m.iter().find(|m| m.name == "sintered_bronze_wet").unwrap().lubrication, Lubrication::Wet);
+        assert_eq!(serde_json::to_string(&Lubrication::Dry).unwrap(), "\"dry\"");
+        assert_eq!(serde_json::to_string(&Lubrication::Wet).unwrap(), "\"wet\"");
+    }
 }
