@@ -33,7 +33,7 @@ pub mod integral;
 
 use serde::Serialize;
 
-pub use crate::design::scuffing::{Edition, LUBRICATION, OIL_BASES, Spec};
+pub use crate::design::scuffing::{Edition, LubricationMethod, OilBase, Spec};
 use crate::design::symbol::Symbol;
 use crate::gears::mesh::{CutGear, Mesh};
 use crate::rating::Factors;
@@ -382,8 +382,8 @@ impl Spec {
             notes.push("scuffing: oil density 890 kg/m³ at 15 °C assumed; give scuffing.oil_density_15c_kg_m3".into());
             890.0
         });
-        let x_l = OIL_BASES.iter().find(|(n, _)| *n == self.oil_base).map_or(1.0, |b| b.1);
-        let x_s = LUBRICATION.iter().find(|(n, _)| *n == self.lubrication).map_or(1.0, |b| b.1);
+        let x_l = self.oil_base.x_l();
+        let x_s = self.lubrication.x_s();
         (
             Settings {
                 edition: self.edition,
