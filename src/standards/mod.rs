@@ -7,9 +7,11 @@
 //! Here: the ISO 54 module series, the Y_Fa / Y_Sa table, the fuzzy PID rule base, ISO 3
 //! preferred numbers and interpolation; in the submodules the gear materials, the friction
 //! materials, the clutch and brake catalogues and the DIN 3967 and ISO 286 fit tables (`fits`,
-//! tested with their user, `gears::tolerances`).
+//! read by `fit_tables`, whose strict parse `build.rs` runs on the bundled files to write them
+//! into the binary as constants: a broken fit table stops the build).
 
 pub mod catalogues;
+pub mod fit_tables;
 pub mod fits;
 pub mod friction_materials;
 pub mod gear_materials;
@@ -19,9 +21,12 @@ use serde::Deserialize;
 
 /// ISO 54:1996 normal module series.
 #[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ModuleSeries {
     /// Where the values come from.
     pub source: String,
+    /// The unit of both series, as the file names it (`mm`).
+    pub unit: String,
     /// Series I (preferred), mm.
     pub first_mm: Vec<f64>,
     /// Series II, mm.
@@ -30,9 +35,16 @@ pub struct ModuleSeries {
 
 /// Y_Fa and Y_Sa against z_v.
 #[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ToothFormTable {
     /// Where the values come from.
     pub source: String,
+    /// The unit of `z_v`, as the file names it (`1`: a number).
+    pub unit_z_v: String,
+    /// The unit of `y_fa` (`1`).
+    pub unit_y_fa: String,
+    /// The unit of `y_sa` (`1`).
+    pub unit_y_sa: String,
     /// Virtual number of teeth (increasing).
     pub z_v: Vec<f64>,
     /// Tooth form factor.
@@ -53,6 +65,7 @@ pub fn module_series() -> &'static ModuleSeries {
     CELL.get_or_init(|| {
         toml::from_str(MODULE_SERIES_TOML).unwrap_or_else(|_| ModuleSeries {
             source: "unavailable".into(),
+            unit: "mm".into(),
             first_mm: Vec::new(),
             second_mm: Vec::new(),
         })
@@ -65,6 +78,9 @@ pub(crate) fn tooth_form() -> &'static ToothFormTable {
     CELL.get_or_init(|| {
         toml::from_str(TOOTH_FORM_TOML).unwrap_or_else(|_| ToothFormTable {
             source: "unavailable".into(),
+            unit_z_v: "1".into(),
+            unit_y_fa: "1".into(),
+            unit_y_sa: "1".into(),
             z_v: Vec::new(),
             y_fa: Vec::new(),
             y_sa: Vec::new(),
@@ -84,6 +100,7 @@ pub(crate) fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
 
 /// The fuzzy self-tuning PID rule base (`standards/fuzzy_pid.toml`).
 #[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FuzzyRuleBase {
     /// Where the rules come from.
     pub source: String,
@@ -168,9 +185,10 @@ mod tests {
     fn every_table_parses_and_is_monotonic() {
         let m: ModuleSeries = toml::from_str(MODULE_SERIES_TOML).unwrap();
         assert!(increasing(&m.first_mm) && increasing(&m.second_mm));
-        assert!(m.source.contains("ISO 54"));
+        assert!(m.source.contains("ISO 54") && m.unit == "mm");
         let t: ToothFormTable = toml::from_str(TOOTH_FORM_TOML).unwrap();
         assert!(increasing(&t.z_v));
+        assert_eq!([t.unit_z_v.as_str(), &t.unit_y_fa, &t.unit_y_sa], ["1"; 3]);
         assert_eq!(t.z_v.len(), t.y_fa.len());
         assert_eq!(t.z_v.len(), t.y_sa.len());
         // Y_Fa falls and Y_Sa rises with the number of teeth.
@@ -206,6 +224,12 @@ mod tests {
         assert!(!r.source.is_empty());
         let p: PreferredNumbers = toml::from_str(PREFERRED_NUMBERS_TOML).unwrap();
         assert!(p.source.contains("ISO 3"));
+        // The fit tables: build.rs read them into the binary with this reader (a broken file
+        // stops the build); here the files are read again and must be what the binary holds.
+        let din = fit_tables::parse_din3967("standards/din3967.toml", fits::DIN3967_TOML).unwrap();
+        assert!(din.source.contains("DIN 3967") && din == *fits::din3967());
+        let iso = fit_tables::parse_iso286("standards/iso286.toml", fits::ISO286_TOML).unwrap();
+        assert!(iso.source.contains("ISO 286") && iso == *fits::iso286());
         // R10 is 10^(k/10) rounded: 1.00, 1.25, 1.60, 2.00, 2.50, 3.15, 4.00, 5.00, 6.30, 8.00.
         assert_eq!(preferred_series("R10").unwrap(), [1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0]);
         for s in ["R10", "R20", "R40"] {
