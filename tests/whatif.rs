@@ -460,3 +460,37 @@ fn issue14_shards_merged_equal_the_unsharded_sweep() {
     assert_eq!(code, 2);
     assert_eq!(err, "error: --shard 3/3: the shard K must lie in 0 to N − 1 = 2\n");
 }
+
+#[test]
+fn a_broken_catalogue_is_named_with_its_cause_in_the_sweep() {
+    // The sweep's workers run with the quiet switch on; an error's text must not go through it.
+    // Before issue 10 this read `…clutch_1.catalogue = "bad.toml": bad.toml: ` with the cause
+    // blank. bad.toml is the generic catalogue with its first size's rating made negative.
+    let dir = common::scratch("whatif-bad-catalogue");
+    std::fs::copy(root().join("designs/ngw.toml"), dir.join("ngw.toml")).unwrap();
+    let good = std::fs::read_to_string(root().join("standards/catalogues/em_clutches_generic.toml")).unwrap();
+    std::fs::write(dir.join("good.toml"), &good).unwrap();
+    let bad = good.replacen("dynamic_torque_nm = 12.5", "dynamic_torque_nm = -12.5", 1);
+    assert_ne!(bad, good, "the generic catalogue's first size changed; pick another line to break");
+    std::fs::write(dir.join("bad.toml"), bad).unwrap();
+    let (code, out, err) =
+        run_in(&dir, &["whatif", "ngw.toml", "--vary", "clutch_1.catalogue=good.toml,bad.toml", "--format", "json"]);
+    // A variant that cannot be read is a failing variant, not a bad input of the sweep (2).
+    assert!(code == 0 || code == 1, "{code}: {err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("json");
+    let fails = v["failures"].as_array().unwrap();
+    let bad = fails.iter().find(|f| f["values"][0] == "bad.toml").expect("bad.toml fails");
+    assert_eq!(
+        bad["reason"],
+        "invalid design: ngw.toml: clutch_1.catalogue = \"bad.toml\": bad.toml: size \"G-1.25\": every rating must be a number > 0"
+    );
+    // The good catalogue reads: whatever its variant's verdict, its reason is not a read error.
+    assert!(
+        v["top"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .chain(fails)
+            .any(|f| f["values"][0] == "good.toml" && !f["reason"].as_str().unwrap_or("").starts_with("invalid"))
+    );
+}

@@ -33,7 +33,7 @@ pub use crate::standards::catalogues::{
 };
 /// The friction materials live on the ground floor (`standards`).
 pub use crate::standards::friction_materials::{FRICTION_TOML, FrictionMaterial, friction_materials};
-pub use catalogue::{CatalogueChoiceResult, NoSizeError, choose};
+pub use catalogue::{CatalogueChoiceResult, NoSizeError, SizeLimit, SizeShortfall, choose};
 pub use duty::{DutyEngagements, SimulatedEngagements, duty_engagements};
 pub use engagement::{Engagement, allowed_wear_volume_mm3, wear_life_engagements};
 
@@ -341,7 +341,7 @@ pub fn rate(spec: &DeviceSpec, duty: Duty, paper: (f64, f64, f64)) -> DeviceResu
     } else {
         match design_pack_for(spec, req_dyn, req_static, duty.slip_speed_rpm) {
             Err(e) => {
-                check(&mut checks, "pack", false, e.reason);
+                check(&mut checks, "pack", false, crate::detail!("{e}"));
                 (None, None)
             }
             Ok(p) => {

@@ -26,7 +26,7 @@
 use serde::Serialize;
 
 use super::friction;
-use crate::design::device::{PackOptions, PressureModel};
+use crate::design::device::{PackOptions, PressureModel, SurfaceParity};
 use crate::units::MM_PER_M;
 
 use std::f64::consts::PI;
@@ -92,18 +92,111 @@ pub struct Alternative {
     pub reason: String,
 }
 
-/// Why no surface count works, with every count looked at.
+/// Why no surface count works, with every count looked at. The text is formatted in `Display`
+/// from the typed failure, so it is the same in a quiet run.
 #[derive(Debug, Clone, thiserror::Error)]
-#[error("{reason}")]
+#[error("{failure}")]
 pub struct PackError {
-    /// The reason, naming each count's failure (empty in a quiet run).
-    pub reason: String,
+    /// Why no count works.
+    pub failure: PackFailure,
     /// Every count looked at.
     pub alternatives: Vec<Alternative>,
 }
 
-/// Why one surface count cannot be sized: an alternative's reason (shown through the quiet
-/// switch, like every reason of a sweep's candidates; an error of the run never is).
+/// Why the search found no surface count.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PackFailure {
+    /// The design's options allow no surface count.
+    #[error(
+        "no surface count allowed (min_surfaces = {min_surfaces}, max_surfaces = {max_surfaces}, surface_parity = {parity:?})"
+    )]
+    NoCount {
+        /// `min_surfaces`.
+        min_surfaces: u32,
+        /// The largest count allowed.
+        max_surfaces: u32,
+        /// `surface_parity`.
+        parity: SurfaceParity,
+    },
+    /// Every count looked at fails: (z, why) for each.
+    #[error("no surface count meets the duty: {}", show_counts(.0))]
+    NoneMeets(Vec<(u32, CountFailure)>),
+}
+
+/// "z = 2: …; z = 4: …".
+fn show_counts(counts: &[(u32, CountFailure)]) -> String {
+    counts.iter().map(|(z, why)| format!("z = {z}: {why}")).collect::<Vec<_>>().join("; ")
+}
+
+/// Why one surface count is not feasible.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CountFailure {
+    /// Its face cannot be sized.
+    #[error("{0}")]
+    Face(FaceError),
+    /// Its face is sized but wider than the envelope allows.
+    #[error("d_o = {outer_diameter_mm:.1} mm > max_friction_diameter_mm = {max_mm}")]
+    TooLarge {
+        /// d_o, mm.
+        outer_diameter_mm: f64,
+        /// `max_friction_diameter_mm` (0 when not given).
+        max_mm: f64,
+    },
+}
+
+/// The figures of a face against its limits, for an error's text: formatted in `Display` ("d_o
+/// = … mm, d_i = … mm" and each limit missed; empty when none is), never through the quiet
+/// switch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FaceMiss {
+    /// d_o, mm.
+    pub outer_diameter_mm: f64,
+    /// d_i, mm.
+    pub inner_diameter_mm: f64,
+    /// The peak pressure the torques need, N/mm².
+    pub p_need_mpa: f64,
+    /// The peak pressure allowed (p_max, or lower where p·v binds), N/mm².
+    pub p_allow_mpa: f64,
+    /// `max_pressure_mpa`.
+    pub max_pressure_mpa: f64,
+    /// `pv_limit_mpa_m_s`.
+    pub pv_limit_mpa_m_s: f64,
+    /// The friction power at the start of slip, W/mm².
+    pub slip_power_w_mm2: f64,
+    /// `slip_power_limit_w_mm2`.
+    pub slip_power_limit_w_mm2: f64,
+}
+
+impl std::fmt::Display for FaceMiss {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mut r = Vec::new();
+        if self.p_need_mpa > self.p_allow_mpa * (1.0 + 1e-9) {
+            if self.p_allow_mpa < self.max_pressure_mpa {
+                r.push(format!(
+                    "needs p = {:.3} N/mm², above {:.3} N/mm² that p·v ≤ {} allows at engagement",
+                    self.p_need_mpa, self.p_allow_mpa, self.pv_limit_mpa_m_s
+                ));
+            } else {
+                r.push(format!("needs p = {:.3} N/mm² > p_max = {}", self.p_need_mpa, self.max_pressure_mpa));
+            }
+        }
+        if self.slip_power_w_mm2 > self.slip_power_limit_w_mm2 * (1.0 + 1e-9) {
+            r.push(format!(
+                "slip power {:.3} W/mm² > {} W/mm² at engagement",
+                self.slip_power_w_mm2, self.slip_power_limit_w_mm2
+            ));
+        }
+        if r.is_empty() {
+            Ok(())
+        } else {
+            write!(f, "d_o = {:.1} mm, d_i = {:.1} mm {}", self.outer_diameter_mm, self.inner_diameter_mm, r.join("; "))
+        }
+    }
+}
+
+/// Why one surface count cannot be sized. Formatted in `Display` from its numbers; an
+/// alternative's `reason` shows it through the quiet switch, like every reason of a sweep's
+/// candidates.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum FaceError {
     /// No inner diameter in the ratio range carries the torque at the given outer diameter.
@@ -120,7 +213,7 @@ pub enum FaceError {
         /// `max_inner_outer_ratio`.
         max_ratio: f64,
         /// The limits the best point misses.
-        best: String,
+        best: FaceMiss,
     },
     /// Even the widest face fails at the given inner diameter.
     #[error("even the widest face (d_i/d_o = {min_ratio}) fails: {why}")]
@@ -128,7 +221,7 @@ pub enum FaceError {
         /// `min_inner_outer_ratio`.
         min_ratio: f64,
         /// The limits it misses.
-        why: String,
+        why: FaceMiss,
     },
     /// The diameter series has no value in the range.
     #[error("no {series} value between {from_mm:.1} and {to_mm:.1} mm")]
@@ -144,7 +237,7 @@ pub enum FaceError {
     #[error("{why}")]
     Fails {
         /// The limits it misses.
-        why: String,
+        why: FaceMiss,
     },
 }
 
@@ -223,28 +316,17 @@ fn feasible(req: &PackRequest, e: &Eval) -> bool {
     e.p_need <= e.p_allow * (1.0 + 1e-12) && e.q <= req.slip_power_limit_w_mm2 * (1.0 + 1e-12)
 }
 
-/// Why a face fails its limits ("" when it meets them).
-fn why(req: &PackRequest, d_o: f64, d_i: f64, e: &Eval) -> String {
-    let mut r = Vec::new();
-    if e.p_need > e.p_allow * (1.0 + 1e-9) {
-        if e.p_allow < req.max_pressure_mpa {
-            r.push(crate::detail!(
-                "needs p = {:.3} N/mm², above {:.3} N/mm² that p·v ≤ {} allows at engagement",
-                e.p_need,
-                e.p_allow,
-                req.pv_limit_mpa_m_s
-            ));
-        } else {
-            r.push(crate::detail!("needs p = {:.3} N/mm² > p_max = {}", e.p_need, req.max_pressure_mpa));
-        }
-    }
-    if e.q > req.slip_power_limit_w_mm2 * (1.0 + 1e-9) {
-        r.push(crate::detail!("slip power {:.3} W/mm² > {} W/mm² at engagement", e.q, req.slip_power_limit_w_mm2));
-    }
-    if r.is_empty() {
-        String::new()
-    } else {
-        crate::detail!("d_o = {:.1} mm, d_i = {:.1} mm {}", d_o, d_i, r.join("; "))
+/// The figures of a face against its limits (its `Display` is empty when it meets them).
+fn why(req: &PackRequest, d_o: f64, d_i: f64, e: &Eval) -> FaceMiss {
+    FaceMiss {
+        outer_diameter_mm: d_o,
+        inner_diameter_mm: d_i,
+        p_need_mpa: e.p_need,
+        p_allow_mpa: e.p_allow,
+        max_pressure_mpa: req.max_pressure_mpa,
+        pv_limit_mpa_m_s: req.pv_limit_mpa_m_s,
+        slip_power_w_mm2: e.q,
+        slip_power_limit_w_mm2: req.slip_power_limit_w_mm2,
     }
 }
 
@@ -406,7 +488,7 @@ fn size_count(req: &PackRequest, z: u32) -> Result<Face, FaceError> {
     };
     // The last failure of a series scan, or that the series has no value in the range.
     let none_between = |s: &crate::design::device::DiameterSeries, from_mm: f64, to_mm: f64| FaceError::NoSeriesValue {
-        series: crate::detail!("{}", s.show()),
+        series: s.show(),
         from_mm,
         to_mm,
     };
@@ -465,29 +547,26 @@ fn size_count(req: &PackRequest, z: u32) -> Result<Face, FaceError> {
     }
 }
 
-/// Surface count `z` as an alternative of the search, with its face when it could be sized.
-fn alternative(req: &PackRequest, z: u32) -> (Alternative, Option<Face>) {
+/// Surface count `z` as an alternative of the search, with its face when it could be sized and
+/// why it is not feasible when it is not.
+fn alternative(req: &PackRequest, z: u32) -> (Alternative, Option<Face>, Option<CountFailure>) {
     let o = req.options;
     match size_count(req, z) {
         Ok(f) => {
             let fit = fits(req, f.outer_diameter_mm);
+            let failure = (!fit).then(|| CountFailure::TooLarge {
+                outer_diameter_mm: f.outer_diameter_mm,
+                max_mm: req.max_outer_diameter_mm.unwrap_or(0.0),
+            });
             let alt = Alternative {
                 surfaces: z,
                 outer_diameter_mm: f.outer_diameter_mm,
                 inner_diameter_mm: f.inner_diameter_mm,
                 feasible: fit,
                 chosen: false,
-                reason: if fit {
-                    String::new()
-                } else {
-                    crate::detail!(
-                        "d_o = {:.1} mm > max_friction_diameter_mm = {}",
-                        f.outer_diameter_mm,
-                        req.max_outer_diameter_mm.unwrap_or(0.0)
-                    )
-                },
+                reason: failure.as_ref().map_or_else(String::new, |e| crate::detail!("{e}")),
             };
-            (alt, Some(f))
+            (alt, Some(f), failure)
         }
         // With both diameters given the face is known even when it fails.
         Err(e) => (
@@ -500,6 +579,7 @@ fn alternative(req: &PackRequest, z: u32) -> (Alternative, Option<Face>) {
                 reason: crate::detail!("{e}"),
             },
             None,
+            Some(CountFailure::Face(e)),
         ),
     }
 }
@@ -532,21 +612,24 @@ pub fn design(req: &PackRequest, volume: &dyn Fn(&Face) -> f64) -> Result<PackSe
     let zs = counts(req);
     if zs.is_empty() {
         return Err(PackError {
-            reason: crate::detail!(
-                "no surface count allowed (min_surfaces = {}, max_surfaces = {}, surface_parity = {:?})",
-                o.min_surfaces,
-                req.max_surfaces,
-                o.parity
-            ),
+            failure: PackFailure::NoCount {
+                min_surfaces: o.min_surfaces,
+                max_surfaces: req.max_surfaces,
+                parity: o.parity,
+            },
             alternatives: Vec::new(),
         });
     }
     let free = !o.fixes_geometry();
     let mut alts = Vec::with_capacity(zs.len());
     let mut faces: Vec<(usize, Face)> = Vec::new();
+    let mut failures = Vec::new();
     for z in zs {
-        let (alt, face) = alternative(req, z);
+        let (alt, face, failure) = alternative(req, z);
         alts.push(alt);
+        if let Some(e) = failure {
+            failures.push((z, e));
+        }
         if let Some(f) = face {
             faces.push((alts.len() - 1, f));
         }
@@ -566,11 +649,8 @@ pub fn design(req: &PackRequest, volume: &dyn Fn(&Face) -> f64) -> Result<PackSe
         })
     };
     let Some((ci, chosen)) = pick else {
-        let reasons: Vec<String> = alts.iter().map(|a| crate::detail!("z = {}: {}", a.surfaces, a.reason)).collect();
-        return Err(PackError {
-            reason: crate::detail!("no surface count meets the duty: {}", reasons.join("; ")),
-            alternatives: alts,
-        });
+        // Nothing was picked, so every count failed (a feasible face would have been).
+        return Err(PackError { failure: PackFailure::NoneMeets(failures), alternatives: alts });
     };
     for (i, a) in alts.iter_mut().enumerate() {
         if i == ci {
@@ -691,6 +771,39 @@ mod tests {
         even.parity = SurfaceParity::Even;
         let r = PackRequest { options: &even, ..r };
         assert_eq!(design(&r, &|_| 0.0).unwrap().face.surfaces, 6);
+    }
+
+    #[test]
+    fn the_error_keeps_its_text_in_a_quiet_run() {
+        // Both diameters fixed, D = 150, d = 75, μ = 0.1, p_max = 0.3, z = 3 only: one surface
+        // carries 14 910.3 N·mm at 0.3 N/mm² (as above), so 70 N·m needs
+        // p = 0.3 · 70000/(3 · 14 910.3) = 0.469 N/mm² > 0.3. The sweep's quiet switch blanks
+        // the alternatives' reasons but never the error.
+        let mut o = options();
+        o.outer_diameter_mm = Some(150.0);
+        o.inner_diameter_mm = Some(75.0);
+        o.surfaces = Some(3);
+        let mut r = request(&o, 70.0);
+        r.max_pressure_mpa = 0.3;
+        let expected =
+            "no surface count meets the duty: z = 3: d_o = 150.0 mm, d_i = 75.0 mm needs p = 0.469 N/mm² > p_max = 0.3";
+        let quiet = crate::with_quiet(|| design(&r, &|_| 0.0).unwrap_err());
+        assert_eq!(quiet.to_string(), expected);
+        assert_eq!(quiet.alternatives[0].reason, "");
+        let loud = design(&r, &|_| 0.0).unwrap_err();
+        assert_eq!(loud.to_string(), expected);
+        assert_eq!(loud.alternatives[0].reason, "d_o = 150.0 mm, d_i = 75.0 mm needs p = 0.469 N/mm² > p_max = 0.3");
+        // No count allowed: z fixed at 3 but only even counts.
+        let mut even = o.clone();
+        even.parity = SurfaceParity::Even;
+        even.surfaces = None;
+        even.min_surfaces = 3;
+        let r = PackRequest { max_surfaces: 3, options: &even, ..r };
+        let e = crate::with_quiet(|| design(&r, &|_| 0.0).unwrap_err());
+        assert_eq!(
+            e.to_string(),
+            "no surface count allowed (min_surfaces = 3, max_surfaces = 3, surface_parity = Even)"
+        );
     }
 
     #[test]
