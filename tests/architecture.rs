@@ -33,31 +33,114 @@ fn module_of(rel: &str) -> String {
     rel.split('/').next().unwrap_or("").trim_end_matches(".rs").to_string()
 }
 
-/// The code of a file without comments, string literals and its `#[cfg(test)]` modules.
+/// The code of a file without comments, string and char literals and its `#[cfg(test)]` items
+/// (a test module may sit anywhere in a file, with real code after it).
 fn code(text: &str) -> String {
-    let text = match text.find("#[cfg(test)]\nmod tests") {
-        Some(i) => &text[..i],
-        None => text,
-    };
+    strip_test_items(&strip_comments_and_literals(text))
+}
+
+/// `text` without `//` and `/* */` comments, string literals (plain and raw) and char literals,
+/// so that neither a path named in a message nor a brace in a literal counts.
+fn strip_comments_and_literals(text: &str) -> String {
+    let c: Vec<char> = text.chars().collect();
+    let ident = |k: usize| k > 0 && (c[k - 1].is_alphanumeric() || c[k - 1] == '_');
     let mut out = String::new();
-    for line in text.lines() {
-        let line = match line.find("//") {
-            Some(i) => &line[..i],
-            None => line,
-        };
-        // Drop string literals (messages may name paths such as `crate::x`).
-        let mut in_str = false;
-        let mut prev = ' ';
-        for ch in line.chars() {
-            if ch == '"' && prev != '\\' {
-                in_str = !in_str;
-            } else if !in_str {
-                out.push(ch);
+    let mut i = 0;
+    while i < c.len() {
+        let next = c.get(i + 1).copied();
+        match c[i] {
+            '/' if next == Some('/') => {
+                while i < c.len() && c[i] != '\n' {
+                    i += 1;
+                }
             }
-            prev = ch;
+            '/' if next == Some('*') => {
+                i += 2;
+                while i < c.len() && !(c[i] == '*' && c.get(i + 1) == Some(&'/')) {
+                    i += 1;
+                }
+                i += 2;
+            }
+            // r"…", r#"…"#: ends at the quote followed by as many hashes.
+            'r' if !ident(i) && matches!(next, Some('"') | Some('#')) => {
+                let mut j = i + 1;
+                while c.get(j) == Some(&'#') {
+                    j += 1;
+                }
+                if c.get(j) != Some(&'"') {
+                    out.push(c[i]);
+                    i += 1;
+                    continue;
+                }
+                let hashes = j - i - 1;
+                j += 1;
+                while j < c.len() && !(c[j] == '"' && (1..=hashes).all(|h| c.get(j + h) == Some(&'#'))) {
+                    j += 1;
+                }
+                i = j + 1 + hashes;
+            }
+            '"' => {
+                i += 1;
+                while i < c.len() && c[i] != '"' {
+                    if c[i] == '\\' {
+                        i += 1;
+                    }
+                    i += 1;
+                }
+                i += 1;
+            }
+            // 'x' and '\n', '\u{7b}' (a lifetime `'a` has no closing quote after one char).
+            '\'' if next == Some('\\') => {
+                i += 2;
+                while i < c.len() && c[i] != '\'' {
+                    i += 1;
+                }
+                i += 1;
+            }
+            '\'' if c.get(i + 2) == Some(&'\'') => i += 3,
+            ch => {
+                out.push(ch);
+                i += 1;
+            }
         }
-        out.push('\n');
     }
+    out
+}
+
+/// `code` without its `#[cfg(test)]` items: each runs from the attribute to its first `;` outside
+/// brackets (`mod tests;`, a `use`) or to the brace matching its first `{` (a module, a function),
+/// counted on code already stripped of comments and literals.
+fn strip_test_items(code: &str) -> String {
+    const ATTR: &str = "#[cfg(test)]";
+    let mut out = String::new();
+    let mut rest = code;
+    while let Some(i) = rest.find(ATTR) {
+        out.push_str(&rest[..i]);
+        let after = &rest[i + ATTR.len()..];
+        let (mut braces, mut brackets) = (0i32, 0i32);
+        let mut end = after.len();
+        for (j, ch) in after.char_indices() {
+            match ch {
+                '(' | '[' => brackets += 1,
+                ')' | ']' => brackets -= 1,
+                ';' if braces == 0 && brackets == 0 => {
+                    end = j + 1;
+                    break;
+                }
+                '{' => braces += 1,
+                '}' => {
+                    braces -= 1;
+                    if braces == 0 {
+                        end = j + 1;
+                        break;
+                    }
+                }
+                _ => {}
+            }
+        }
+        rest = &after[end..];
+    }
+    out.push_str(rest);
     out
 }
 
@@ -217,4 +300,24 @@ fn the_reader_finds_what_it_should() {
     let got = imports(&code(text), &modules);
     let want: BTreeSet<String> = ["gears", "design", "check", "lib", "quiet"].iter().map(|s| s.to_string()).collect();
     assert_eq!(got, want);
+}
+
+#[test]
+fn test_items_are_dropped_and_the_code_after_them_kept() {
+    // A test module in the middle of a file (src/duty/mod.rs has real code after its own), a
+    // brace in a string and in a char literal inside it, a one-line test import, a raw string
+    // and a block comment naming paths: only the real code's imports count.
+    let modules: BTreeSet<String> =
+        ["gears", "report", "whatif", "design", "rating"].iter().map(|s| s.to_string()).collect();
+    let text = "use crate::gears::x;\n\
+                #[cfg(test)]\nmod tests {\n    use crate::whatif::y;\n    fn f() { let s = \"}}\"; let c = '}'; let d: [u8; 2] = [0; 2]; }\n}\n\
+                #[cfg(test)]\nuse crate::design::z;\n\
+                /* crate::design::w */ const R: &str = r#\"crate::rating\"#;\n\
+                fn later<'a>(v: &'a str) -> &'a str { crate::report::render(v) }\n";
+    let got = imports(&code(text), &modules);
+    let want: BTreeSet<String> = ["gears", "report"].iter().map(|s| s.to_string()).collect();
+    assert_eq!(got, want);
+    // The old rule (everything after the first test module dropped) missed `report`.
+    let old = &text[..text.find("#[cfg(test)]\nmod tests").unwrap()];
+    assert!(!imports(&code(old), &modules).contains("report"));
 }
