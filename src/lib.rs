@@ -710,9 +710,10 @@ fn wheel_rim_check(
     let (true, Some(outer)) = (d.internal_wheel, d.gears[1].outer_diameter_mm) else { return None };
     let m_n = d.normal_module_mm;
     let s_r = 0.5 * (outer - geo.g2.root_diameter_mm.abs());
-    let ok = s_r >= gears::stage::MIN_RIM_MODULES * m_n;
+    let rim = gears::stage::MIN_RIM_MODULES;
+    let ok = s_r >= rim * m_n;
     let detail = detail!(
-        "s_R = (D_o − d_f)/2 = ({outer} − {:.3})/2 = {s_r:.3} mm = {:.2} m_n {} 3.5 m_n",
+        "s_R = (D_o − d_f)/2 = ({outer} − {:.3})/2 = {s_r:.3} mm = {:.2} m_n {} {rim} m_n",
         geo.g2.root_diameter_mm.abs(),
         s_r / m_n,
         if ok { ">=" } else { "<" }

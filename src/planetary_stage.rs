@@ -386,12 +386,13 @@ pub(crate) fn ring_rim_check(d: &StageDesign, g: &GearSet) -> Option<Check> {
     let outer = d.gears[2].outer_diameter_mm?;
     let m_n = g.normal_module_mm;
     let s_r = 0.5 * (outer - g.ring.root_diameter_mm);
-    let ok = s_r >= crate::gears::stage::MIN_RIM_MODULES * m_n;
+    let rim = crate::gears::stage::MIN_RIM_MODULES;
+    let ok = s_r >= rim * m_n;
     Some(Check {
         name: "ring rim thickness".into(),
         pass: ok,
         detail: crate::detail!(
-            "s_R = (D_o − d_f)/2 = ({outer} − {:.3})/2 = {s_r:.3} mm = {:.2} m_n {} 3.5 m_n",
+            "s_R = (D_o − d_f)/2 = ({outer} − {:.3})/2 = {s_r:.3} mm = {:.2} m_n {} {rim} m_n",
             g.ring.root_diameter_mm,
             s_r / m_n,
             if ok { ">=" } else { "<" }

@@ -236,7 +236,9 @@ pub(crate) fn simulated_points(
         d.simulation.as_ref().ok_or_else(|| crate::simulate::SimError::NoSimulation { path: "design".into() })?;
     let Some(m) = spec.manoeuvres.iter().find(|m| m.name == name) else { return Ok((Vec::new(), None)) };
     let caps = crate::simulate::Capacities::from_devices(devices);
-    let run = crate::simulate::run(d, spec, &caps, m, true, spec.step_s.max(1e-3))?;
+    // Sampled at every step, so the time at each torque level is counted as the integration ran
+    // it (a floor of 1 ms here silently skipped steps of a finer `simulation.step_s`).
+    let run = crate::simulate::run(d, spec, &caps, m, true, spec.step_s)?;
     // The devices' closings and friction work of one run, for their wear over the share.
     let engagements = crate::clutch::SimulatedEngagements {
         manoeuvre: name.to_string(),

@@ -59,9 +59,10 @@ pub fn body(name: RatedGear, g: &CutGear, b: &BlankShape, rho_kg_m3: f64) -> (Bo
         let outer = match b.outer_diameter_mm {
             Some(o) => o,
             None => {
-                let o = g.root_diameter_mm.abs() + 2.0 * crate::gears::stage::MIN_RIM_MODULES * m_n;
+                let rim = crate::gears::stage::MIN_RIM_MODULES;
+                let o = g.root_diameter_mm.abs() + 2.0 * rim * m_n;
                 note = Some(format!(
-                    "{name}: no outer diameter given: the mass takes a rim of 3.5 m_n beyond the root, D_o = {o:.1} mm (where the design kind has it, give the ring's outer_diameter_mm)"
+                    "{name}: no outer diameter given: the mass takes a rim of {rim} m_n beyond the root, D_o = {o:.1} mm (where the design kind has it, give the ring's outer_diameter_mm)"
                 ));
                 o
             }

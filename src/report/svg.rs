@@ -395,8 +395,9 @@ fn stage_caption(g: &GearSet, f: &StageFrame, collisions: usize, out: &mut Strin
         )
     } else {
         format!(
-            "seen from the input side, to scale; planet 1 on the +x axis, ring Ø{:.1} mm at the root + 3.5 m_n rim",
-            2.0 * f.ring_outer_mm
+            "seen from the input side, to scale; planet 1 on the +x axis, ring Ø{:.1} mm at the root + {} m_n rim",
+            2.0 * f.ring_outer_mm,
+            crate::gears::stage::MIN_RIM_MODULES
         )
     };
     out.push_str(&plot::text(8.0, cap + 18.0, 11.0, "start", &second));

@@ -17,6 +17,11 @@ use super::{
     Sample, SidePeaks, SideSample, SimError, Summary, TimeAtLevel, feed_forward, mode_index, slip_control_weight,
 };
 
+/// Below this sliding speed, rad/s, an engaged friction element counts as stopped sliding and
+/// locks (about 0.01 1/min: far below any slip the controllers hold, so it only catches a
+/// sliding speed that a step brought to zero without crossing it exactly).
+const LOCK_SLIP_RAD_S: f64 = 1e-3;
+
 /// What a run holds fixed: the design, the manoeuvre, the plant, the step.
 pub(super) struct Setup<'a> {
     pub d: &'a Design,
@@ -459,7 +464,7 @@ impl State {
                 let minv_g = p.m_inv(&g);
                 let mobility: f64 = (0..5).map(|i| g[i] * minv_g[i]).sum();
                 let stops = rel.abs() <= p.caps[e].1 * mobility * dt;
-                if !st.stuck && (rel.abs() < 1e-3 || rel * st.prev_rel <= 0.0 || stops) {
+                if !st.stuck && (rel.abs() < LOCK_SLIP_RAD_S || rel * st.prev_rel <= 0.0 || stops) {
                     st.stuck = true;
                     locking.push((side, e));
                 }
