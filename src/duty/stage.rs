@@ -12,7 +12,8 @@ use crate::duty::{
 use crate::gears::kinematics;
 use crate::gears::stage::GearSet;
 use crate::rating::planetary::StageContext;
-use crate::rating::{Method, Overrides, PairLoad, PreparedMesh};
+use crate::rating::reuse::{PairKey, Recent};
+use crate::rating::{Method, Overrides, PairInput, PairLoad, PreparedMesh};
 use crate::vehicle::coupling::CaseCoupling;
 
 /// One load point of the stage: the two meshes' loads at its sun torque and speeds.
@@ -97,21 +98,13 @@ pub(crate) fn points_life(ctx: StageContext, g: &GearSet, stage_points: &[StageP
     if s.application_factor == 1.0 {
         notes.push("K_A = 1 on the duty: ISO 6336-6:2019 takes the load spectrum as the whole load; raise duty.application_factor for shocks the spectrum does not hold".to_string());
     }
-    let (spectrum, points, prepared) = load_points(ctx, g, stage_points, s);
-    let loads = rate_points(ctx, &points, prepared.as_ref(), s);
-    // The static check at the duty's peak sun torque, K_A = 1, on the static limb.
-    let peak = points.iter().max_by(|a, b| a.spec.torque_nm.total_cmp(&b.spec.torque_nm));
-    let r = ctx.rating;
-    let min_safety = (r.min_safety_contact, r.min_safety_bending);
-    let statics: Vec<StaticCheck> = match peak.zip(prepared.as_ref()) {
-        Some((p, prepared)) => (0..2)
-            .flat_map(|m| {
-                let q = PairLoad { k_a: 1.0, load_cycles: [0.0, 0.0], ..p.inputs[m] };
-                StaticCheck::of_rating(&prepared[m].rate(&q), &p.spec.label, p.spec.torque_nm, min_safety)
-            })
-            .collect(),
-        None => Vec::new(),
+    let none = Overrides::new();
+    let (spectrum, points, inputs) = load_points(ctx, g, stage_points, s, &none);
+    let (loads, statics) = match &inputs {
+        Some(inputs) => rated_bins(ctx, inputs, &points, s),
+        None => Default::default(),
     };
+    let r = ctx.rating;
     use crate::ids::{GearId::*, MeshId::*, RatedGear};
     let names = [(SunPlanet, Sun), (SunPlanet, Planet), (PlanetRing, Planet), (PlanetRing, Ring)];
     // The planet's root in both meshes at once: one root, two sets of bins.
@@ -141,19 +134,108 @@ pub(crate) fn points_life(ctx: StageContext, g: &GearSet, stage_points: &[StageP
     DutyResult::of_gears(s, spectrum, gears, planet_root, first_to_fail, notes)
 }
 
+/// What the duty's bin ratings and static checks read besides the two meshes' preparation
+/// inputs: each point with load's label, torque, speed and both meshes' loads without their
+/// cycles (a bin is rated at the cycles of its S–N curve's points, the static check at none),
+/// the gears' classes, the duty's curve settings and the minimum safeties. A point's hours
+/// and cycles are the one thing of it the ratings do not read: [`rated_bins`] copies them into
+/// each bin.
+#[derive(Clone, PartialEq)]
+struct BinsKey {
+    points: Vec<(String, f64, f64, [PairLoad; 2])>,
+    classes: [[crate::rating::materials::IsoClass; 2]; 2],
+    sn_curve: crate::design::duty::SnCurve,
+    beyond: crate::rating::life::BeyondEndurance,
+    pitting: crate::design::duty::Pitting,
+    min_safety: (f64, f64),
+}
+
+/// Per mesh and gear, the flank and root loads of every point, and the static checks.
+type RatedBins = ([[Vec<BinLoad>; 2]; 4], Vec<StaticCheck>);
+
+thread_local! {
+    /// The bin ratings of a sweep's recent duties, by their meshes' inputs and [`BinsKey`]
+    /// (issue 14: a sweep of `rating.life_h` changes every bin's hours and nothing the ratings
+    /// read).
+    static BINS: std::cell::RefCell<Recent<([PairKey; 2], BinsKey), RatedBins>> =
+        const { std::cell::RefCell::new(Recent::new(4)) };
+}
+
+/// Forgets the duty's reused bin ratings on this thread (after a panic in a sweep's worker).
+pub(crate) fn clear_reuse() {
+    Recent::clear(&BINS);
+}
+
+/// Both meshes prepared from `inputs`, every point's bins rated on them and the static check
+/// at the duty's peak sun torque (K_A = 1, on the static limb); in a sweep reused from an
+/// earlier variant whose meshes and [`BinsKey`] are the same, with this duty's hours and
+/// cycles put into the bins.
+fn rated_bins(ctx: StageContext, inputs: &[PairInput; 2], points: &[Point], s: &DutySettings) -> RatedBins {
+    let r = ctx.rating;
+    let mats = ctx.materials;
+    let classes = [[mats.sun.iso_class, mats.planet.iso_class], [mats.planet.iso_class, mats.ring.iso_class]];
+    let min_safety = (r.min_safety_contact, r.min_safety_bending);
+    let without_cycles = |l: PairLoad| PairLoad { load_cycles: [0.0, 0.0], ..l };
+    let key = BinsKey {
+        points: points
+            .iter()
+            .map(|p| (p.spec.label.clone(), p.spec.torque_nm, p.spec.speed_rpm, p.inputs.map(without_cycles)))
+            .collect(),
+        classes,
+        sn_curve: s.sn_curve,
+        beyond: s.beyond_endurance,
+        pitting: s.pitting,
+        min_safety,
+    };
+    let method = Method::default();
+    let compute = || {
+        let prepared = [method.prepare(&inputs[0]), method.prepare(&inputs[1])];
+        let loads = rate_points(classes, points, &prepared, s);
+        // The static check at the duty's peak sun torque, K_A = 1, on the static limb.
+        let peak = points.iter().max_by(|a, b| a.spec.torque_nm.total_cmp(&b.spec.torque_nm));
+        let statics: Vec<StaticCheck> = match peak {
+            Some(p) => (0..2)
+                .flat_map(|m| {
+                    let q = PairLoad { k_a: 1.0, load_cycles: [0.0, 0.0], ..p.inputs[m] };
+                    StaticCheck::of_rating(&prepared[m].rate(&q), &p.spec.label, p.spec.torque_nm, min_safety)
+                })
+                .collect(),
+            None => Vec::new(),
+        };
+        (loads, statics)
+    };
+    let (mut loads, statics) = Recent::get_or_by(
+        &BINS,
+        |(k, rest)| *rest == key && k[0].matches(method, &inputs[0]) && k[1].matches(method, &inputs[1]),
+        || ([PairKey::of(method, &inputs[0]), PairKey::of(method, &inputs[1])], key.clone()),
+        compute,
+    );
+    // Every point has both meshes' bins, pushed in point order (`rate_points`).
+    for (j, p) in points.iter().enumerate() {
+        for (k, bins) in loads.iter_mut().enumerate() {
+            let cycles = p.cycles[k / 2 + k % 2];
+            for b in bins.iter_mut().map(|v| &mut v[j]) {
+                b.hours = p.spec.hours;
+                b.cycles = cycles;
+            }
+        }
+    }
+    (loads, statics)
+}
+
 /// The stage points as loads of both meshes: the spectrum (every point), the points with load
 /// (their meshes' loads and the cycles of sun, planet and ring: N = 60 n_rel t, times the
-/// planets for sun and ring), and both meshes prepared once, at the first point with load
+/// planets for sun and ring), and both meshes' inputs, made at the first point with load
 /// (only the loads change from bin to bin; None when no point has load).
-fn load_points(
-    ctx: StageContext,
+fn load_points<'a>(
+    ctx: StageContext<'a>,
     g: &GearSet,
     stage_points: &[StagePoint],
     s: &DutySettings,
-) -> (Spectrum, Vec<Point>, Option<[PreparedMesh; 2]>) {
+    none: &'a Overrides,
+) -> (Spectrum, Vec<Point>, Option<[PairInput<'a>; 2]>) {
     let n_p = f64::from(g.planets);
-    let none = Overrides::new();
-    let mut prepared: Option<[PreparedMesh; 2]> = None;
+    let mut prepared: Option<[PairInput<'a>; 2]> = None;
     let mut points: Vec<Point> = Vec::new();
     let mut spectrum = Spectrum { member: "sun".into(), bins: Vec::new() };
     for sp_pt in stage_points {
@@ -175,11 +257,11 @@ fn load_points(
         ];
         let f_t = crate::units::N_PER_NM_PER_MM_DIAMETER * t_sun / (g.sun.reference_diameter_mm * n_p);
         prepared.get_or_insert_with(|| {
-            let mut inputs = crate::rating::planetary::stage_pair_inputs(ctx, g, cycles, f_t, &sp, &none);
+            let mut inputs = crate::rating::planetary::stage_pair_inputs(ctx, g, cycles, f_t, &sp, none);
             for p in inputs.iter_mut() {
                 p.beyond = s.beyond_endurance;
             }
-            inputs.map(|p| Method::default().prepare(&p))
+            inputs
         });
         let inputs = crate::rating::planetary::stage_loads(s.application_factor, f_t, &sp, cycles);
         points.push(Point {
@@ -194,16 +276,13 @@ fn load_points(
 /// Per mesh and gear (sun and planet of sun/planet, planet and ring of planet/ring): the flank
 /// and root loads of every point.
 fn rate_points(
-    ctx: StageContext,
+    classes: [[crate::rating::materials::IsoClass; 2]; 2],
     points: &[Point],
-    prepared: Option<&[PreparedMesh; 2]>,
+    prepared: &[PreparedMesh; 2],
     s: &DutySettings,
 ) -> [[Vec<BinLoad>; 2]; 4] {
     let mut loads: [[Vec<BinLoad>; 2]; 4] = Default::default();
-    let mats = ctx.materials;
-    let classes = [[mats.sun.iso_class, mats.planet.iso_class], [mats.planet.iso_class, mats.ring.iso_class]];
-    // A point is pushed only after both meshes are prepared, so every point has its pair.
-    for (p, prepared) in points.iter().filter_map(|p| Some((p, prepared?))) {
+    for p in points {
         for (m, cyc) in [(0usize, [p.cycles[0], p.cycles[1]]), (1, [p.cycles[1], p.cycles[2]])] {
             let (mesh, base) = (&prepared[m], p.inputs[m]);
             let rate = |c: [f64; 2]| mesh.rate(&PairLoad { load_cycles: c, ..base });
@@ -292,4 +371,46 @@ pub(crate) fn simulated_points(
         }
     }
     Ok((out, Some(engagements)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn study(life_h: &str, min_safety_bending: &str) -> crate::Analysis {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw-study.toml");
+        let text = std::fs::read_to_string(path)
+            .unwrap()
+            .replace("life_h = 3000.0", life_h)
+            .replace("min_safety_bending = 1.4 ", min_safety_bending);
+        crate::analyse(crate::design::parse("designs/ngw-study.toml", &text).unwrap())
+    }
+
+    fn json(a: &crate::Analysis) -> String {
+        serde_json::to_string(a.life.as_ref().unwrap()).unwrap()
+    }
+
+    #[test]
+    fn a_sweep_reuses_the_bin_ratings_for_other_hours_and_not_for_other_inputs() {
+        // Outside a sweep each duty is computed afresh.
+        let fresh_4500 = json(&study("life_h = 4500.0", "min_safety_bending = 1.4 "));
+        let fresh_1_5 = json(&study("life_h = 4500.0", "min_safety_bending = 1.5 "));
+        assert_ne!(fresh_4500, json(&study("life_h = 3000.0", "min_safety_bending = 1.4 ")));
+        let entries = || BINS.with_borrow(|s| s.entries_len());
+        crate::rating::reuse::within(|| {
+            clear_reuse();
+            study("life_h = 3000.0", "min_safety_bending = 1.4 ");
+            assert_eq!(entries(), 1);
+            // Other hours: the same entry, every bin's hours and cycles this duty's own, the
+            // duty to the byte what it is computed afresh.
+            let a = study("life_h = 4500.0", "min_safety_bending = 1.4 ");
+            assert_eq!(entries(), 1);
+            assert_eq!(json(&a), fresh_4500);
+            // Another S_Fmin, which the static checks read: a second entry.
+            let b = study("life_h = 4500.0", "min_safety_bending = 1.5 ");
+            assert_eq!(entries(), 2);
+            assert_eq!(json(&b), fresh_1_5);
+            clear_reuse();
+        });
+    }
 }

@@ -109,6 +109,12 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
         v
     }
 
+    /// How many entries are kept (for tests).
+    #[cfg(test)]
+    pub(crate) fn entries_len(&self) -> usize {
+        self.entries.len()
+    }
+
     /// Forgets every entry (after a panic in a worker, whose entries may be half made).
     pub fn clear(store: &'static LocalKey<RefCell<Recent<K, V>>>) {
         store.with_borrow_mut(|s| {
@@ -214,7 +220,7 @@ impl GearKey {
 /// What [`super::Method::prepare`] reads of a pair's input: [`super::PairInput`] without its
 /// load case ([`super::PairInput::load`]), owned.
 #[derive(PartialEq)]
-struct PairKey {
+pub(crate) struct PairKey {
     method: super::Method,
     gears: [GearKey; 2],
     mesh: crate::gears::mesh::Mesh,
@@ -234,7 +240,7 @@ struct PairKey {
 
 impl PairKey {
     /// Whether `p` prepares as this key (every field named, as in [`GearKey::matches`]).
-    fn matches(&self, method: super::Method, p: &super::PairInput) -> bool {
+    pub(crate) fn matches(&self, method: super::Method, p: &super::PairInput) -> bool {
         let super::PairInput {
             g1,
             g2,
@@ -273,7 +279,7 @@ impl PairKey {
             && self.gears[1].matches(g2)
     }
 
-    fn of(method: super::Method, p: &super::PairInput) -> PairKey {
+    pub(crate) fn of(method: super::Method, p: &super::PairInput) -> PairKey {
         PairKey {
             method,
             gears: [GearKey::of(&p.g1), GearKey::of(&p.g2)],

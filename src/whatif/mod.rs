@@ -872,6 +872,7 @@ impl<'a> Plan<'a> {
                                         // The memo may hold a half-made search.
                                         memos = Memos::default();
                                         crate::rating::reuse::clear();
+                                        crate::duty::stage::clear_reuse();
                                     }
                                 }
                                 done.fetch_add(1, Ordering::Relaxed);
