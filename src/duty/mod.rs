@@ -845,23 +845,34 @@ impl DutyResult {
 
     /// The part with the shortest life, gears (flank, root) and devices alike.
     pub(crate) fn find_first(gears: &[GearLife], devices: &[DeviceWear]) -> Option<FirstToFail> {
-        let mut best: Option<FirstToFail> = None;
-        let mut consider = |part: String, h: Option<f64>| {
+        // The first part of the shortest life wins; only its name is written.
+        enum Part<'a> {
+            Gear(&'a GearLife, &'a Life),
+            Device(&'a DeviceWear),
+        }
+        let parts = gears
+            .iter()
+            .flat_map(|g| [Part::Gear(g, &g.flank), Part::Gear(g, &g.root)])
+            .chain(devices.iter().map(Part::Device));
+        let mut best: Option<(Part, f64)> = None;
+        for part in parts {
+            let h = match &part {
+                Part::Gear(_, l) => l.life_h,
+                Part::Device(d) => d.life_h,
+            };
             if let Some(h) = h
-                && best.as_ref().is_none_or(|b| h < b.life_h)
+                && best.as_ref().is_none_or(|(_, b)| h < *b)
             {
-                best = Some(FirstToFail { part, life_h: h });
-            }
-        };
-        for g in gears {
-            for l in [&g.flank, &g.root] {
-                consider(format!("{} {} ({})", g.gear, l.failure.as_str(), g.mesh), l.life_h);
+                best = Some((part, h));
             }
         }
-        for d in devices {
-            consider(format!("{} lining wear", d.device), d.life_h);
-        }
-        best
+        best.map(|(part, life_h)| FirstToFail {
+            part: match part {
+                Part::Gear(g, l) => format!("{} {} ({})", g.gear, l.failure.as_str(), g.mesh),
+                Part::Device(d) => format!("{} lining wear", d.device),
+            },
+            life_h,
+        })
     }
 
     /// The shortest life of any part, h (None: nothing wears out).

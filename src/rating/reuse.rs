@@ -124,8 +124,23 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
     }
 }
 
+/// A scuffing result's key: a fingerprint of the mesh first, then the mesh and the settings.
+/// Equal meshes have equal fingerprints (the bits of a few of its numbers: only +0 and −0 are
+/// equal numbers of other bits, and they merely miss), so the key still compares the whole
+/// input; the fingerprint first makes a lookup that misses, as each of a new gear set's does
+/// in a ratio sweep, one comparison per entry instead of a dozen fields.
+type ScuffingKey = (u64, super::scuffing::ScuffingMesh, super::scuffing::Settings);
+
+fn fingerprint(m: &super::scuffing::ScuffingMesh) -> u64 {
+    m.f_t_n.to_bits()
+        ^ m.v_m_s.to_bits().rotate_left(13)
+        ^ m.teeth[0].to_bits().rotate_left(29)
+        ^ m.teeth[1].to_bits().rotate_left(43)
+        ^ m.center_distance_mm.to_bits().rotate_left(53)
+}
+
 thread_local! {
-    static SCUFFING: RefCell<Recent<(super::scuffing::ScuffingMesh, super::scuffing::Settings), super::scuffing::ScuffingResult>> =
+    static SCUFFING: RefCell<Recent<ScuffingKey, super::scuffing::ScuffingResult>> =
         const { RefCell::new(Recent::new(256)) };
 }
 
@@ -133,7 +148,7 @@ thread_local! {
 /// earlier variant (both methods' 400-point walks along the path of contact are most of a
 /// drivetrain variant otherwise).
 pub fn scuffing(m: &super::scuffing::ScuffingMesh, s: &super::scuffing::Settings) -> super::scuffing::ScuffingResult {
-    Recent::get_or(&SCUFFING, (*m, *s), || {
+    Recent::get_or(&SCUFFING, (fingerprint(m), *m, *s), || {
         // In a sweep, audited once, when made: the audit of each variant takes the verdict
         // (outside one the result is not reused, and the audit walks it as before).
         let mut r = super::scuffing::rate(m, s);
@@ -318,7 +333,7 @@ pub fn prepared(
 /// The inputs of a scuffing result kept on this thread (for tests that need a real mesh).
 #[cfg(test)]
 pub(crate) fn a_scuffing_key() -> Option<(super::scuffing::ScuffingMesh, super::scuffing::Settings)> {
-    SCUFFING.with_borrow(|s| s.entries.front().map(|(k, _)| *k))
+    SCUFFING.with_borrow(|s| s.entries.front().map(|((_, m, s), _)| (*m, *s)))
 }
 
 /// Forgets every stage's entries on this thread.
