@@ -72,7 +72,8 @@ struct MaterialFile {
 
 /// The bundled friction materials.
 pub const FRICTION_TOML: &str = include_str!("../../standards/friction_materials.toml");
-/// The friction materials, parsed once (`standards::tests` loads the bundled file strictly).
+/// The friction materials, parsed once (build.rs runs the same parse on the same file, so a
+/// broken file stops the build and the fallback is never taken).
 pub fn friction_materials() -> &'static [FrictionMaterial] {
     static CELL: std::sync::OnceLock<Vec<FrictionMaterial>> = std::sync::OnceLock::new();
     CELL.get_or_init(|| parse("standards/friction_materials.toml", FRICTION_TOML).unwrap_or_default())
