@@ -35,6 +35,7 @@ fn main() {
     for path in [DIN3967, ISO286, "standards", "src/standards"] {
         println!("cargo::rerun-if-changed={path}");
     }
+    println!("cargo::rustc-cfg=bundled_tables");
     let others = other_tables();
     let read = |path: &str| {
         std::fs::read_to_string(path).unwrap_or_else(|e| {
@@ -69,11 +70,80 @@ fn main() {
         eprintln!("build.rs: cargo sets no OUT_DIR");
         std::process::exit(1)
     };
-    let target = std::path::Path::new(&dir).join("fit_tables.rs");
-    if let Err(e) = std::fs::write(&target, out) {
-        eprintln!("{}: cannot write the fit tables: {e}", target.display());
+    let materials = gear_materials::parse(gear_materials::MATERIALS_TOML).unwrap_or_default();
+    let clutch = catalogues::parse_catalogue(catalogues::CLUTCH_CATALOGUE_TOML);
+    let brake = catalogues::parse_catalogue(catalogues::BRAKE_CATALOGUE_TOML);
+    let (Ok(clutch), Ok(brake)) = (clutch, brake) else {
+        // other_tables() above has reported and stopped on either.
         std::process::exit(1)
+    };
+    for (name, text) in [
+        ("fit_tables.rs", out),
+        ("gear_materials.rs", gear_materials_rust(&materials)),
+        ("clutch_catalogue.rs", catalogue_rust(&clutch)),
+        ("brake_catalogue.rs", catalogue_rust(&brake)),
+    ] {
+        let target = std::path::Path::new(&dir).join(name);
+        if let Err(e) = std::fs::write(&target, text) {
+            eprintln!("{}: cannot write the bundled table: {e}", target.display());
+            std::process::exit(1)
+        }
     }
+}
+
+/// The bundled gear materials as one Rust expression (a `vec!` of `Material`s); `{:?}` of a
+/// string is a valid literal, of an f64 the shortest text that reads back to the same value.
+fn gear_materials_rust(ms: &[gear_materials::Material]) -> String {
+    let mut out = String::from("vec![\n");
+    for m in ms {
+        let _ = writeln!(
+            out,
+            "    Material {{ name: String::from({:?}), treatment: Treatment::{:?}, iso_class: IsoClass::{:?}, \
+             hardness: String::from({:?}), surface_hardness_hv: {:?}, core_hardness_hb: {:?}, \
+             yield_strength_mpa: {:?}, sigma_hlim_mpa: {:?}, sigma_flim_mpa: {:?}, young_modulus_mpa: {:?}, \
+             poisson_ratio: {:?}, density_kg_m3: {:?}, source: String::from({:?}) }},",
+            m.name,
+            m.treatment,
+            m.iso_class,
+            m.hardness,
+            m.surface_hardness_hv,
+            m.core_hardness_hb,
+            m.yield_strength_mpa,
+            m.sigma_hlim_mpa,
+            m.sigma_flim_mpa,
+            m.young_modulus_mpa,
+            m.poisson_ratio,
+            m.density_kg_m3,
+            m.source
+        );
+    }
+    out.push_str("]\n");
+    out
+}
+
+/// A bundled catalogue as one Rust expression (a `Catalogue`).
+fn catalogue_rust(c: &catalogues::Catalogue) -> String {
+    let mut out =
+        format!("Catalogue {{ source: String::from({:?}), kind: String::from({:?}), size: vec![\n", c.source, c.kind);
+    for s in &c.size {
+        let _ = writeln!(
+            out,
+            "    CatalogueSize {{ size: String::from({:?}), dynamic_torque_nm: {:?}, static_torque_nm: {:?}, \
+             outer_diameter_mm: {:?}, length_mm: {:?}, max_speed_rpm: {:?}, inertia_kgm2: {:?}, \
+             energy_per_engagement_j: {:?}, energy_per_hour_j: {:?} }},",
+            s.size,
+            s.dynamic_torque_nm,
+            s.static_torque_nm,
+            s.outer_diameter_mm,
+            s.length_mm,
+            s.max_speed_rpm,
+            s.inertia_kgm2,
+            s.energy_per_engagement_j,
+            s.energy_per_hour_j
+        );
+    }
+    out.push_str("] }\n");
+    out
 }
 
 /// Every other bundled table read with the reader the program uses: the problems, each with its

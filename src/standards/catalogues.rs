@@ -8,19 +8,23 @@ pub const CLUTCH_CATALOGUE_TOML: &str = include_str!("../../standards/catalogues
 /// The bundled generic brake catalogue.
 pub const BRAKE_CATALOGUE_TOML: &str = include_str!("../../standards/catalogues/em_brakes_generic.toml");
 
-/// The bundled generic catalogue of a brake (`true`) or a clutch, parsed once.
+/// The bundled generic catalogue of a brake (`true`) or a clutch: build.rs parsed both files
+/// with [`parse_catalogue`] and wrote them as Rust (a broken file stops the build), so the
+/// program builds them from literals instead of parsing (0.49 M instructions per process).
+/// Absent from the build script itself, which is what writes them.
+#[cfg(bundled_tables)]
 pub(crate) fn bundled_catalogue(brake: bool) -> Option<&'static Catalogue> {
-    static CLUTCH: std::sync::OnceLock<Option<Catalogue>> = std::sync::OnceLock::new();
-    static BRAKE: std::sync::OnceLock<Option<Catalogue>> = std::sync::OnceLock::new();
-    if brake {
-        BRAKE.get_or_init(|| parse_catalogue(BRAKE_CATALOGUE_TOML).ok()).as_ref()
+    static CLUTCH: std::sync::OnceLock<Catalogue> = std::sync::OnceLock::new();
+    static BRAKE: std::sync::OnceLock<Catalogue> = std::sync::OnceLock::new();
+    Some(if brake {
+        BRAKE.get_or_init(|| include!(concat!(env!("OUT_DIR"), "/brake_catalogue.rs")))
     } else {
-        CLUTCH.get_or_init(|| parse_catalogue(CLUTCH_CATALOGUE_TOML).ok()).as_ref()
-    }
+        CLUTCH.get_or_init(|| include!(concat!(env!("OUT_DIR"), "/clutch_catalogue.rs")))
+    })
 }
 
 /// One catalogue size.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CatalogueSize {
     /// Size name.
@@ -44,7 +48,7 @@ pub struct CatalogueSize {
 }
 
 /// A catalogue file.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Catalogue {
     /// Where the sizes come from.

@@ -145,13 +145,18 @@ pub fn parse(text: &str) -> Result<Vec<Material>, MaterialFileError> {
     Ok(f.material)
 }
 
-/// The bundled materials, parsed once.
+/// The bundled materials: build.rs parsed `standards/materials.toml` with [`parse`] and wrote
+/// the rows as Rust (a broken file stops the build), so the program builds them from literals
+/// instead of parsing (0.54 M instructions per process). Absent from the build script itself,
+/// which is what writes them.
+#[cfg(bundled_tables)]
 pub fn bundled() -> &'static [Material] {
     static CELL: std::sync::OnceLock<Vec<Material>> = std::sync::OnceLock::new();
-    CELL.get_or_init(|| parse(MATERIALS_TOML).unwrap_or_default())
+    CELL.get_or_init(|| include!(concat!(env!("OUT_DIR"), "/gear_materials.rs")))
 }
 
 /// The bundled materials, then `extra` (a user's rows override bundled ones of the same name).
+#[cfg(bundled_tables)]
 pub fn catalogue(extra: &[Material]) -> Vec<Material> {
     let mut all = bundled().to_vec();
     for m in extra {

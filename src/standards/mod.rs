@@ -130,7 +130,8 @@ mod tests {
         // Each table as the program reads it, but failing on any error instead of falling back.
         let gears = gear_materials::parse(gear_materials::MATERIALS_TOML).unwrap();
         assert!(gears.len() >= 3 && gears.iter().all(|m| !m.source.is_empty()));
-        assert_eq!(gear_materials::bundled().len(), gears.len());
+        // build.rs wrote the rows into the binary from this same parse: the binary's are the file's.
+        assert_eq!(gear_materials::bundled(), &gears[..]);
         let f = friction_materials::parse("standards/friction_materials.toml", friction_materials::FRICTION_TOML);
         let f = f.unwrap();
         assert!(!f.is_empty());
@@ -139,7 +140,7 @@ mod tests {
         for (brake, text) in [(false, catalogues::CLUTCH_CATALOGUE_TOML), (true, catalogues::BRAKE_CATALOGUE_TOML)] {
             let c = catalogues::parse_catalogue(text).unwrap();
             assert!(!c.source.is_empty() && !c.size.is_empty());
-            assert_eq!(catalogues::bundled_catalogue(brake).unwrap().size.len(), c.size.len());
+            assert_eq!(catalogues::bundled_catalogue(brake), Some(&c));
         }
         let m = parse_module_series("standards/module_series.toml", MODULE_SERIES_TOML).unwrap();
         assert!(!m.source.is_empty() && module_series().first_mm == m.first_mm);
