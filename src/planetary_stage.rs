@@ -419,7 +419,7 @@ pub(crate) fn stage_scuffing(
     let (cases, mut skipped) = scuffing::stage_cases(g, rows, &settings, flanks);
     notes.append(&mut skipped);
     let mut s = scuffing::summarise(settings.edition, cases);
-    notes.push("scuffing: the sun is taken to drive the planets and the planets the ring in the carrier's frame (X_Q); X_mp counts the sun's planets".into());
+    notes.push(crate::check::Note::info("scuffing: the sun is taken to drive the planets and the planets the ring in the carrier's frame (X_Q); X_mp counts the sun's planets"));
     notes.append(&mut s.notes);
     s.notes = notes;
     s

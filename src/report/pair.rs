@@ -70,7 +70,7 @@ pub fn notes(a: &PairAnalysis) -> Vec<String> {
         .map(|n| n.to_string())
         .chain(a.drawings.notes.iter().cloned())
         .chain(a.efficiency.notes.iter().cloned())
-        .chain(a.scuffing.notes.iter().cloned())
+        .chain(a.scuffing.notes.iter().map(|n| n.to_string()))
         .collect()
 }
 

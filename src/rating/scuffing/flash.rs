@@ -8,6 +8,7 @@
 use serde::Serialize;
 
 use super::{Common, Edition, ScuffingMesh, Settings};
+use crate::check::Note;
 
 /// One point of the path of contact.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -194,7 +195,7 @@ pub(crate) fn roughness_factor_tr(m: &ScuffingMesh) -> f64 {
 }
 
 /// X_L, X_R and μ_m of the mesh (with the TS edition's note on μ_m).
-fn friction(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<String>) -> (f64, f64, f64) {
+fn friction(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -> (f64, f64, f64) {
     let lub = &s.lubricant;
     // X_L = X_L,base η_oil^−0.05 (ISO/TR 13989-1:2000 Eq. (27)): the report's X_L = 0.843 for its
     // mineral oil is η_oil^−0.05 at 30.09 mPa·s (0.8437).
@@ -207,7 +208,8 @@ fn friction(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<String>)
     let x_r = roughness_factor_tr(m);
     let mu_m = 0.060 * (c.w_bt_n_mm / (c.v_sum_c_m_s * c.rho_red_c_mm)).powf(0.2) * x_l * x_r;
     if s.edition == Edition::Ts2017 {
-        notes.push(TS_MU_NOTE.to_string());
+        // A formula not verified against its document: a warning.
+        notes.push(Note::warning(TS_MU_NOTE));
     }
     (x_l, x_r, mu_m)
 }
@@ -362,15 +364,15 @@ fn named_points(c: &Common, p_bt: f64, max_g: f64) -> Vec<f64> {
 }
 
 /// Rates the mesh by the flash temperature method.
-pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<String>) -> Flash {
+pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -> Flash {
     let lub = &s.lubricant;
     let (x_l, x_r, mu_m) = friction(m, s, c, notes);
     let [k_a, ..] = m.k;
     let c_eff = k_a * m.f_t_n / (m.face_width_mm * m.c_gamma_alpha);
-    notes.push(format!(
+    notes.push(Note::info(format!(
         "scuffing ({}): load sharing X_Γ for unmodified profiles (spur) or with the 1.3 buttressing at the tips (helical); the forms for modified profiles are not modelled, tip relief enters through X_J",
         m.mesh
-    ));
+    )));
     // X_mp = (1 + n_p)/2 for a pinion meshing with n_p gears at once (Eq. (23)).
     let x_mp = 0.5 * (1.0 + f64::from(m.pinion_meshes.max(1)));
     let scale = mu_m * c.x_m * m.v_m_s.sqrt() / m.center_distance_mm.powf(0.25);

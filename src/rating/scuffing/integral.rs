@@ -8,6 +8,7 @@
 use serde::Serialize;
 
 use super::{Common, ScuffingMesh, Settings, geometry_shape};
+use crate::check::Note;
 
 /// Weighting factor C_1 of the bulk temperature (0.70, the report's printed θ_M formula).
 pub const C_1: f64 = 0.70;
@@ -106,7 +107,7 @@ pub fn x_q(eps_approach: f64, eps_recess: f64) -> f64 {
 }
 
 /// Rates the mesh by the integral temperature method.
-pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<String>) -> Integral {
+pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -> Integral {
     let lub = &s.lubricant;
     let x_l = lub.base_factor_x_l;
     let mu = mu_mc(c, x_l);
@@ -114,20 +115,20 @@ pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<String>)
     let x_be = geometry_shape(c, c.gamma_a_e[1]);
     let xe = x_eps(e1, e2);
     if c.eps_alpha >= 3.0 {
-        notes.push(format!(
+        notes.push(Note::info(format!(
             "scuffing ({}): ε_α = {:.3} >= 3 lies beyond X_ε's forms (ε_α < 3); the 2 <= ε_α < 3 form is used",
             m.mesh, c.eps_alpha
-        ));
+        )));
     }
     let [k_a, ..] = m.k;
     // C_eff = K_A F_t / (b c_γα) (ISO/TR 13989-2:2000 Eqs. (37), (38); the report's 44.74).
     let c_eff = k_a * m.f_t_n / (m.face_width_mm * m.c_gamma_alpha);
     let mut ratio = m.tip_relief_um / c_eff;
     if ratio > 1.0 {
-        notes.push(format!(
+        notes.push(Note::info(format!(
             "scuffing ({}): tip relief C_a = {:.1} µm exceeds C_eff = K_A F_t / (b c_γα) where the load is light; X_Ca is then taken at C_a = C_eff (the form's limit)",
             m.mesh, m.tip_relief_um
-        ));
+        )));
         ratio = 1.0;
     }
     let xca = x_ca(ratio, e1.max(e2));

@@ -33,6 +33,7 @@ pub mod integral;
 
 use serde::Serialize;
 
+use crate::check::Note;
 pub use crate::design::scuffing::{Edition, LubricationMethod, OilBase, Spec};
 use crate::design::symbol::Symbol;
 use crate::gears::mesh::{CutGear, Mesh};
@@ -90,10 +91,10 @@ pub const FZG_TEST_TORQUES_NM: [f64; 12] =
 /// Pinion torque of FZG test A/8.3/90 at load stage `s` as the integral method takes it,
 /// T_1T = 3.726 S_FZG² (ISO/TR 13989-2:2000 Eq. (97); within 0.4 % of ISO 14635-1's Table 2 from
 /// stage 5 up, exact at stage 10); stages 13 and 14 lie beyond the test's table (a note).
-pub(crate) fn fzg_pinion_torque_nm(s: u32) -> (f64, Option<String>) {
+pub(crate) fn fzg_pinion_torque_nm(s: u32) -> (f64, Option<Note>) {
     let t = 3.726 * f64::from(s * s);
     let note = (s > 12).then(|| {
-        format!("scuffing: FZG load stage {s} lies beyond ISO 14635-1's table (stages 1 to 12): T_1T = 3.726 S² = {t:.1} N·m (ISO/TR 13989-2:2000 Eq. (97))")
+        Note::info(format!("scuffing: FZG load stage {s} lies beyond ISO 14635-1's table (stages 1 to 12): T_1T = 3.726 S² = {t:.1} N·m (ISO/TR 13989-2:2000 Eq. (97))"))
     });
     (t, note)
 }
@@ -327,8 +328,8 @@ pub struct ScuffingResult {
     pub flash: flash::Flash,
     /// Integral temperature method.
     pub integral: integral::Integral,
-    /// Limits applied, methods outside their scope.
-    pub notes: Vec<String>,
+    /// Limits applied, methods outside their scope, each with its severity.
+    pub notes: Vec<Note>,
     /// The finiteness audit's verdict when a sweep reuses the result (`rating::reuse`).
     #[serde(skip)]
     pub audit: crate::finite::Verdict,
@@ -339,17 +340,18 @@ pub fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
     let c = common(m, s);
     let mut notes = Vec::new();
     if c.internal {
-        notes.push(format!(
+        // A method outside its documents' scope: a warning.
+        notes.push(Note::warning(format!(
             "scuffing ({}): an internal mesh lies outside the scope of {} as far as we can establish it (external spur and helical gears); the values use the same heat balance with the ring's concave flank and are an estimate, not a rating to the documents",
             m.mesh,
             s.edition.documents()
-        ));
+        )));
     }
     if (m.b_m[0] - m.b_m[1]).abs() > 1e-9 {
-        notes.push(format!(
+        notes.push(Note::info(format!(
             "scuffing ({}): B_M differs between the gears ({:.2}, {:.2}); X_M takes their mean",
             m.mesh, m.b_m[0], m.b_m[1]
-        ));
+        )));
     }
     let fl = flash::rate(m, s, &c, &mut notes);
     let int = integral::rate(m, s, &c, &mut notes);
@@ -369,28 +371,31 @@ pub fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
 const DEFAULT_WALTHER_SLOPE: f64 = 3.55;
 
 impl Spec {
-    /// The settings, with a note for each default taken; `nu40` from the rating's lubricant.
-    pub(crate) fn settings(&self, nu40_mm2_s: f64) -> (Settings, Vec<String>) {
+    /// The settings, with a note for each default taken (an assumed oil property is a warning);
+    /// `nu40` from the rating's lubricant.
+    pub(crate) fn settings(&self, nu40_mm2_s: f64) -> (Settings, Vec<Note>) {
         let mut notes = Vec::new();
         let stage = self.fzg_load_stage.unwrap_or_else(|| {
-            notes.push("scuffing: FZG load stage 12 assumed (an industrial gear oil of class CLP); give scuffing.fzg_load_stage from the oil's ISO 14635-1 test".into());
+            notes.push(Note::warning("scuffing: FZG load stage 12 assumed (an industrial gear oil of class CLP); give scuffing.fzg_load_stage from the oil's ISO 14635-1 test"));
             12
         });
         let theta = self.oil_temperature_c.unwrap_or_else(|| {
-            notes.push("scuffing: oil temperature 80 °C assumed; give scuffing.oil_temperature_c".into());
+            notes.push(Note::warning("scuffing: oil temperature 80 °C assumed; give scuffing.oil_temperature_c"));
             80.0
         });
         let nu100 = self.nu100_mm2_s.unwrap_or_else(|| {
             let ll = |nu: f64| (nu + 0.7).log10().log10();
             let dt = (100.0 + KELVIN).log10() - (40.0 + KELVIN).log10();
             let v = 10f64.powf(10f64.powf(ll(nu40_mm2_s) - DEFAULT_WALTHER_SLOPE * dt)) - 0.7;
-            notes.push(format!(
+            notes.push(Note::info(format!(
                 "scuffing: ν100 = {v:.2} mm²/s from ν40 = {nu40_mm2_s} mm²/s with a typical mineral-oil Walther slope {DEFAULT_WALTHER_SLOPE}; give scuffing.oil_viscosity_100c_mm2_s"
-            ));
+            )));
             v
         });
         let rho = self.density_15c_kg_m3.unwrap_or_else(|| {
-            notes.push("scuffing: oil density 890 kg/m³ at 15 °C assumed; give scuffing.oil_density_15c_kg_m3".into());
+            notes.push(Note::warning(
+                "scuffing: oil density 890 kg/m³ at 15 °C assumed; give scuffing.oil_density_15c_kg_m3",
+            ));
             890.0
         });
         let x_l = self.oil_base.x_l();
@@ -511,8 +516,8 @@ pub struct ScuffingSummary {
     pub cases: Vec<CaseScuffing>,
     /// Per mesh: (mesh, lowest S_B and its case, lowest S_int and its case).
     pub governing: Vec<GoverningScuffing>,
-    /// Notes, once each.
-    pub notes: Vec<String>,
+    /// Notes, once each, with their severity.
+    pub notes: Vec<Note>,
 }
 
 /// The lowest scuffing safeties of one mesh.
@@ -542,26 +547,17 @@ pub struct GoverningScuffing {
     pub s_int_min: f64,
 }
 
-/// The summary's notes with their severity: a method outside its documents' scope, an assumed
-/// oil property and a formula not verified against its document are warnings (the result
-/// stands, an engineer must look), the rest information.
-pub(crate) fn ranked_notes(notes: &[String]) -> Vec<crate::check::Note> {
-    notes
-        .iter()
-        .map(|n| {
-            if n.contains("outside the scope") || n.contains("assumed") || n.contains("not verified") {
-                crate::check::Note::warning(n.clone())
-            } else {
-                crate::check::Note::info(n.clone())
-            }
-        })
-        .collect()
+/// The summary's notes with their severity, given where each is made: a method outside its
+/// documents' scope, an assumed oil property and a formula not verified against its document
+/// are warnings (the result stands, an engineer must look), the rest information.
+pub(crate) fn ranked_notes(notes: &[Note]) -> Vec<Note> {
+    notes.to_vec()
 }
 
 /// Collects `cases` into the summary: the lowest safeties per mesh, notes once each.
 pub(crate) fn summarise(edition: Edition, cases: Vec<CaseScuffing>) -> ScuffingSummary {
     let mut governing: Vec<GoverningScuffing> = Vec::new();
-    let mut notes: Vec<String> = Vec::new();
+    let mut notes: Vec<Note> = Vec::new();
     for c in &cases {
         let r = &c.result;
         for n in &r.notes {
@@ -640,7 +636,7 @@ pub(crate) fn stage_cases(
     rows: &[crate::rating::planetary::RatingRow],
     settings: &Settings,
     flanks: [Flanks; 2],
-) -> (Vec<CaseScuffing>, Vec<String>) {
+) -> (Vec<CaseScuffing>, Vec<Note>) {
     let mut out = Vec::new();
     let mut notes = Vec::new();
     let mut seen: Vec<(crate::ids::MeshId, &str, Option<crate::ids::Side>)> = Vec::new();
@@ -672,10 +668,10 @@ pub(crate) fn stage_cases(
         };
         match input {
             // No rolling, no flash temperature: the methods divide by the sum velocity.
-            Some(m) if m.v_m_s < MIN_SPEED_M_S => notes.push(format!(
+            Some(m) if m.v_m_s < MIN_SPEED_M_S => notes.push(Note::info(format!(
                 "scuffing ({}): not computed at {} ({}): the mesh does not roll relative to the carrier (v = {:.3} m/s)",
                 m.mesh, r.load_case, crate::ids::side_text(r.side), m.v_m_s
-            )),
+            ))),
             Some(m) => out.push(CaseScuffing { load_case: r.load_case.clone(), side: r.side, result: crate::rating::reuse::scuffing(&m, settings) }),
             None => {}
         }
@@ -694,6 +690,7 @@ pub(crate) fn flanks_of(e: [(f64, f64); 2], spec: &Spec, ra_um: f64, rz_um: f64)
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::check::Severity;
     use approx::assert_relative_eq;
 
     #[test]
@@ -704,6 +701,26 @@ mod tests {
         // By hand at 80 °C: lg lg 220.7 = 0.369920, lg lg 19.7 = 0.112094, B = 0.257826 / 0.076115
         // = 3.387322; y = 0.369920 − 3.387322 · 0.052190 = 0.193134; ν = 10^10^y − 0.7 = 35.65.
         assert_relative_eq!(kinematic_viscosity_mm2_s(220.0, 19.0, 80.0), 35.65, max_relative = 2e-3);
+    }
+
+    #[test]
+    fn defaults_carry_their_severity_from_where_they_are_made() {
+        // Every oil property left out is a default taken: the FZG stage, the oil temperature and
+        // the density are assumed (warnings, whatever their wording); ν100 is derived from ν40
+        // with a stated slope (information). The TS edition's μ_m is not verified (a warning).
+        let (_, notes) = crate::design::scuffing::Spec::default().settings(220.0);
+        let got: Vec<(Severity, &str)> = notes.iter().map(|n| (n.severity, &n.text[..18])).collect();
+        assert_eq!(
+            got,
+            [
+                (Severity::Warning, "scuffing: FZG load"),
+                (Severity::Warning, "scuffing: oil temp"),
+                (Severity::Info, "scuffing: ν100 = "),
+                (Severity::Warning, "scuffing: oil dens"),
+            ]
+        );
+        assert_eq!(ranked_notes(&notes), notes);
+        assert_eq!(fzg_pinion_torque_nm(14).1.map(|n| n.severity), Some(Severity::Info));
     }
 
     #[test]
