@@ -84,7 +84,27 @@ pub struct DutyShare {
     /// Hours in it over the life (half on each side of the vehicle).
     pub hours: f64,
     /// How the file gave it: `hours` or `percent`.
-    pub given_as: &'static str,
+    pub given_as: ShareUnit,
+}
+
+/// How a duty share is given: hours over the life or a percentage of it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShareUnit {
+    /// Hours (`hours`, `unloaded_hours`).
+    Hours,
+    /// Per cent of the life (`percent`, `unloaded_percent`, `life_share_pct`).
+    Percent,
+}
+
+impl ShareUnit {
+    /// The hours of a share of `v` in this unit over a life of `life_h` hours.
+    pub fn hours(self, v: f64, life_h: f64) -> f64 {
+        match self {
+            ShareUnit::Hours => v,
+            ShareUnit::Percent => life_h * v / 100.0,
+        }
+    }
 }
 
 /// A drivetrain's duty.
@@ -173,9 +193,10 @@ fn settings(s: &Section, life_default: f64, beyond_default: BeyondEndurance) -> 
 }
 
 /// Exactly one of two keys, as a number >= 0; files a problem naming both otherwise.
-fn one_of(s: &Section, a: &'static str, b: &'static str, ranges: (Range, Range)) -> Option<(&'static str, f64)> {
-    let va = s.f64_opt(a, ranges.0);
-    let vb = s.f64_opt(b, ranges.1);
+/// One of two keys, hours (`a`) or per cent of the life (`b`), with the unit it was given in.
+fn hours_or_percent(s: &Section, a: &'static str, b: &'static str) -> Option<(ShareUnit, f64)> {
+    let va = s.f64_opt(a, Range::ge_le(0.0, 1e7));
+    let vb = s.f64_opt(b, Range::ge_le(0.0, 100.0));
     match (s.raw(a).is_some(), s.raw(b).is_some()) {
         (true, true) => {
             s.reader().problem(s.key(b), s.raw(b), format!("give {a} or {b}, not both"));
@@ -185,8 +206,8 @@ fn one_of(s: &Section, a: &'static str, b: &'static str, ranges: (Range, Range))
             s.reader().problem(s.key(a), None, format!("missing; give {a} or {b}"));
             None
         }
-        (true, false) => va.map(|v| (a, v)),
-        (false, true) => vb.map(|v| (b, v)),
+        (true, false) => va.map(|v| (ShareUnit::Hours, v)),
+        (false, true) => vb.map(|v| (ShareUnit::Percent, v)),
     }
 }
 
@@ -253,7 +274,7 @@ fn life_share_duty(names: &[String], life_shares: &[f64], life_h: f64, beyond: B
             load_case: n.clone(),
             of: ShareOf::LoadCase,
             hours: life_h * p / 100.0,
-            given_as: "percent",
+            given_as: ShareUnit::Percent,
         })
         .collect();
     let loaded: f64 = shares.iter().map(|x| x.hours).sum();
@@ -279,13 +300,7 @@ fn read_unloaded(s: &Section, life: f64) -> Option<f64> {
             s.has("unloaded_percent");
             Some(0.0)
         }
-        _ => {
-            match one_of(s, "unloaded_hours", "unloaded_percent", (Range::ge_le(0.0, 1e7), Range::ge_le(0.0, 100.0))) {
-                Some(("unloaded_percent", p)) => Some(life * p / 100.0),
-                Some((_, h)) => Some(h),
-                None => None,
-            }
-        }
+        _ => hours_or_percent(s, "unloaded_hours", "unloaded_percent").map(|(unit, v)| unit.hours(v, life)),
     }
 }
 
@@ -321,7 +336,7 @@ fn read_share(
             "missing; the name of a [[load_cases]] entry (or manoeuvre = a [[manoeuvres]] entry) is required",
         );
     }
-    let amount = one_of(t, "hours", "percent", (Range::ge_le(0.0, 1e7), Range::ge_le(0.0, 100.0)));
+    let amount = hours_or_percent(t, "hours", "percent");
     t.finish();
     let (Some(name), Some((how, v))) = (name, amount) else {
         *ok = false;
@@ -344,7 +359,7 @@ fn read_share(
         return None;
     }
     seen.push(name.clone());
-    let hours = if how == "percent" { life * v / 100.0 } else { v };
+    let hours = how.hours(v, life);
     Some(DutyShare { load_case: name, of, hours, given_as: how })
 }
 
