@@ -7,7 +7,8 @@ use std::fmt;
 
 use thiserror::Error;
 
-/// One problem found in a design file: the dotted key, the value as written, and what is allowed.
+/// One problem found in a design file: the dotted key, the value as written, what is allowed,
+/// and what kind of problem it is.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Problem {
     /// Dotted TOML key, such as `vehicle.mass_kg` or `load_cases[2].radius_m`.
@@ -16,6 +17,25 @@ pub struct Problem {
     pub value: Option<String>,
     /// What is wrong and what is allowed.
     pub message: String,
+    /// What kind of problem, set where it is found (a sweep tells a bad value of its own from a
+    /// design the value makes inconsistent by it, never by the message's words).
+    pub kind: ProblemKind,
+}
+
+/// What kind of problem a [`Problem`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ProblemKind {
+    /// The value itself is wrong: out of range, not finite, of the wrong type, not one of the
+    /// allowed choices or known names.
+    Value,
+    /// A value of another type where a number is expected.
+    NotANumber,
+    /// A key no reader asks for.
+    UnknownKey,
+    /// A required key is absent.
+    Missing,
+    /// Anything else: a cross-check between keys, a derived quantity, a file that cannot be read.
+    Other,
 }
 
 impl fmt::Display for Problem {

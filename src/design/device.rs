@@ -167,7 +167,8 @@ pub(super) fn read_pack_options(s: &Section) -> (Option<(f64, f64, u32)>, PackOp
             match preferred_series(name) {
                 Some(m) => Some(DiameterSeries::Preferred(name.clone(), m)),
                 None => {
-                    s.reader().problem(
+                    s.reader().problem_of(
+                        crate::error::ProblemKind::Value,
                         s.key("diameter_series"),
                         s.raw("diameter_series"),
                         "allowed \"R10\", \"R20\", \"R40\" (ISO 3) or a step in mm such as 5.0",
@@ -314,7 +315,8 @@ fn read_duty(s: &Section, engagements_per_hour: Option<f64>) -> Option<DutySpec>
         }
         (None, None, _) => {
             if !s.has("dynamic_torque_nm") && !s.has("power_kw") {
-                s.reader().problem(
+                s.reader().problem_of(
+                    crate::error::ProblemKind::Missing,
                     s.key("dynamic_torque_nm"),
                     None,
                     format!("missing; give the required torque (N·m, > 0) or {} with speed_rpm", s.key("power_kw")),
@@ -358,7 +360,8 @@ pub(super) fn read(root: &Section, name: String, description: String, kind: Devi
             [("slip_speed_rpm", d.slip_speed_rpm.is_none()), ("driven_inertia_kgm2", d.driven_inertia_kgm2.is_none())]
         {
             if missing {
-                s.reader().problem(
+                s.reader().problem_of(
+                    crate::error::ProblemKind::Missing,
                     s.key(key),
                     None,
                     "missing; a stand-alone device needs it (the drivetrain estimates it from the coupling stage)",
@@ -391,6 +394,7 @@ pub(super) fn not_a_drivetrain(path: &str, table: &toml::Table) -> Option<super:
         problems: vec![crate::error::Problem {
             key: "design.kind".into(),
             value: Some(format!("\"{}\"", kind.as_str())),
+            kind: crate::error::ProblemKind::Other,
             message: "a clutch or brake design runs with `coupler-design check`, `report` and `whatif`; this command needs a drivetrain design".into(),
         }],
     })

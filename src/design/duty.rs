@@ -203,7 +203,12 @@ fn hours_or_percent(s: &Section, a: &'static str, b: &'static str) -> Option<(Sh
             None
         }
         (false, false) => {
-            s.reader().problem(s.key(a), None, format!("missing; give {a} or {b}"));
+            s.reader().problem_of(
+                crate::error::ProblemKind::Missing,
+                s.key(a),
+                None,
+                format!("missing; give {a} or {b}"),
+            );
             None
         }
         (true, false) => va.map(|v| (ShareUnit::Hours, v)),
@@ -234,7 +239,8 @@ pub(crate) fn read_stage(
         s.reader().problem(s.key("shares"), None, "empty; list at least one load case with its hours or percent");
         ok = false;
     } else if items.is_empty() {
-        s.reader().problem(
+        s.reader().problem_of(
+            crate::error::ProblemKind::Missing,
             s.key("shares"),
             None,
             "missing; give [[duty.shares]] with load_case and hours or percent for each loaded case",
@@ -330,7 +336,8 @@ fn read_share(
         t.reader().problem(t.key("manoeuvre"), t.raw("manoeuvre"), "give load_case or manoeuvre, not both");
         *ok = false;
     } else if name.is_none() && !t.has("load_case") {
-        t.reader().problem(
+        t.reader().problem_of(
+            crate::error::ProblemKind::Missing,
             t.key("load_case"),
             None,
             "missing; the name of a [[load_cases]] entry (or manoeuvre = a [[manoeuvres]] entry) is required",
@@ -378,7 +385,12 @@ fn read_bin_amount(t: &Section) -> Option<BinAmount> {
             t.f64_opt("hours", Range::ge_le(0.0, 1e9)).map(|h| BinAmount::Seconds(h * crate::units::S_PER_H))
         }
         (false, false, false) => {
-            t.reader().problem(t.key("cycles"), None, "missing; give the bin's cycles, time_s or hours");
+            t.reader().problem_of(
+                crate::error::ProblemKind::Missing,
+                t.key("cycles"),
+                None,
+                "missing; give the bin's cycles, time_s or hours",
+            );
             None
         }
         _ => {
@@ -409,7 +421,12 @@ fn read_bin_torque(t: &Section, level: Option<f64>, lo: Option<f64>, hi: Option<
             }
         }
         (false, None, None) if t.raw("torque_min_nm").is_none() && t.raw("torque_max_nm").is_none() => {
-            t.reader().problem(t.key("torque_nm"), None, "missing; give torque_nm or torque_min_nm and torque_max_nm");
+            t.reader().problem_of(
+                crate::error::ProblemKind::Missing,
+                t.key("torque_nm"),
+                None,
+                "missing; give torque_nm or torque_min_nm and torque_max_nm",
+            );
             None
         }
         (true, _, _) => {
@@ -423,7 +440,12 @@ fn read_bin_torque(t: &Section, level: Option<f64>, lo: Option<f64>, hi: Option<
         _ => {
             if t.raw("torque_min_nm").is_none() || t.raw("torque_max_nm").is_none() {
                 let missing = if t.raw("torque_min_nm").is_none() { "torque_min_nm" } else { "torque_max_nm" };
-                t.reader().problem(t.key(missing), None, "missing; a class needs both torque_min_nm and torque_max_nm");
+                t.reader().problem_of(
+                    crate::error::ProblemKind::Missing,
+                    t.key(missing),
+                    None,
+                    "missing; a class needs both torque_min_nm and torque_max_nm",
+                );
             }
             None
         }
@@ -487,12 +509,18 @@ pub(crate) fn read_spectrum(
     let mut ok = true;
     let items = s.tables("bins");
     if items.is_empty() {
-        let msg = if s.raw("bins").is_some() {
-            "empty spectrum; give at least one bin with its torque and its cycles or time"
+        let (kind, msg) = if s.raw("bins").is_some() {
+            (
+                crate::error::ProblemKind::Other,
+                "empty spectrum; give at least one bin with its torque and its cycles or time",
+            )
         } else {
-            "missing; give [[duty.bins]] (torque_nm or torque_min_nm and torque_max_nm, with cycles or time_s)"
+            (
+                crate::error::ProblemKind::Missing,
+                "missing; give [[duty.bins]] (torque_nm or torque_min_nm and torque_max_nm, with cycles or time_s)",
+            )
         };
-        s.reader().problem(s.key("bins"), None, msg);
+        s.reader().problem_of(kind, s.key("bins"), None, msg);
         ok = false;
     }
     let mut bins = Vec::new();

@@ -218,7 +218,12 @@ pub(crate) fn stability_limit_s(
 fn read_manoeuvre(s: &Section) -> Option<Manoeuvre> {
     let name = s.string_opt("name");
     if name.is_none() && !s.has("name") {
-        s.reader().problem(s.key("name"), None, "missing; every manoeuvre needs a name");
+        s.reader().problem_of(
+            crate::error::ProblemKind::Missing,
+            s.key("name"),
+            None,
+            "missing; every manoeuvre needs a name",
+        );
     }
     let in_treads = s.f64_opt("radius_in_treads", Range::ge_le(0.0, 1000.0));
     let in_m = s.f64_opt("radius_m", Range::ge_le(0.0, 10000.0));
@@ -271,7 +276,8 @@ fn read_terrain(ter: &Section) -> Terrain {
         source: ter.string_or("source", ""),
     };
     if ter.raw("source").is_none() {
-        ter.reader().problem(
+        ter.reader().problem_of(
+            crate::error::ProblemKind::Missing,
             ter.key("source"),
             None,
             "missing; say where friction_coefficient and shear_deformation_modulus_m come from",
@@ -357,7 +363,12 @@ pub fn read(root: &Section) -> Option<Option<SimulationSpec>> {
     ter.finish();
     con.finish();
     if items.is_empty() {
-        root.reader().problem("manoeuvres", None, "missing; a time-domain set-up needs at least one [[manoeuvres]]");
+        root.reader().problem_of(
+            crate::error::ProblemKind::Missing,
+            "manoeuvres",
+            None,
+            "missing; a time-domain set-up needs at least one [[manoeuvres]]",
+        );
     }
     let spec = SimulationSpec {
         step_s,

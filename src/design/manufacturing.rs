@@ -75,7 +75,12 @@ fn pair(t: &Section, upper: &'static str, lower: &'static str, range: Range) -> 
     let l = t.f64_opt(lower, range);
     if t.has(upper) != t.has(lower) {
         let missing = if t.has(upper) { lower } else { upper };
-        t.reader().problem(t.key(missing), None, format!("missing; {upper} and {lower} go together"));
+        t.reader().problem_of(
+            crate::error::ProblemKind::Missing,
+            t.key(missing),
+            None,
+            format!("missing; {upper} and {lower} go together"),
+        );
     }
     match (u, l) {
         (Some(u), Some(l)) if u >= l => Some((u, l)),

@@ -84,6 +84,7 @@ pub fn load(path: &Path) -> Result<Design, DesignError> {
             problems: vec![crate::error::Problem {
                 key: "design.kind".into(),
                 value: Some(format!("\"{k}\"")),
+                kind: crate::error::ProblemKind::Other,
                 message: format!(
                     "{what} runs with `coupler-design check`, `report` and `whatif`; this command needs a drivetrain design"
                 ),

@@ -117,7 +117,8 @@ fn read_gear(t: &Section, face_width: Option<f64>, grade: u32, rz: (f64, f64), i
     let web = t.f64_opt("web_thickness_ratio", Range::ge_le(0.05, 2.0));
     let rim = t.f64_opt("rim_thickness_modules", Range::ge_le(0.5, 100.0));
     if web.is_some() != rim.is_some() {
-        t.reader().problem(
+        t.reader().problem_of(
+            crate::error::ProblemKind::Missing,
             t.key(if web.is_some() { "rim_thickness_modules" } else { "web_thickness_ratio" }),
             None,
             "missing: C_R (ISO 6336-1:2006 Eq. (69)) needs both the web ratio b_s/b and the rim thickness s_R/m_n",
@@ -153,7 +154,12 @@ fn read_teeth(p: &Section) -> (Option<u32>, Option<u32>, bool) {
     let z2 = p.u32_opt("wheel_teeth", 3, 2000);
     for k in ["pinion_teeth", "wheel_teeth"] {
         if !p.has(k) {
-            p.reader().problem(p.key(k), None, "missing; a whole number of teeth is required");
+            p.reader().problem_of(
+                crate::error::ProblemKind::Missing,
+                p.key(k),
+                None,
+                "missing; a whole number of teeth is required",
+            );
         }
     }
     let internal = p.bool_or("internal_wheel", false);
@@ -264,7 +270,12 @@ fn read_materials(mt: &Section) -> (Option<Material>, Option<Material>, Quality)
         let name = mt.string_opt(key)?;
         let found = all.iter().find(|m| m.name == name).cloned();
         if found.is_none() {
-            mt.reader().problem(mt.key(key), mt.raw(key), format!("unknown material; known: {}", names.join(", ")));
+            mt.reader().problem_of(
+                crate::error::ProblemKind::Value,
+                mt.key(key),
+                mt.raw(key),
+                format!("unknown material; known: {}", names.join(", ")),
+            );
         }
         found
     };
@@ -272,7 +283,12 @@ fn read_materials(mt: &Section) -> (Option<Material>, Option<Material>, Quality)
     let wm = pick("wheel");
     for k in ["pinion", "wheel"] {
         if !mt.has(k) {
-            mt.reader().problem(mt.key(k), None, format!("missing; one of {} is required", names.join(", ")));
+            mt.reader().problem_of(
+                crate::error::ProblemKind::Missing,
+                mt.key(k),
+                None,
+                format!("missing; one of {} is required", names.join(", ")),
+            );
         }
     }
     let quality = match mt.choice("quality", &["ML", "MQ", "ME"], Some("MQ")) {

@@ -70,7 +70,8 @@ fn read_friction_material(s: &Section, kind: PackKind) -> Option<FrictionMateria
             Some(m.clone())
         }
         None => {
-            s.reader().problem(
+            s.reader().problem_of(
+                crate::error::ProblemKind::Value,
                 s.key("friction_material"),
                 s.raw("friction_material"),
                 format!("unknown friction material; known: {}", names.join(", ")),
@@ -360,12 +361,12 @@ pub(crate) fn read_load_cases(root: &Section, vehicle: Option<&Vehicle>) -> Opti
     let sections = root.tables("load_cases");
     if sections.is_empty() {
         let given = root.raw("load_cases");
-        let why = if given.is_some() {
-            "no load case given; at least one [[load_cases]] table is required"
+        let (kind, why) = if given.is_some() {
+            (crate::error::ProblemKind::Other, "no load case given; at least one [[load_cases]] table is required")
         } else {
-            "missing; at least one [[load_cases]] table is required"
+            (crate::error::ProblemKind::Missing, "missing; at least one [[load_cases]] table is required")
         };
-        root.reader().problem("load_cases", given, why);
+        root.reader().problem_of(kind, "load_cases", given, why);
         return None;
     }
     if sections.len() > MAX_LOAD_CASES {
@@ -412,7 +413,7 @@ pub(crate) fn read_load_cases(root: &Section, vehicle: Option<&Vehicle>) -> Opti
 pub(crate) fn read_load_case(s: &Section, vehicle: Option<&Vehicle>) -> Option<LoadCaseSpec> {
     let name = s.string_opt("name");
     if name.is_none() && !s.has("name") {
-        s.reader().problem(s.key("name"), None, "missing; a name is required");
+        s.reader().problem_of(crate::error::ProblemKind::Missing, s.key("name"), None, "missing; a name is required");
     }
     let regime = match s.choice("regime", &["dynamic", "steady"], None) {
         Some("dynamic") => Some(Regime::Dynamic),
@@ -448,7 +449,8 @@ fn read_radius(s: &Section, vehicle: Option<&Vehicle>) -> Option<f64> {
             None
         }
         (false, false) => {
-            s.reader().problem(
+            s.reader().problem_of(
+                crate::error::ProblemKind::Missing,
                 s.key("radius_m"),
                 None,
                 "missing; give radius_m (>= 0) or radius_in_treads (>= 0, multiples of vehicle.tread_m)",
@@ -475,7 +477,8 @@ fn read_yaw_rate(s: &Section, radius_m: Option<f64>) -> Option<f64> {
             None
         }
         (false, false) => {
-            s.reader().problem(
+            s.reader().problem_of(
+                crate::error::ProblemKind::Missing,
                 s.key("yaw_rate_rad_s"),
                 None,
                 "missing; give yaw_rate_rad_s (> 0) or, for a radius > 0, speed_kmh (> 0)",
@@ -504,7 +507,8 @@ fn read_yaw_acceleration(s: &Section, regime: Option<Regime>) -> Option<f64> {
     let acc = s.f64_opt("yaw_acceleration_rad_s2", Range::ge_le(0.0, 20.0));
     match (regime, s.has("yaw_acceleration_rad_s2")) {
         (Some(Regime::Dynamic), false) => {
-            s.reader().problem(
+            s.reader().problem_of(
+                crate::error::ProblemKind::Missing,
                 s.key("yaw_acceleration_rad_s2"),
                 None,
                 "missing; a dynamic case needs a yaw acceleration >= 0",
@@ -640,7 +644,12 @@ fn read_teeth(t: &Section) -> Option<Option<Teeth>> {
         let ring = t.u32_opt("ring", 3, 2000);
         for k in ["sun", "planet", "ring"] {
             if !t.has(k) {
-                t.reader().problem(t.key(k), None, "missing; give all three tooth counts or none");
+                t.reader().problem_of(
+                    crate::error::ProblemKind::Missing,
+                    t.key(k),
+                    None,
+                    "missing; give all three tooth counts or none",
+                );
             }
         }
         t.finish();
@@ -784,7 +793,12 @@ pub(crate) fn read_materials(s: &Section) -> Option<MaterialChoice> {
     let pick = |key: &'static str| {
         let Some(name) = s.string_opt(key) else {
             if !s.has(key) {
-                s.reader().problem(s.key(key), None, format!("missing; one of {} is required", names.join(", ")));
+                s.reader().problem_of(
+                    crate::error::ProblemKind::Missing,
+                    s.key(key),
+                    None,
+                    format!("missing; one of {} is required", names.join(", ")),
+                );
             }
             return None;
         };
@@ -794,7 +808,8 @@ pub(crate) fn read_materials(s: &Section) -> Option<MaterialChoice> {
                 let hint = reader::nearest(&name, names.iter().copied())
                     .map(|n| format!("did you mean \"{n}\"? "))
                     .unwrap_or_default();
-                s.reader().problem(
+                s.reader().problem_of(
+                    crate::error::ProblemKind::Value,
                     s.key(key),
                     s.raw(key),
                     format!("unknown material; {hint}known: {}", names.join(", ")),

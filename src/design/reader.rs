@@ -102,10 +102,22 @@ impl Reader {
 
     /// Files a problem.
     pub fn problem(&self, key: impl Into<String>, value: Option<&Value>, message: impl Into<String>) {
+        self.problem_of(crate::error::ProblemKind::Other, key, value, message);
+    }
+
+    /// Records a problem of `kind` (a bad value, an unknown or a missing key).
+    pub fn problem_of(
+        &self,
+        kind: crate::error::ProblemKind,
+        key: impl Into<String>,
+        value: Option<&Value>,
+        message: impl Into<String>,
+    ) {
         self.problems.borrow_mut().push(Problem {
             key: key.into(),
             value: value.map(show_value),
             message: message.into(),
+            kind,
         });
     }
 
@@ -199,7 +211,8 @@ impl<'r, 't> Section<'r, 't> {
             Value::Float(x) => *x,
             Value::Integer(i) => *i as f64,
             other => {
-                self.reader.problem(
+                self.reader.problem_of(
+                    crate::error::ProblemKind::NotANumber,
                     self.key(key),
                     Some(v),
                     format!("expected a number {}, found {}", range.phrase(), type_name(other)),
@@ -208,11 +221,21 @@ impl<'r, 't> Section<'r, 't> {
             }
         };
         if !x.is_finite() {
-            self.reader.problem(self.key(key), Some(v), format!("must be a finite number {}", range.phrase()));
+            self.reader.problem_of(
+                crate::error::ProblemKind::Value,
+                self.key(key),
+                Some(v),
+                format!("must be a finite number {}", range.phrase()),
+            );
             return None;
         }
         if !range.contains(x) {
-            self.reader.problem(self.key(key), Some(v), format!("out of range; allowed {range}"));
+            self.reader.problem_of(
+                crate::error::ProblemKind::Value,
+                self.key(key),
+                Some(v),
+                format!("out of range; allowed {range}"),
+            );
             return None;
         }
         Some(x)
@@ -223,7 +246,12 @@ impl<'r, 't> Section<'r, 't> {
         match self.get(key) {
             Some(v) => self.number(key, v, range),
             None => {
-                self.reader.problem(self.key(key), None, format!("missing; a number {} is required", range.phrase()));
+                self.reader.problem_of(
+                    crate::error::ProblemKind::Missing,
+                    self.key(key),
+                    None,
+                    format!("missing; a number {} is required", range.phrase()),
+                );
                 None
             }
         }
@@ -250,11 +278,17 @@ impl<'r, 't> Section<'r, 't> {
         match v {
             Value::Integer(i) if (lo..=hi).contains(i) => Some(*i as u32),
             Value::Integer(_) => {
-                self.reader.problem(self.key(key), Some(v), format!("out of range; allowed {lo} to {hi}"));
+                self.reader.problem_of(
+                    crate::error::ProblemKind::Value,
+                    self.key(key),
+                    Some(v),
+                    format!("out of range; allowed {lo} to {hi}"),
+                );
                 None
             }
             other => {
-                self.reader.problem(
+                self.reader.problem_of(
+                    crate::error::ProblemKind::Value,
                     self.key(key),
                     Some(v),
                     format!("expected a whole number from {lo} to {hi}, found {}", type_name(other)),
@@ -285,7 +319,12 @@ impl<'r, 't> Section<'r, 't> {
         match self.get(key) {
             Some(Value::Boolean(b)) => *b,
             Some(v) => {
-                self.reader.problem(self.key(key), Some(v), format!("expected true or false, found {}", type_name(v)));
+                self.reader.problem_of(
+                    crate::error::ProblemKind::Value,
+                    self.key(key),
+                    Some(v),
+                    format!("expected true or false, found {}", type_name(v)),
+                );
                 default
             }
             None => {
@@ -300,7 +339,12 @@ impl<'r, 't> Section<'r, 't> {
         match self.get(key) {
             Some(Value::String(s)) => s.clone(),
             Some(v) => {
-                self.reader.problem(self.key(key), Some(v), format!("expected a string, found {}", type_name(v)));
+                self.reader.problem_of(
+                    crate::error::ProblemKind::Value,
+                    self.key(key),
+                    Some(v),
+                    format!("expected a string, found {}", type_name(v)),
+                );
                 default.to_string()
             }
             None => default.to_string(),
@@ -312,7 +356,12 @@ impl<'r, 't> Section<'r, 't> {
         match self.get(key) {
             Some(Value::String(s)) => Some(s.clone()),
             Some(v) => {
-                self.reader.problem(self.key(key), Some(v), format!("expected a string, found {}", type_name(v)));
+                self.reader.problem_of(
+                    crate::error::ProblemKind::Value,
+                    self.key(key),
+                    Some(v),
+                    format!("expected a string, found {}", type_name(v)),
+                );
                 None
             }
             None => None,
@@ -335,12 +384,18 @@ impl<'r, 't> Section<'r, 't> {
                     let hint = nearest(s, choices.iter().copied())
                         .map(|n| format!("; did you mean \"{n}\"?"))
                         .unwrap_or_default();
-                    self.reader.problem(self.key(key), Some(&v), format!("allowed {}{hint}", allowed()));
+                    self.reader.problem_of(
+                        crate::error::ProblemKind::Value,
+                        self.key(key),
+                        Some(&v),
+                        format!("allowed {}{hint}", allowed()),
+                    );
                     default
                 }
             },
             Some(v) => {
-                self.reader.problem(
+                self.reader.problem_of(
+                    crate::error::ProblemKind::Value,
                     self.key(key),
                     Some(v),
                     format!("expected one of {}, found {}", allowed(), type_name(v)),
@@ -353,7 +408,12 @@ impl<'r, 't> Section<'r, 't> {
                     Some(d)
                 }
                 None => {
-                    self.reader.problem(self.key(key), None, format!("missing; one of {} is required", allowed()));
+                    self.reader.problem_of(
+                        crate::error::ProblemKind::Missing,
+                        self.key(key),
+                        None,
+                        format!("missing; one of {} is required", allowed()),
+                    );
                     None
                 }
             },
@@ -365,7 +425,8 @@ impl<'r, 't> Section<'r, 't> {
         let sub = match self.get(key) {
             Some(Value::Table(t)) => Some(t),
             Some(v) => {
-                self.reader.problem(
+                self.reader.problem_of(
+                    crate::error::ProblemKind::Value,
                     self.key(key),
                     Some(v),
                     format!("expected a table [{}], found {}", self.key(key), type_name(v)),
@@ -388,7 +449,8 @@ impl<'r, 't> Section<'r, 't> {
                     match item {
                         Value::Table(t) => Some(self.reader.section(&name, Some(t))),
                         other => {
-                            self.reader.problem(
+                            self.reader.problem_of(
+                                crate::error::ProblemKind::Value,
                                 name,
                                 Some(other),
                                 format!("expected a table, found {}", type_name(other)),
@@ -399,7 +461,8 @@ impl<'r, 't> Section<'r, 't> {
                 })
                 .collect(),
             Some(v) => {
-                self.reader.problem(
+                self.reader.problem_of(
+                    crate::error::ProblemKind::Value,
                     self.key(key),
                     Some(v),
                     format!("expected an array of tables [[{}]], found {}", self.key(key), type_name(v)),
@@ -430,7 +493,12 @@ impl<'r, 't> Section<'r, 't> {
                          or set each part in its own [section]"
                     )
                 };
-                self.reader.problem(shown, Some(v), format!("unknown key; {why}"));
+                self.reader.problem_of(
+                    crate::error::ProblemKind::UnknownKey,
+                    shown,
+                    Some(v),
+                    format!("unknown key; {why}"),
+                );
                 continue;
             }
             let msg = match nearest(k, known.iter().copied()) {
@@ -442,7 +510,7 @@ impl<'r, 't> Section<'r, 't> {
                     format!("unknown key; allowed keys here: {}", names.join(", "))
                 }
             };
-            self.reader.problem(self.key(k), Some(v), msg);
+            self.reader.problem_of(crate::error::ProblemKind::UnknownKey, self.key(k), Some(v), msg);
         }
     }
 }
@@ -490,6 +558,33 @@ mod tests {
         assert_eq!(nearest("tread", keys.iter().copied()), Some("tread_m"));
         assert_eq!(nearest("mass_g", keys.iter().copied()), Some("mass_kg"));
         assert_eq!(nearest("colour", keys.iter().copied()), None);
+    }
+
+    #[test]
+    fn each_problem_carries_its_kind() {
+        // The sweep sorts a bad value of its own from a variant's failure by the kind alone.
+        use crate::error::ProblemKind::*;
+        let t: Table = toml::from_str("a = 5.0\nb = \"x\"\nc = 3\nd = 1.0\nf = 1.0").unwrap();
+        let r = Reader::default();
+        let s = r.section("v", Some(&t));
+        s.f64_opt("a", Range::ge_le(0.0, 1.0));
+        s.f64_opt("b", Range::ge_le(0.0, 1.0));
+        s.choice("c", &["one"], None);
+        s.f64_req("e", Range::ge_le(0.0, 1.0));
+        s.f64_opt("f", Range::ge_le(0.0, 1.0));
+        s.finish();
+        r.problem("v.f", None, "a cross-check with another key");
+        let got: Vec<(String, crate::error::ProblemKind)> =
+            r.into_parts().0.into_iter().map(|p| (p.key, p.kind)).collect();
+        let want = [
+            ("v.a", Value),
+            ("v.b", NotANumber),
+            ("v.c", Value),
+            ("v.e", Missing),
+            ("v.d", UnknownKey),
+            ("v.f", Other),
+        ];
+        assert_eq!(got, want.map(|(k, kind)| (k.to_string(), kind)));
     }
 
     #[test]

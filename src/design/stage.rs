@@ -99,7 +99,8 @@ fn read_gear(t: &Section, ring: bool) -> StageGear {
     let web = t.f64_opt("web_thickness_ratio", Range::ge_le(0.05, 2.0));
     let rim = t.f64_opt("rim_thickness_modules", Range::ge_le(0.5, 100.0));
     if web.is_some() != rim.is_some() {
-        t.reader().problem(
+        t.reader().problem_of(
+            crate::error::ProblemKind::Missing,
             t.key(if web.is_some() { "rim_thickness_modules" } else { "web_thickness_ratio" }),
             None,
             "missing: C_R (ISO 6336-1:2006 Eq. (69)) needs both the web ratio b_s/b and the rim thickness s_R/m_n",
@@ -135,7 +136,12 @@ pub(super) fn read(root: &Section, name: String, planetary: Option<PlanetarySpec
     let l = root.table("load");
     let input_member = member(&l, "input_member", None);
     if !l.has("input_member") {
-        l.reader().problem(l.key("input_member"), None, "missing; one of sun, carrier, ring is required");
+        l.reader().problem_of(
+            crate::error::ProblemKind::Missing,
+            l.key("input_member"),
+            None,
+            "missing; one of sun, carrier, ring is required",
+        );
     }
     let held_member = member(&l, "held_member", Some("ring"));
     if let (Some(a), Some(b)) = (input_member, held_member)
@@ -168,14 +174,20 @@ pub(super) fn read(root: &Section, name: String, planetary: Option<PlanetarySpec
     let p = planetary?;
     let pt = root.table("planetary");
     if p.teeth.is_none() {
-        pt.reader().problem(
+        pt.reader().problem_of(
+            crate::error::ProblemKind::Missing,
             pt.key("teeth"),
             None,
             "missing; a planetary stage design gives its tooth counts (sun, planet, ring)",
         );
     }
     if p.normal_module_mm.is_none() {
-        pt.reader().problem(pt.key("normal_module_mm"), None, "missing; a planetary stage design gives its module");
+        pt.reader().problem_of(
+            crate::error::ProblemKind::Missing,
+            pt.key("normal_module_mm"),
+            None,
+            "missing; a planetary stage design gives its module",
+        );
     }
     for (k, v) in [
         ("face_width_sun_mm", p.face_width_sun_mm),
@@ -183,7 +195,12 @@ pub(super) fn read(root: &Section, name: String, planetary: Option<PlanetarySpec
         ("face_width_ring_mm", p.face_width_ring_mm),
     ] {
         if v.is_none() {
-            pt.reader().problem(pt.key(k), None, "missing; a planetary stage design gives each face width");
+            pt.reader().problem_of(
+                crate::error::ProblemKind::Missing,
+                pt.key(k),
+                None,
+                "missing; a planetary stage design gives each face width",
+            );
         }
     }
     Some(StageDesign {

@@ -30,6 +30,7 @@ fn outcome(index: usize, values: Vec<VaryValue>, a: &DeviceAnalysis) -> Outcome 
     Outcome {
         index,
         values,
+        invalid: false,
         pass: a.pass(),
         min_safety_ratio: margin.filter(|m| m.is_finite()),
         ring_diameter_mm: r.design.as_ref().map(|p| p.outer_diameter_mm),

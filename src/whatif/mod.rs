@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use toml::Value;
 
 use crate::design::{self, Design};
-use crate::error::{DesignError, KeyError, UsageError};
+use crate::error::{DesignError, KeyError, ProblemKind, UsageError};
 use crate::{Analysis, analyse};
 
 pub mod device;
@@ -371,6 +371,10 @@ pub struct Outcome {
     pub stage_mass_kg: Option<f64>,
     /// The varied keys' values, in `--vary` order, typed as the design file takes them.
     pub values: Vec<VaryValue>,
+    /// The variant could not be read or its results were not finite: its reason is final (a
+    /// failed check's reason is found again without the quiet switch).
+    #[serde(skip)]
+    pub invalid: bool,
 }
 
 impl Outcome {
@@ -407,6 +411,7 @@ impl Outcome {
             min_life_h: None,
             chosen: None,
             reason,
+            invalid: true,
         }
     }
 }
@@ -438,6 +443,7 @@ fn outcome(index: usize, values: Vec<VaryValue>, a: &Analysis) -> Outcome {
     Outcome {
         index,
         values,
+        invalid: false,
         pass: a.pass(),
         min_safety_ratio: ratio.filter(|r| r.is_finite()),
         ring_diameter_mm: set.map(|g| g.ring.reference_diameter_mm),
@@ -680,17 +686,17 @@ pub(crate) fn validate_values(
             let own = |k: &str| {
                 k == v.key || v.key.strip_prefix(k).is_some_and(|rest| rest.starts_with('.') || rest.starts_with('['))
             };
-            let kinds = ["out of range", "expected", "must be a finite", "allowed", "unknown", "missing"];
-            if let Some(p) = problems.iter().find(|p| own(&p.key) && kinds.iter().any(|k| p.message.starts_with(k))) {
+            // The value's own problems (a cross-check with other keys is the variant's failure).
+            if let Some(p) = problems.iter().find(|p| own(&p.key) && p.kind != ProblemKind::Other) {
                 let mut msg = if p.key == v.key { p.message.clone() } else { format!("{}: {}", p.key, p.message) };
                 if let VaryValue::Str(text) = val
-                    && p.message.starts_with("expected a number")
+                    && p.kind == ProblemKind::NotANumber
                     && looks_like_dash_range(text)
                 {
                     msg.push_str("; a range is written a..b:step, such as 5.5..7.0:0.5");
                 }
                 // An unknown key is the key's fault; an unknown name (a material) the value's.
-                return Err(bad(if p.message.starts_with("unknown key") { &v.key } else { &shown }, msg));
+                return Err(bad(if p.kind == ProblemKind::UnknownKey { &v.key } else { &shown }, msg));
             }
         }
     }
@@ -920,7 +926,7 @@ impl<'a> Plan<'a> {
     fn finish(self, acc: Acc, start: Instant) -> Sweep {
         let mut failures = acc.failures;
         for f in &mut failures {
-            if !f.reason.starts_with("invalid")
+            if !f.invalid
                 && let (_, _, Ok(d)) = self.design(f.index)
             {
                 f.reason = outcome(f.index, Vec::new(), &analyse(d)).reason;
