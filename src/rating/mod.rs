@@ -390,6 +390,7 @@ enum Prepared {
 
 impl PreparedMesh {
     /// Rates one load case on the mesh.
+    #[inline]
     pub fn rate(&self, load: &PairLoad) -> PairRating {
         match &self.0 {
             Prepared::Iso6336_2006B(m) => m.rate(load, None),

@@ -21,7 +21,7 @@ impl Prepared {
     /// The curves of material class `class`.
     pub fn new(class: IsoClass, beyond: BeyondEndurance) -> Self {
         let (contact, bending) = (life::contact_curve(class), life::bending_curve(class));
-        Prepared { contact, bending, logs: [contact.logs(), bending.logs()], beyond }
+        Prepared { contact, bending, logs: curve_logs(class), beyond }
     }
 
     /// Z_NT at `n` cycles and the position t_H of `n` on the contact curve (0 on the static
@@ -52,6 +52,21 @@ impl Prepared {
     }
 }
 
+/// The [`CurveLogs`] of the contact and bending curves of `class`, found once per process: they
+/// are the class's constants, and finding them was four `ln` calls for every gear prepared.
+fn curve_logs(class: IsoClass) -> [CurveLogs; 2] {
+    static LOGS: std::sync::OnceLock<[[CurveLogs; 2]; 3]> = std::sync::OnceLock::new();
+    let all = LOGS.get_or_init(|| {
+        [IsoClass::Eh, IsoClass::V, IsoClass::NV]
+            .map(|c| [life::contact_curve(c).logs(), life::bending_curve(c).logs()])
+    });
+    all[match class {
+        IsoClass::Eh => 0,
+        IsoClass::V => 1,
+        IsoClass::NV => 2,
+    }]
+}
+
 /// x^t for a life-curve position t in [0, 1], without a pow call at either end: a factor's
 /// limited-life value between 1 at the static limb (t = 0) and its value at the knee (t = 1),
 /// log-linear in the cycles (ISO 6336-2:2006, ISO 6336-3:2006 clause 10).
@@ -78,6 +93,23 @@ mod tests {
         assert_eq!(pow_life(0.9, 0.0), 1.0);
         assert_eq!(pow_life(0.9, 1.0), 0.9);
         assert_eq!(pow_life(0.9, 2.0), 0.9);
+    }
+
+    #[test]
+    fn each_class_takes_the_logarithms_of_its_own_curves() {
+        // The logarithms kept per class are those of the class's own curves, bit for bit (a
+        // class read from another's slot fails: the three classes' curves differ).
+        for class in [IsoClass::Eh, IsoClass::V, IsoClass::NV] {
+            let kept = curve_logs(class);
+            let own = [life::contact_curve(class).logs(), life::bending_curve(class).logs()];
+            for (k, o) in kept.iter().zip(&own) {
+                assert_eq!(
+                    (k.span.to_bits(), k.exponent.to_bits()),
+                    (o.span.to_bits(), o.exponent.to_bits()),
+                    "{class:?}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -316,13 +316,22 @@ impl Mesh {
     /// Rates one load case; `k_v` replaces the computed K_v (no note) when given. The result is
     /// written in place (each gear's factors start as a copy of the mesh's), so that the
     /// factor arrays are not moved about.
+    #[inline]
     pub fn rate(&self, load: &PairLoad, k_v: Option<f64>) -> PairRating {
+        // Made here and filled by pointer, so that the result is built where the caller
+        // receives it rather than built on this frame and copied out (1.9 kB).
         let mut out = PairRating {
             mesh_factors: Factors::new(),
             gears: [empty(), empty()],
             notes: Vec::new(),
             resonance: Default::default(),
         };
+        self.rate_into(load, k_v, &mut out);
+        out
+    }
+
+    /// [`Mesh::rate`] into `out`, whose factors are empty.
+    fn rate_into(&self, load: &PairLoad, k_v: Option<f64>, out: &mut PairRating) {
         let mut rec = Rec {
             factors: &mut out.mesh_factors,
             notes: &mut out.notes,
@@ -341,7 +350,6 @@ impl Mesh {
             out.gears[i].factors.clone_from(&out.mesh_factors);
             self.rate_gear(i, &mesh, load, &mut out.gears[i], &mut out.notes);
         }
-        out
     }
 
     /// One gear's contact and bending at this load case, into `out`.
