@@ -284,8 +284,9 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
                 let [sp_in, pr_in] = pair_inputs(d, g, [cyc_sun, cyc_planet, cyc_ring], f_t, &sp, &none);
                 [Method::default().prepare(&sp_in), Method::default().prepare(&pr_in)]
             });
-            let [spr, prr] = rate_prepared(meshes, &loads, r.planetary_k_v);
-            for (k, (mesh, pr)) in MeshId::BOTH.into_iter().zip([spr, prr]).enumerate() {
+            // Read in place: a pair rating is large, and each move of it is a copy.
+            let rated = rate_prepared(meshes, &loads, r.planetary_k_v);
+            for (k, (mesh, pr)) in MeshId::BOTH.into_iter().zip(&rated).enumerate() {
                 MeshResonance::update(&mut resonance[k], mesh, &case.name, Some(side), pr.resonance);
                 push_rows(&mut rows, &mut notes, mesh, &case.name, Some(side), pr);
             }
@@ -482,9 +483,9 @@ pub(crate) fn rate_point(
     let [sp_in, pr_in] = stage_pair_inputs(c, g, cycles, f_t, sp, &none);
     let mut rows = Vec::with_capacity(4);
     let mut notes = Vec::new();
-    let [spr, prr] = rate_meshes(&sp_in, &pr_in, c.rating.planetary_k_v);
+    let rated = rate_meshes(&sp_in, &pr_in, c.rating.planetary_k_v);
     let mut resonance = [None, None];
-    for (k, (mesh, pr)) in MeshId::BOTH.into_iter().zip([spr, prr]).enumerate() {
+    for (k, (mesh, pr)) in MeshId::BOTH.into_iter().zip(&rated).enumerate() {
         MeshResonance::update(&mut resonance[k], mesh, case, side, pr.resonance);
         push_rows(&mut rows, &mut notes, mesh, case, side, pr);
     }
@@ -566,14 +567,14 @@ fn push_rows(
     mesh: MeshId,
     case: &str,
     side: Option<Side>,
-    pr: PairRating,
+    pr: &PairRating,
 ) {
-    for n in pr.notes {
-        if !notes.iter().any(|(m, x)| *m == mesh && *x == n) {
-            notes.push((mesh, n));
+    for n in &pr.notes {
+        if !notes.iter().any(|(m, x)| *m == mesh && x == n) {
+            notes.push((mesh, n.clone()));
         }
     }
-    for (gear, gr) in mesh.gears().into_iter().zip(pr.gears) {
+    for (gear, gr) in mesh.gears().into_iter().zip(&pr.gears) {
         rows.push(RatingRow {
             mesh,
             load_case: case.to_string(),
@@ -585,7 +586,7 @@ fn push_rows(
             sigma_f_mpa: gr.sigma_f_mpa,
             sigma_fp_mpa: gr.sigma_fp_mpa,
             s_f: gr.s_f,
-            factors: gr.factors,
+            factors: gr.factors.clone(),
         });
     }
 }
@@ -593,9 +594,9 @@ fn push_rows(
 fn governing(rows: &[RatingRow]) -> Vec<Governing> {
     let mut out: Vec<Governing> = Vec::new();
     for (mesh, gear) in MeshId::BOTH.into_iter().flat_map(|m| m.gears().map(|g| (m, g))) {
-        let mine: Vec<&RatingRow> = rows.iter().filter(|r| r.mesh == mesh && r.gear == gear).collect();
-        let Some(h) = mine.iter().min_by(|a, b| a.s_h.total_cmp(&b.s_h)) else { continue };
-        let Some(f) = mine.iter().min_by(|a, b| a.s_f.total_cmp(&b.s_f)) else { continue };
+        let mine = || rows.iter().filter(|r| r.mesh == mesh && r.gear == gear);
+        let Some(h) = mine().min_by(|a, b| a.s_h.total_cmp(&b.s_h)) else { continue };
+        let Some(f) = mine().min_by(|a, b| a.s_f.total_cmp(&b.s_f)) else { continue };
         out.push(Governing {
             mesh,
             gear,
