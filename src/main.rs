@@ -813,9 +813,8 @@ fn main() -> ExitCode {
 
 /// The kind of a design table that is not a drivetrain (`gear_pair`, `planetary_stage`).
 fn other_kind(table: &toml::Table) -> Option<&'static str> {
-    match table.get("design").and_then(|d| d.get("kind")).and_then(|k| k.as_str()) {
-        Some("gear_pair") => Some("gear_pair"),
-        Some("planetary_stage") => Some("planetary_stage"),
+    match design::kind_of(table) {
+        k @ (design::Kind::GearPair | design::Kind::PlanetaryStage) => Some(k.as_str()),
         _ => None,
     }
 }

@@ -379,9 +379,9 @@ pub(super) fn read(root: &Section, name: String, description: String, kind: Devi
 
 /// The kind of a stand-alone device file, when it is one.
 pub fn kind_of(table: &toml::Table) -> Option<DeviceKind> {
-    match table.get("design").and_then(|d| d.get("kind")).and_then(|k| k.as_str()) {
-        Some("clutch") => Some(DeviceKind::Clutch),
-        Some("brake") => Some(DeviceKind::Brake),
+    match super::kind_of(table) {
+        super::Kind::Clutch => Some(DeviceKind::Clutch),
+        super::Kind::Brake => Some(DeviceKind::Brake),
         _ => None,
     }
 }

@@ -76,9 +76,10 @@ pub fn load(path: &Path) -> Result<Design, DesignError> {
     if let Some(e) = device::not_a_drivetrain(&shown, &table) {
         return Err(e);
     }
-    let kind = table.get("design").and_then(|d| d.get("kind")).and_then(|k| k.as_str());
-    if let Some(k @ ("gear_pair" | "planetary_stage")) = kind {
-        let what = if k == "gear_pair" { "a gear-pair design" } else { "a planetary-stage design" };
+    let kind = kind_of(&table);
+    if let k @ (Kind::GearPair | Kind::PlanetaryStage) = kind {
+        let what = if k == Kind::GearPair { "a gear-pair design" } else { "a planetary-stage design" };
+        let k = k.as_str();
         return Err(DesignError::Invalid {
             path: shown,
             problems: vec![crate::error::Problem {
@@ -204,14 +205,12 @@ pub fn parse_any_in(shown: &str, text: &str, base: &Path) -> Result<AnyDesign, D
 
 /// Validates a parsed design table of any kind; files it names are looked up under `base`.
 pub fn any_from_table(shown: &str, table: &toml::Table, base: &Path) -> Result<AnyDesign, DesignError> {
-    let kind = table.get("design").and_then(|d| d.get("kind")).and_then(|k| k.as_str()).unwrap_or("drivetrain");
-    if kind == "clutch" || kind == "brake" {
-        return device::load(shown, table, base).map(AnyDesign::Device);
-    }
-    if kind != "gear_pair" && kind != "planetary_stage" {
-        return from_table(shown, table, base).map(|d| AnyDesign::Drivetrain(Box::new(d)));
-    }
-    let stage_kind = kind == "planetary_stage";
+    let stage_kind = match kind_of(table) {
+        Kind::Clutch | Kind::Brake => return device::load(shown, table, base).map(AnyDesign::Device),
+        Kind::Drivetrain => return from_table(shown, table, base).map(|d| AnyDesign::Drivetrain(Box::new(d))),
+        Kind::GearPair => false,
+        Kind::PlanetaryStage => true,
+    };
     // A stage with its tooth counts has its ratio: `planetary.target_ratio` is not asked for.
     let mut table = table.clone();
     if stage_kind

@@ -688,6 +688,46 @@ pub struct DeviceSpec {
 /// The design kinds `[design] kind` takes.
 pub const KINDS: &[&str] = &["drivetrain", "gear_pair", "planetary_stage", "clutch", "brake"];
 
+/// The kind of a design file, `[design] kind` (one of [`KINDS`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// `drivetrain` (also when the key is absent, or not a kind: its reader then says so).
+    Drivetrain,
+    /// `gear_pair`.
+    GearPair,
+    /// `planetary_stage`.
+    PlanetaryStage,
+    /// `clutch`.
+    Clutch,
+    /// `brake`.
+    Brake,
+}
+
+impl Kind {
+    /// As written in the design file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Kind::Drivetrain => "drivetrain",
+            Kind::GearPair => "gear_pair",
+            Kind::PlanetaryStage => "planetary_stage",
+            Kind::Clutch => "clutch",
+            Kind::Brake => "brake",
+        }
+    }
+}
+
+/// The kind a parsed design table declares: the one place the raw `[design] kind` is read
+/// before the kind's own reader runs.
+pub fn kind_of(table: &toml::Table) -> Kind {
+    match table.get("design").and_then(|d| d.get("kind")).and_then(|k| k.as_str()) {
+        Some("gear_pair") => Kind::GearPair,
+        Some("planetary_stage") => Kind::PlanetaryStage,
+        Some("clutch") => Kind::Clutch,
+        Some("brake") => Kind::Brake,
+        _ => Kind::Drivetrain,
+    }
+}
+
 /// Mesh-level factor symbols that `rating.overrides.sun_planet` / `.planet_ring` accept.
 pub const MESH_FACTORS: &[Symbol] = Symbol::MESH;
 /// Gear-level factor symbols that `rating.overrides.sun` / `.planet` / `.ring` accept.
@@ -893,6 +933,19 @@ pub struct FrictionInputs {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_kind_is_read_from_its_text() {
+        // Each of KINDS is its own Kind; no key or an unknown word reads as the drivetrain,
+        // whose reader then reports the unknown word.
+        for k in KINDS {
+            let t: toml::Table = toml::from_str(&format!("[design]\nkind = \"{k}\"")).unwrap();
+            assert_eq!(kind_of(&t).as_str(), *k);
+        }
+        assert_eq!(kind_of(&toml::Table::new()), Kind::Drivetrain);
+        let t: toml::Table = toml::from_str("[design]\nkind = \"gearbox\"").unwrap();
+        assert_eq!(kind_of(&t), Kind::Drivetrain);
+    }
 
     #[test]
     fn override_scopes_keep_the_key_text_of_docs_design_file() {
