@@ -84,7 +84,27 @@ pub struct DutyShare {
     /// Hours in it over the life (half on each side of the vehicle).
     pub hours: f64,
     /// How the file gave it: `hours` or `percent`.
-    pub given_as: &'static str,
+    pub given_as: ShareUnit,
+}
+
+/// How a duty share is given: hours over the life or a percentage of it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShareUnit {
+    /// Hours (`hours`, `unloaded_hours`).
+    Hours,
+    /// Per cent of the life (`percent`, `unloaded_percent`, `life_share_pct`).
+    Percent,
+}
+
+impl ShareUnit {
+    /// The hours of a share of `v` in this unit over a life of `life_h` hours.
+    pub fn hours(self, v: f64, life_h: f64) -> f64 {
+        match self {
+            ShareUnit::Hours => v,
+            ShareUnit::Percent => life_h * v / 100.0,
+        }
+    }
 }
 
 /// A drivetrain's duty.
@@ -173,20 +193,26 @@ fn settings(s: &Section, life_default: f64, beyond_default: BeyondEndurance) -> 
 }
 
 /// Exactly one of two keys, as a number >= 0; files a problem naming both otherwise.
-fn one_of(s: &Section, a: &'static str, b: &'static str, ranges: (Range, Range)) -> Option<(&'static str, f64)> {
-    let va = s.f64_opt(a, ranges.0);
-    let vb = s.f64_opt(b, ranges.1);
+/// One of two keys, hours (`a`) or per cent of the life (`b`), with the unit it was given in.
+fn hours_or_percent(s: &Section, a: &'static str, b: &'static str) -> Option<(ShareUnit, f64)> {
+    let va = s.f64_opt(a, Range::ge_le(0.0, 1e7));
+    let vb = s.f64_opt(b, Range::ge_le(0.0, 100.0));
     match (s.raw(a).is_some(), s.raw(b).is_some()) {
         (true, true) => {
             s.reader().problem(s.key(b), s.raw(b), format!("give {a} or {b}, not both"));
             None
         }
         (false, false) => {
-            s.reader().problem(s.key(a), None, format!("missing; give {a} or {b}"));
+            s.reader().problem_of(
+                crate::error::ProblemKind::Missing,
+                s.key(a),
+                None,
+                format!("missing; give {a} or {b}"),
+            );
             None
         }
-        (true, false) => va.map(|v| (a, v)),
-        (false, true) => vb.map(|v| (b, v)),
+        (true, false) => va.map(|v| (ShareUnit::Hours, v)),
+        (false, true) => vb.map(|v| (ShareUnit::Percent, v)),
     }
 }
 
@@ -213,7 +239,8 @@ pub(crate) fn read_stage(
         s.reader().problem(s.key("shares"), None, "empty; list at least one load case with its hours or percent");
         ok = false;
     } else if items.is_empty() {
-        s.reader().problem(
+        s.reader().problem_of(
+            crate::error::ProblemKind::Missing,
             s.key("shares"),
             None,
             "missing; give [[duty.shares]] with load_case and hours or percent for each loaded case",
@@ -253,7 +280,7 @@ fn life_share_duty(names: &[String], life_shares: &[f64], life_h: f64, beyond: B
             load_case: n.clone(),
             of: ShareOf::LoadCase,
             hours: life_h * p / 100.0,
-            given_as: "percent",
+            given_as: ShareUnit::Percent,
         })
         .collect();
     let loaded: f64 = shares.iter().map(|x| x.hours).sum();
@@ -279,13 +306,7 @@ fn read_unloaded(s: &Section, life: f64) -> Option<f64> {
             s.has("unloaded_percent");
             Some(0.0)
         }
-        _ => {
-            match one_of(s, "unloaded_hours", "unloaded_percent", (Range::ge_le(0.0, 1e7), Range::ge_le(0.0, 100.0))) {
-                Some(("unloaded_percent", p)) => Some(life * p / 100.0),
-                Some((_, h)) => Some(h),
-                None => None,
-            }
-        }
+        _ => hours_or_percent(s, "unloaded_hours", "unloaded_percent").map(|(unit, v)| unit.hours(v, life)),
     }
 }
 
@@ -315,13 +336,14 @@ fn read_share(
         t.reader().problem(t.key("manoeuvre"), t.raw("manoeuvre"), "give load_case or manoeuvre, not both");
         *ok = false;
     } else if name.is_none() && !t.has("load_case") {
-        t.reader().problem(
+        t.reader().problem_of(
+            crate::error::ProblemKind::Missing,
             t.key("load_case"),
             None,
             "missing; the name of a [[load_cases]] entry (or manoeuvre = a [[manoeuvres]] entry) is required",
         );
     }
-    let amount = one_of(t, "hours", "percent", (Range::ge_le(0.0, 1e7), Range::ge_le(0.0, 100.0)));
+    let amount = hours_or_percent(t, "hours", "percent");
     t.finish();
     let (Some(name), Some((how, v))) = (name, amount) else {
         *ok = false;
@@ -344,7 +366,7 @@ fn read_share(
         return None;
     }
     seen.push(name.clone());
-    let hours = if how == "percent" { life * v / 100.0 } else { v };
+    let hours = how.hours(v, life);
     Some(DutyShare { load_case: name, of, hours, given_as: how })
 }
 
@@ -363,7 +385,12 @@ fn read_bin_amount(t: &Section) -> Option<BinAmount> {
             t.f64_opt("hours", Range::ge_le(0.0, 1e9)).map(|h| BinAmount::Seconds(h * crate::units::S_PER_H))
         }
         (false, false, false) => {
-            t.reader().problem(t.key("cycles"), None, "missing; give the bin's cycles, time_s or hours");
+            t.reader().problem_of(
+                crate::error::ProblemKind::Missing,
+                t.key("cycles"),
+                None,
+                "missing; give the bin's cycles, time_s or hours",
+            );
             None
         }
         _ => {
@@ -394,7 +421,12 @@ fn read_bin_torque(t: &Section, level: Option<f64>, lo: Option<f64>, hi: Option<
             }
         }
         (false, None, None) if t.raw("torque_min_nm").is_none() && t.raw("torque_max_nm").is_none() => {
-            t.reader().problem(t.key("torque_nm"), None, "missing; give torque_nm or torque_min_nm and torque_max_nm");
+            t.reader().problem_of(
+                crate::error::ProblemKind::Missing,
+                t.key("torque_nm"),
+                None,
+                "missing; give torque_nm or torque_min_nm and torque_max_nm",
+            );
             None
         }
         (true, _, _) => {
@@ -408,7 +440,12 @@ fn read_bin_torque(t: &Section, level: Option<f64>, lo: Option<f64>, hi: Option<
         _ => {
             if t.raw("torque_min_nm").is_none() || t.raw("torque_max_nm").is_none() {
                 let missing = if t.raw("torque_min_nm").is_none() { "torque_min_nm" } else { "torque_max_nm" };
-                t.reader().problem(t.key(missing), None, "missing; a class needs both torque_min_nm and torque_max_nm");
+                t.reader().problem_of(
+                    crate::error::ProblemKind::Missing,
+                    t.key(missing),
+                    None,
+                    "missing; a class needs both torque_min_nm and torque_max_nm",
+                );
             }
             None
         }
@@ -472,12 +509,18 @@ pub(crate) fn read_spectrum(
     let mut ok = true;
     let items = s.tables("bins");
     if items.is_empty() {
-        let msg = if s.raw("bins").is_some() {
-            "empty spectrum; give at least one bin with its torque and its cycles or time"
+        let (kind, msg) = if s.raw("bins").is_some() {
+            (
+                crate::error::ProblemKind::Other,
+                "empty spectrum; give at least one bin with its torque and its cycles or time",
+            )
         } else {
-            "missing; give [[duty.bins]] (torque_nm or torque_min_nm and torque_max_nm, with cycles or time_s)"
+            (
+                crate::error::ProblemKind::Missing,
+                "missing; give [[duty.bins]] (torque_nm or torque_min_nm and torque_max_nm, with cycles or time_s)",
+            )
         };
-        s.reader().problem(s.key("bins"), None, msg);
+        s.reader().problem_of(kind, s.key("bins"), None, msg);
         ok = false;
     }
     let mut bins = Vec::new();
