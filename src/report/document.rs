@@ -108,6 +108,9 @@ pub enum Block {
     Line(String),
     /// A list item.
     Item(String),
+    /// A note as a list item: its text as shown (a warning or an error prefixed with its
+    /// severity), and the severity, which an exporter styles from (never from the text).
+    Note(Severity, String),
     /// A line indented under the previous list item.
     SubItem(String),
     /// A paragraph of mixed plain text and code.
@@ -375,11 +378,14 @@ pub(crate) fn note_items(notes: &[Note]) -> Vec<Block> {
     ranked
         .into_iter()
         .map(|n| match n.severity {
-            Severity::Info => Block::Item(n.text.to_string()),
-            s => Block::Item(match &n.clause {
-                Some(c) => format!("{}: {} ({c})", s.as_str(), n.text),
-                None => format!("{}: {}", s.as_str(), n.text),
-            }),
+            Severity::Info => Block::Note(Severity::Info, n.text.to_string()),
+            s => Block::Note(
+                s,
+                match &n.clause {
+                    Some(c) => format!("{}: {} ({c})", s.as_str(), n.text),
+                    None => format!("{}: {}", s.as_str(), n.text),
+                },
+            ),
         })
         .collect()
 }

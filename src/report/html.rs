@@ -6,6 +6,7 @@
 //! PDF". Every text goes through [`format::html`].
 
 use crate::Analysis;
+use crate::check::Severity;
 use crate::report::document::{self, Align, Block, Document, Span, Table};
 use crate::report::format;
 use crate::report::{Exporter, Rendered};
@@ -122,7 +123,7 @@ fn blocks(list: &[Block], out: &mut String, figures: &mut usize) {
     let e = format::html;
     let mut in_list = false;
     for b in list {
-        let item = matches!(b, Block::Item(_) | Block::CodeItem(_) | Block::SubItem(_));
+        let item = matches!(b, Block::Item(_) | Block::CodeItem(_) | Block::SubItem(_) | Block::Note(..));
         if in_list && !item {
             out.push_str("</ul>\n");
             in_list = false;
@@ -134,17 +135,16 @@ fn blocks(list: &[Block], out: &mut String, figures: &mut usize) {
                     out.push_str(&format!("<p>{}</p>\n", e(p)));
                 }
             }
-            Block::Item(p) | Block::CodeItem(p) => {
+            Block::Item(p) | Block::CodeItem(p) | Block::Note(_, p) => {
                 if !in_list {
                     out.push_str("<ul>\n");
                     in_list = true;
                 }
-                let class = if p.starts_with("error: ") {
-                    " class=\"error\""
-                } else if p.starts_with("warning: ") {
-                    " class=\"warning\""
-                } else {
-                    ""
+                // A note's style from its severity.
+                let class = match b {
+                    Block::Note(Severity::Error, _) => " class=\"error\"",
+                    Block::Note(Severity::Warning, _) => " class=\"warning\"",
+                    _ => "",
                 };
                 let p = if matches!(b, Block::CodeItem(_)) { format!("<code>{}</code>", e(p)) } else { e(p) };
                 out.push_str(&format!("<li{class}>{p}</li>\n"));
@@ -230,4 +230,27 @@ pub fn report_with_simulation(a: &Analysis, file: &str, design_text: &str, runs:
 /// The report of a gear-pair design, with the life figures when it gives a load spectrum.
 pub fn pair_report(a: &crate::PairAnalysis, file: &str, design_text: &str) -> String {
     text(&document::gear_pair(a, file).with_design_text(design_text))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_note_is_styled_from_its_severity_not_its_words() {
+        // A warning whose text does not begin "warning:" still gets the class; an item that
+        // merely begins with the word does not.
+        let list = [
+            Block::Note(Severity::Warning, "mind the rim".into()),
+            Block::Note(Severity::Error, "broken".into()),
+            Block::Note(Severity::Info, "fine".into()),
+            Block::Item("warning: only words".into()),
+        ];
+        let mut out = String::new();
+        blocks(&list, &mut out, &mut 0);
+        assert_eq!(
+            out,
+            "<ul>\n<li class=\"warning\">mind the rim</li>\n<li class=\"error\">broken</li>\n<li>fine</li>\n<li>warning: only words</li>\n</ul>\n"
+        );
+    }
 }

@@ -106,7 +106,7 @@ fn block(b: &Block, out: &mut String) {
                 out.push_str(&format!("{}\n\n", md(p)));
             }
         }
-        Block::Item(p) => out.push_str(&format!("- {}\n", md(p))),
+        Block::Item(p) | Block::Note(_, p) => out.push_str(&format!("- {}\n", md(p))),
         Block::SubItem(p) => out.push_str(&format!("  {}\n", md(p))),
         Block::CodeItem(p) => out.push_str(&format!("- `{}`\n", format::markdown_code(p))),
         Block::Rich(spans) => {

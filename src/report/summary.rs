@@ -136,7 +136,7 @@ pub fn section(
     if !serious.is_empty() {
         s.push(Block::Para(format!("warnings ({})", serious.len())));
         for n in serious {
-            s.push(Block::Item(format!("{}: {}", n.severity.as_str(), n.text)));
+            s.push(Block::Note(n.severity, format!("{}: {}", n.severity.as_str(), n.text)));
         }
     }
     if info > 0 {

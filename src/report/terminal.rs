@@ -145,7 +145,9 @@ impl Terminal {
             }
             Block::Para(p) => out.push_str(&self.wrap(&format!("\n{}\n", t(p)), "  ")),
             Block::Line(p) => out.push_str(&self.wrap(&format!("{}\n", t(p)), "  ")),
-            Block::Item(p) | Block::CodeItem(p) => out.push_str(&self.wrap(&format!("- {}\n", t(p)), "  ")),
+            Block::Item(p) | Block::CodeItem(p) | Block::Note(_, p) => {
+                out.push_str(&self.wrap(&format!("- {}\n", t(p)), "  "))
+            }
             Block::SubItem(p) => out.push_str(&self.wrap(&format!("  {}\n", t(p)), "    ")),
             Block::Rich(spans) => {
                 let text: String = spans
