@@ -147,8 +147,8 @@ fn no_color_turns_the_colour_off() {
     let (_, plain, _) = run_env(&args, &[]);
     assert!(!plain.contains(esc));
     let (_, forced, _) = run_env(&args, &[("CLICOLOR_FORCE", "1")]);
-    assert!(forced.contains("\u{1b}[1;31mFAIL\u{1b}[0m"), "FAIL in red: {forced}");
-    assert!(forced.contains("\u{1b}[32mpass\u{1b}[0m"), "pass in green");
+    assert!(forced.contains("\u{1b}[38;5;9m\u{1b}[1mFAIL\u{1b}[0m"), "FAIL in red: {forced}");
+    assert!(forced.contains("\u{1b}[38;5;10mpass\u{1b}[39m"), "pass in green");
     // NO_COLOR wins over CLICOLOR_FORCE; an empty NO_COLOR does not count.
     let (_, off, _) = run_env(&args, &[("CLICOLOR_FORCE", "1"), ("NO_COLOR", "1")]);
     assert!(!off.contains(esc), "{off}");

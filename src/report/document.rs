@@ -29,6 +29,10 @@ pub struct Table {
     pub rows: Vec<Vec<String>>,
     /// One alignment per column.
     pub align: Vec<Align>,
+    /// The cells that hold a verdict, as (row, column, pass): an exporter styles a cell as
+    /// passing or failing from this alone, never from its text (a load case named `FAIL` is a
+    /// name, not a verdict).
+    pub verdicts: Vec<(usize, usize, bool)>,
 }
 
 impl Table {
@@ -39,7 +43,28 @@ impl Table {
             header: header.iter().map(|h| h.as_ref().to_string()).collect(),
             rows: Vec::new(),
             align: vec![Align::Left; header.len()],
+            verdicts: Vec::new(),
         }
+    }
+
+    /// Marks the cell in column `col` of the last row added as a verdict (`pass` or not).
+    pub(crate) fn verdict_cell(&mut self, col: usize, pass: bool) -> &mut Self {
+        if let Some(row) = self.rows.len().checked_sub(1) {
+            self.verdicts.push((row, col, pass));
+        }
+        self
+    }
+
+    /// Adds a row whose last cell is the verdict `pass`/`FAIL` of `pass`.
+    pub(crate) fn add_row_with_verdict(&mut self, mut row: Vec<String>, pass: bool) -> &mut Self {
+        row.push(super::format::pass_fail(pass).into());
+        let col = row.len() - 1;
+        self.add_row(row).verdict_cell(col, pass)
+    }
+
+    /// The verdict a cell holds: `Some(pass)` for a verdict cell, `None` for any other.
+    pub fn verdict(&self, row: usize, col: usize) -> Option<bool> {
+        self.verdicts.iter().find(|(r, c, _)| *r == row && *c == col).map(|v| v.2)
     }
 
     /// Adds a row (cells beyond the header are kept; missing ones render empty).
@@ -106,6 +131,9 @@ pub enum Block {
     Para(String),
     /// A line that follows the previous block directly.
     Line(String),
+    /// The verdict line (`verdict: PASS (2 checks)`), a paragraph, and whether every check
+    /// passes, which an exporter styles from (never from the text).
+    Verdict(bool, String),
     /// A list item.
     Item(String),
     /// A note as a list item: its text as shown (a warning or an error prefixed with its
@@ -336,6 +364,11 @@ impl Document {
         }
     }
 
+    /// The verdict line as a block: its text and whether every check passes.
+    pub fn verdict_block(&self) -> Block {
+        Block::Verdict(self.pass(), self.verdict())
+    }
+
     /// The document with the design file as written (for the Markdown and HTML reports).
     pub fn with_design_text(mut self, text: &str) -> Self {
         self.design_text = Some(text.to_string());
@@ -467,7 +500,7 @@ fn drivetrain_document(a: &crate::Analysis, file: &str, runs: Option<&[crate::si
         .map(|(n, x)| summary::DeviceMargin::of(n, x));
     let mut facts = vec![drivetrain_gear_set(&a.gear_stage)];
     facts.extend(a.life.as_ref().map(first_to_fail));
-    d.summary = Some(summary::section(&d.verdict(), &facts, &gears, &devices, &d.checks, &d.notes));
+    d.summary = Some(summary::section(d.verdict_block(), &facts, &gears, &devices, &d.checks, &d.notes));
     d
 }
 
@@ -664,7 +697,7 @@ pub fn gear_pair(a: &crate::PairAnalysis, file: &str) -> Document {
         p.pinion_speed_rpm
     )];
     facts.extend(a.life.as_ref().map(first_to_fail));
-    d.summary = Some(summary::section(&d.verdict(), &facts, &gears, &[], &d.checks, &d.notes));
+    d.summary = Some(summary::section(d.verdict_block(), &facts, &gears, &[], &d.checks, &d.notes));
     d
 }
 
@@ -686,7 +719,7 @@ pub fn planetary_stage(a: &crate::StageAnalysis, file: &str) -> Document {
         None => "gear set: cannot be built (--detail gears, notes)".to_string(),
     }];
     facts.extend(a.life.as_ref().map(first_to_fail));
-    d.summary = Some(summary::section(&d.verdict(), &facts, &gears, &[], &d.checks, &d.notes));
+    d.summary = Some(summary::section(d.verdict_block(), &facts, &gears, &[], &d.checks, &d.notes));
     d
 }
 
@@ -700,7 +733,7 @@ pub fn device(a: &crate::DeviceAnalysis, file: &str) -> Document {
     d.data = super::device::data(a);
     let devices = [summary::DeviceMargin::of(a.design.kind.as_str(), &a.device.result)];
     let facts = [format!("{} ({})", a.design.kind.as_str(), a.design.device.friction_material.name)];
-    d.summary = Some(summary::section(&d.verdict(), &facts, &[], &devices, &d.checks, &d.notes));
+    d.summary = Some(summary::section(d.verdict_block(), &facts, &[], &devices, &d.checks, &d.notes));
     d
 }
 
@@ -722,11 +755,12 @@ fn verdict_of(checks: &[crate::Check]) -> String {
 pub(crate) fn check_table_section(checks: &[crate::Check]) -> Section {
     let mut t = Table::new(&["check", "result", "detail"]);
     for c in checks {
-        t.add_row(vec![c.name.clone(), super::format::pass_fail(c.pass).into(), c.detail.clone()]);
+        t.add_row(vec![c.name.clone(), super::format::pass_fail(c.pass).into(), c.detail.clone()])
+            .verdict_cell(1, c.pass);
     }
     let mut s = Section::new(SectionId::Checks, "checks");
     s.table(t.captioned("checks"));
-    s.push(Block::Para(verdict_of(checks)));
+    s.push(Block::Verdict(checks.iter().all(|c| c.pass), verdict_of(checks)));
     s
 }
 
@@ -736,7 +770,7 @@ pub(crate) fn check_list_section(checks: &[crate::Check]) -> Section {
     for c in checks {
         s.push(Block::Line(format!("{}: {} ({})", c.name, super::format::pass_fail(c.pass), c.detail)));
     }
-    s.push(Block::Para(verdict_of(checks)));
+    s.push(Block::Verdict(checks.iter().all(|c| c.pass), verdict_of(checks)));
     s
 }
 

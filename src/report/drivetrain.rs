@@ -628,19 +628,21 @@ fn governing_table(r: &crate::rating::planetary::StageRating) -> Block {
     ]);
     for g in &r.governing {
         let pass = g.s_h >= r.min_safety.0 && g.s_f >= r.min_safety.1;
-        t.add_row(vec![
-            g.mesh.label().to_string(),
-            g.gear.to_string(),
-            num(g.sigma_h_mpa, 1),
-            num(g.sigma_hp_mpa, 1),
-            num(g.s_h, 3),
-            g.s_h_case.clone(),
-            num(g.sigma_f_mpa, 1),
-            num(g.sigma_fp_mpa, 1),
-            num(g.s_f, 3),
-            g.s_f_case.clone(),
-            if pass { "pass".into() } else { "FAIL".into() },
-        ]);
+        t.add_row_with_verdict(
+            vec![
+                g.mesh.label().to_string(),
+                g.gear.to_string(),
+                num(g.sigma_h_mpa, 1),
+                num(g.sigma_hp_mpa, 1),
+                num(g.s_h, 3),
+                g.s_h_case.clone(),
+                num(g.sigma_f_mpa, 1),
+                num(g.sigma_fp_mpa, 1),
+                num(g.s_f, 3),
+                g.s_f_case.clone(),
+            ],
+            pass,
+        );
     }
     t.right_from(2);
     for col in [5, 9, 10] {
@@ -771,7 +773,10 @@ pub fn device_design(a: &Analysis) -> Vec<Block> {
             .as_ref()
             .map_or_else(dash, |c| format!("{} ({} × {} mm)", c.size.size, c.size.outer_diameter_mm, c.size.length_mm))
     }));
-    t.add_row(row("result", &|d| if d.pass { "pass".into() } else { "FAIL".into() }));
+    t.add_row(row("result", &|d| super::format::pass_fail(d.pass).into()));
+    for (i, d) in all.iter().enumerate() {
+        t.verdict_cell(i + 1, d.pass);
+    }
     // The friction material row, filled here to keep the closure simple.
     let names = [&a.design.clutch_1, &a.design.clutch_2, &a.design.brake_1].map(|s| s.friction_material.name.clone());
     let mut out = vec![Block::Table(

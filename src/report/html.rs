@@ -130,7 +130,7 @@ fn blocks(list: &[Block], out: &mut String, figures: &mut usize) {
         }
         match b {
             Block::Table(t) => table(t, out),
-            Block::Para(p) | Block::Line(p) => {
+            Block::Para(p) | Block::Line(p) | Block::Verdict(_, p) => {
                 if !p.is_empty() {
                     out.push_str(&format!("<p>{}</p>\n", e(p)));
                 }
@@ -198,13 +198,14 @@ fn table(t: &Table, out: &mut String) {
         out.push_str(&format!("<th{}>{}</th>", class(i), e(h)));
     }
     out.push_str("</tr></thead>\n<tbody>\n");
-    for row in &t.rows {
+    for (r, row) in t.rows.iter().enumerate() {
         out.push_str("<tr>");
         for (i, c) in row.iter().enumerate() {
-            let cls = match c.as_str() {
-                "pass" => " class=\"text pass\"",
-                "FAIL" => " class=\"text fail\"",
-                _ => class(i),
+            // A verdict cell is styled from the table's verdicts, never from its text.
+            let cls = match t.verdict(r, i) {
+                Some(true) => " class=\"text pass\"",
+                Some(false) => " class=\"text fail\"",
+                None => class(i),
             };
             out.push_str(&format!("<td{cls}>{}</td>", e(c)));
         }
@@ -251,6 +252,21 @@ mod tests {
         assert_eq!(
             out,
             "<ul>\n<li class=\"warning\">mind the rim</li>\n<li class=\"error\">broken</li>\n<li>fine</li>\n<li>warning: only words</li>\n</ul>\n"
+        );
+    }
+
+    #[test]
+    fn only_verdict_cells_get_the_pass_and_fail_classes() {
+        // A load case named "FAIL" is a name: the text class only; the result cells are
+        // verdicts whatever they say.
+        let mut t = Table::new(&["case", "result"]);
+        t.add_row(vec!["FAIL".into(), "pass".into()]).verdict_cell(1, true);
+        t.add_row(vec!["pass".into(), "FAIL".into()]).verdict_cell(1, false);
+        let mut out = String::new();
+        table(&t, &mut out);
+        assert_eq!(
+            out,
+            "<table>\n<thead><tr><th class=\"text\">case</th><th class=\"text\">result</th></tr></thead>\n<tbody>\n<tr><td class=\"text\">FAIL</td><td class=\"text pass\">pass</td></tr>\n<tr><td class=\"text\">pass</td><td class=\"text fail\">FAIL</td></tr>\n</tbody>\n</table>\n"
         );
     }
 }

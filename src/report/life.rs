@@ -28,11 +28,11 @@ fn life_table(r: &DutyResult) -> Block {
         Table::new(&["mesh", "gear", "damage", "damage sum D", "S_eq", "S_min", "life [h]", "governing bin", "result"]);
     for g in &r.gears {
         for l in [&g.flank, &g.root] {
-            t.add_row(life_row(g.mesh.label(), g.gear.as_str(), l));
+            t.add_row_with_verdict(life_row(g.mesh.label(), g.gear.as_str(), l), l.pass());
         }
     }
     if let Some(l) = &r.planet_root_both_meshes {
-        t.add_row(life_row("both", "planet", l));
+        t.add_row_with_verdict(life_row("both", "planet", l), l.pass());
     }
     t.right_from(3);
     Block::Table(t.captioned(format!(
@@ -43,7 +43,7 @@ fn life_table(r: &DutyResult) -> Block {
     )))
 }
 
-/// One row of the life table.
+/// One row of the life table, its verdict cell left to [`Table::add_row_with_verdict`].
 fn life_row(mesh: &str, gear: &str, l: &Life) -> Vec<String> {
     vec![
         mesh.to_string(),
@@ -54,7 +54,6 @@ fn life_row(mesh: &str, gear: &str, l: &Life) -> Vec<String> {
         num(l.min_safety, 2),
         hours(l.life_h),
         l.governing_bin.clone().unwrap_or_else(|| "-".into()),
-        if l.pass() { "pass".into() } else { "FAIL".into() },
     ]
 }
 
@@ -63,17 +62,19 @@ fn static_table(r: &DutyResult) -> Block {
     let mut t = Table::new(&["mesh", "gear", "peak bin", "T [N·m]", "σ_H [MPa]", "S_H", "σ_F [MPa]", "S_F", "result"]);
     for g in &r.gears {
         let s = &g.static_check;
-        t.add_row(vec![
-            g.mesh.label().to_string(),
-            g.gear.to_string(),
-            s.bin.clone(),
-            num(s.torque_nm, 1),
-            num(s.sigma_h_mpa, 1),
-            num(s.s_h, 3),
-            num(s.sigma_f_mpa, 1),
-            num(s.s_f, 3),
-            if s.pass() { "pass".into() } else { "FAIL".into() },
-        ]);
+        t.add_row_with_verdict(
+            vec![
+                g.mesh.label().to_string(),
+                g.gear.to_string(),
+                s.bin.clone(),
+                num(s.torque_nm, 1),
+                num(s.sigma_h_mpa, 1),
+                num(s.s_h, 3),
+                num(s.sigma_f_mpa, 1),
+                num(s.s_f, 3),
+            ],
+            s.pass(),
+        );
     }
     t.right_from(3);
     Block::Table(

@@ -101,7 +101,7 @@ fn block(b: &Block, out: &mut String) {
             }
             out.push_str(&format!("{}\n\n", comfy(t, ASCII_MARKDOWN, format::markdown)));
         }
-        Block::Para(p) | Block::Line(p) => {
+        Block::Para(p) | Block::Line(p) | Block::Verdict(_, p) => {
             if !p.is_empty() {
                 out.push_str(&format!("{}\n\n", md(p)));
             }

@@ -65,7 +65,8 @@ pub(crate) fn gear_table(gears: &[GearSafety]) -> Table {
             num(rh.min(rf), 3),
             governs,
             pass_fail(rh >= 1.0 && rf >= 1.0).into(),
-        ]);
+        ])
+        .verdict_cell(5, rh >= 1.0 && rf >= 1.0);
     }
     t.right_from(1);
     t.align(4, Align::Left).align(5, Align::Left);
@@ -86,7 +87,8 @@ pub(crate) fn device_table(devices: &[DeviceMargin]) -> Table {
             d.capacity_nm.map_or("-".into(), |c| num(c, 1)),
             d.capacity_nm.map_or("-".into(), |c| num(c / d.required_nm, 3)),
             pass_fail(d.pass).into(),
-        ]);
+        ])
+        .verdict_cell(4, d.pass);
     }
     t.right_from(1);
     t.align(4, Align::Left);
@@ -110,7 +112,7 @@ pub(crate) fn failing_table(checks: &[Check]) -> Option<Table> {
 /// over the duty), the gears' and devices' tables, the failing checks, and the warnings and
 /// errors among the notes, most severe first.
 pub fn section(
-    verdict: &str,
+    verdict: Block,
     facts: &[String],
     gears: &[GearSafety],
     devices: &[DeviceMargin],
@@ -118,7 +120,7 @@ pub fn section(
     notes: &[Note],
 ) -> Section {
     let mut s = Section::new(SectionId::Summary, "Summary");
-    s.push(Block::Para(verdict.to_string()));
+    s.push(verdict);
     for (i, f) in facts.iter().enumerate() {
         s.push(if i == 0 { Block::Para(f.clone()) } else { Block::Line(f.clone()) });
     }

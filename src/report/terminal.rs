@@ -6,11 +6,11 @@
 //! listing of `coupler-design teeth`.
 
 use comfy_table::presets::UTF8_FULL_CONDENSED;
-use comfy_table::{CellAlignment, ContentArrangement};
+use comfy_table::{Attribute, Cell, CellAlignment, Color, ContentArrangement};
 use unicode_width::UnicodeWidthStr;
 
 use crate::Analysis;
-use crate::report::document::{self, Align, Block, Document, Section, SectionId, Table};
+use crate::report::document::{self, Align, Block, Document, Section, SectionId, Severity, Table};
 use crate::report::format;
 use crate::report::{Exporter, Rendered};
 
@@ -88,7 +88,7 @@ impl Terminal {
         let head = format!("{}\n{}\n", format::terminal(&doc.title), format::terminal(&doc.file));
         let mut out = String::new();
         match &self.view {
-            View::Quiet => return self.paint(&format!("{}\n", doc.verdict())),
+            View::Quiet => return format!("{}\n", self.paint_verdict(doc.pass(), &doc.verdict())),
             View::Full => {
                 out.push_str(&self.wrap(&head, ""));
                 for s in doc.sections.iter().filter(|s| !is_figures(s)) {
@@ -119,7 +119,7 @@ impl Terminal {
                 }
             }
         }
-        self.paint(&out)
+        out
     }
 
     /// One section's blocks as terminal text.
@@ -144,10 +144,17 @@ impl Terminal {
                 out.push_str(&self.fit(table));
             }
             Block::Para(p) => out.push_str(&self.wrap(&format!("\n{}\n", t(p)), "  ")),
-            Block::Line(p) => out.push_str(&self.wrap(&format!("{}\n", t(p)), "  ")),
-            Block::Item(p) | Block::CodeItem(p) | Block::Note(_, p) => {
-                out.push_str(&self.wrap(&format!("- {}\n", t(p)), "  "))
+            Block::Verdict(pass, p) => {
+                let text = self.wrap(&format!("{}\n", t(p)), "  ");
+                out.push('\n');
+                out.push_str(&self.paint_verdict(*pass, &text));
             }
+            Block::Note(severity, p) => {
+                let text = self.wrap(&format!("- {}\n", t(p)), "  ");
+                out.push_str(&self.paint_note(*severity, &text));
+            }
+            Block::Line(p) => out.push_str(&self.wrap(&format!("{}\n", t(p)), "  ")),
+            Block::Item(p) | Block::CodeItem(p) => out.push_str(&self.wrap(&format!("- {}\n", t(p)), "  ")),
             Block::SubItem(p) => out.push_str(&self.wrap(&format!("  {}\n", t(p)), "    ")),
             Block::Rich(spans) => {
                 let text: String = spans
@@ -189,13 +196,13 @@ impl Terminal {
         // columns is drawn to be measured: comfy-table gives it a frame of its own.)
         let fits = if widths.is_empty() { widest(&frame(t)) <= self.width } else { drawn_width(&widths) <= self.width };
         if fits {
-            return format!("{}\n", frame(t));
+            return format!("{}\n", self.frame(t));
         }
         // One wide text column beside narrow ones (checks and their figures): wrap its cells.
         let total: usize = widths.iter().sum::<usize>() + 1;
         let wide = widths.iter().copied().max().unwrap_or(0);
         if total - wide <= self.width * 6 / 10 {
-            return format!("{}\n", wrapped(t, self.width));
+            return format!("{}\n", self.wrapped(t));
         }
         // The key columns (the leading text columns, at most two: mesh and gear) repeat in
         // every group.
@@ -217,8 +224,8 @@ impl Terminal {
             let mut cols: Vec<usize> = (0..keys).collect();
             cols.extend(g);
             let part = project(t, &cols);
-            let text = frame(&part);
-            let text = if widest(&text) <= self.width { text } else { wrapped(&part, self.width) };
+            let text = self.frame(&part);
+            let text = if widest(&text) <= self.width { text } else { self.wrapped(&part) };
             if n > 1 {
                 let names: Vec<String> = g.iter().map(|&i| format::terminal(&t.header[i])).collect();
                 let label = format!("({} of {n}: {})", k + 1, names.join(", "));
@@ -231,16 +238,50 @@ impl Terminal {
         out
     }
 
-    /// Colours the words pass, FAIL, PASS and the warnings' severities, when colour is on.
-    fn paint(&self, text: &str) -> String {
+    /// The table drawn with box characters, its verdict cells coloured when colour is on.
+    fn frame(&self, t: &Table) -> String {
+        painted(t, self.color).to_string()
+    }
+
+    /// A table drawn with box characters within the width, long cells wrapped, its verdict
+    /// cells coloured when colour is on.
+    fn wrapped(&self, t: &Table) -> String {
+        let mut c = painted(t, self.color);
+        c.set_content_arrangement(ContentArrangement::Dynamic).set_width(self.width as u16);
+        c.to_string()
+    }
+
+    /// The verdict line, its `verdict: PASS`/`verdict: FAIL` green or bold red from `pass`
+    /// when colour is on.
+    fn paint_verdict(&self, pass: bool, text: &str) -> String {
+        let (word, colour) = if pass { ("verdict: PASS", GREEN) } else { ("verdict: FAIL", RED) };
+        match text.strip_prefix(word) {
+            Some(rest) if self.color => format!("{colour}{word}{RESET}{rest}"),
+            _ if self.color => format!("{colour}{text}{RESET}"),
+            _ => text.to_string(),
+        }
+    }
+
+    /// A note's list item (`- error: ...`), its severity coloured from `severity` when colour
+    /// is on: the severity's word when the text starts with it, else the whole first line.
+    fn paint_note(&self, severity: Severity, text: &str) -> String {
+        let (word, colour) = match severity {
+            Severity::Error => ("error:", RED),
+            Severity::Warning => ("warning:", YELLOW),
+            Severity::Info => return text.to_string(),
+        };
         if !self.color {
             return text.to_string();
         }
-        let mut out = String::with_capacity(text.len() + 256);
-        for line in text.split_inclusive('\n') {
-            out.push_str(&paint_line(line));
+        let body = text.strip_prefix("- ").unwrap_or(text);
+        match body.strip_prefix(word) {
+            Some(rest) => format!("- {colour}{word}{RESET}{rest}"),
+            None => {
+                let (first, rest) = body.split_once('\n').map_or((body, ""), |(f, r)| (f, r));
+                let nl = if body.contains('\n') { "\n" } else { "" };
+                format!("- {colour}{first}{RESET}{nl}{rest}")
+            }
         }
-        out
     }
 }
 
@@ -258,45 +299,6 @@ const GREEN: &str = "\u{1b}[32m";
 const RED: &str = "\u{1b}[1;31m";
 const YELLOW: &str = "\u{1b}[33m";
 const RESET: &str = "\u{1b}[0m";
-
-/// Colours one line: a verdict line, a warning or error item, and the table cells that hold
-/// exactly pass or FAIL (cells are read between the frame's separators, so text that merely
-/// contains the word is left alone).
-fn paint_line(line: &str) -> String {
-    for (prefix, colour) in [("verdict: PASS", GREEN), ("verdict: FAIL", RED)] {
-        if let Some(rest) = line.strip_prefix(prefix) {
-            return format!("{}{prefix}{RESET}{rest}", colour);
-        }
-    }
-    for (prefix, colour) in [("- error:", RED), ("- warning:", YELLOW)] {
-        if let Some(rest) = line.strip_prefix(prefix) {
-            return format!("- {colour}{}{RESET}{rest}", &prefix[2..]);
-        }
-    }
-    if !line.contains(['│', '┆']) {
-        return line.to_string();
-    }
-    let mut out = String::with_capacity(line.len() + 32);
-    let mut cell = String::new();
-    let flush = |cell: &mut String, out: &mut String| {
-        match cell.trim() {
-            "pass" => out.push_str(&cell.replacen("pass", &format!("{GREEN}pass{RESET}"), 1)),
-            "FAIL" => out.push_str(&cell.replacen("FAIL", &format!("{RED}FAIL{RESET}"), 1)),
-            _ => out.push_str(cell),
-        }
-        cell.clear();
-    };
-    for c in line.chars() {
-        if c == '│' || c == '┆' {
-            flush(&mut cell, &mut out);
-            out.push(c);
-        } else {
-            cell.push(c);
-        }
-    }
-    flush(&mut cell, &mut out);
-    out
-}
 
 /// The widest line of a text, in columns.
 pub fn widest(text: &str) -> usize {
@@ -350,6 +352,11 @@ fn project(t: &Table, cols: &[usize]) -> Table {
     for (i, &c) in cols.iter().enumerate() {
         p.align(i, t.align[c]);
     }
+    for &(r, c, pass) in &t.verdicts {
+        if let Some(i) = cols.iter().position(|&x| x == c) {
+            p.verdicts.push((r, i, pass));
+        }
+    }
     p
 }
 
@@ -360,11 +367,44 @@ fn drawn_width(widths: &[usize]) -> usize {
     widths.iter().map(|w| (*w).max(4)).sum::<usize>() + 1
 }
 
-/// A table drawn with box characters within `width`, long cells wrapped.
-fn wrapped(t: &Table, width: usize) -> String {
-    let mut c = comfy(t, UTF8_FULL_CONDENSED, format::terminal);
-    c.set_content_arrangement(ContentArrangement::Dynamic).set_width(width as u16);
-    c.to_string()
+/// The table drawn with box characters, cells escaped for the terminal; with `color`, its
+/// verdict cells (from `t.verdicts`, never from their text) green for pass and bold red for
+/// FAIL. comfy-table styles a cell's text after layout, so no width changes.
+fn painted(t: &Table, color: bool) -> comfy_table::Table {
+    let c = comfy(t, UTF8_FULL_CONDENSED, format::terminal);
+    if !color || t.verdicts.is_empty() {
+        return c;
+    }
+    let header = c.header().cloned();
+    let mut p = comfy_table::Table::new();
+    p.load_style(UTF8_FULL_CONDENSED).set_content_arrangement(ContentArrangement::Disabled);
+    p.enforce_styling().style_text_only();
+    if let Some(h) = header {
+        p.set_header(h);
+    }
+    for (r, row) in t.rows.iter().enumerate() {
+        let cells: Vec<Cell> = row
+            .iter()
+            .enumerate()
+            .map(|(i, x)| {
+                let cell = Cell::new(format::terminal(x));
+                match t.verdict(r, i) {
+                    Some(true) => cell.fg(Color::Green),
+                    Some(false) => cell.fg(Color::Red).add_attribute(Attribute::Bold),
+                    None => cell,
+                }
+            })
+            .collect();
+        p.add_row(cells);
+    }
+    for (i, a) in t.align.iter().enumerate() {
+        if *a == Align::Right
+            && let Some(col) = p.column_mut(i)
+        {
+            col.set_cell_alignment(CellAlignment::Right);
+        }
+    }
+    p
 }
 
 /// A table drawn with box characters, cells escaped for the terminal.
@@ -513,14 +553,45 @@ mod tests {
     }
 
     #[test]
-    fn only_whole_pass_and_fail_cells_are_coloured() {
-        let row = "│ gear ┆ pass   ┆ FAIL ┆ passes the bypass │";
-        let p = paint_line(row);
-        assert!(p.contains(&format!("{GREEN}pass{RESET}   ┆")));
-        assert!(p.contains(&format!("{RED}FAIL{RESET} ┆")));
-        assert!(p.ends_with("┆ passes the bypass │"), "text that holds the word stays plain: {p}");
-        assert_eq!(paint_line("verdict: PASS (3 checks)\n"), format!("{GREEN}verdict: PASS{RESET} (3 checks)\n"));
-        assert_eq!(paint_line("the pass is plain\n"), "the pass is plain\n");
+    fn only_verdict_cells_are_coloured_not_cells_that_read_pass_or_fail() {
+        // A load case named "FAIL" and one named "pass" are names: plain. The result column's
+        // cells are verdicts: green pass, bold red FAIL, whatever else they say.
+        let mut t = Table::new(&["case", "result"]);
+        t.add_row(vec!["FAIL".into(), "pass".into()]).verdict_cell(1, true);
+        t.add_row(vec!["pass".into(), "FAIL".into()]).verdict_cell(1, false);
+        let color = Terminal { color: true, ..Terminal::default() };
+        // crossterm's codes: green 38;5;10, reset by 39; red 38;5;9 and bold 1, reset by 0.
+        let (g, gz, r, z) = ("\u{1b}[38;5;10m", "\u{1b}[39m", "\u{1b}[38;5;9m\u{1b}[1m", "\u{1b}[0m");
+        let expected = format!(
+            "┌──────┬────────┐\n│ case ┆ result │\n╞══════╪════════╡\n│ FAIL ┆ {g}pass{gz}   │\n│ pass ┆ {r}FAIL{z}   │\n└──────┴────────┘\n"
+        );
+        assert_eq!(color.fit(&t), expected);
+        // Without colour the same table is the plain frame; the verdicts change no byte.
+        let plain = "┌──────┬────────┐\n│ case ┆ result │\n╞══════╪════════╡\n│ FAIL ┆ pass   │\n│ pass ┆ FAIL   │\n└──────┴────────┘\n";
+        assert_eq!(Terminal::default().fit(&t), plain);
+        // A column group keeps its verdicts: the projection moves them with their column.
+        let p = project(&t, &[1]);
+        assert_eq!(p.verdicts, vec![(0, 0, true), (1, 0, false)]);
+    }
+
+    #[test]
+    fn the_verdict_and_the_notes_are_coloured_from_their_data() {
+        let color = Terminal { color: true, ..Terminal::default() };
+        let mut out = String::new();
+        color.block(&Block::Verdict(false, "verdict: FAIL (1 of 2 checks fail)".into()), &mut out);
+        color.block(&Block::Note(Severity::Warning, "warning: mind the rim".into()), &mut out);
+        color.block(&Block::Note(Severity::Error, "broken".into()), &mut out);
+        color.block(&Block::Note(Severity::Info, "fine".into()), &mut out);
+        // An item or a paragraph worded like a verdict or a warning stays plain.
+        color.block(&Block::Item("warning: only words".into()), &mut out);
+        color.block(&Block::Para("verdict: PASS (said a paragraph)".into()), &mut out);
+        assert_eq!(
+            out,
+            "\n\u{1b}[1;31mverdict: FAIL\u{1b}[0m (1 of 2 checks fail)\n- \u{1b}[33mwarning:\u{1b}[0m mind the rim\n- \u{1b}[1;31mbroken\u{1b}[0m\n- fine\n- warning: only words\n\nverdict: PASS (said a paragraph)\n"
+        );
+        let mut plain = String::new();
+        Terminal::default().block(&Block::Verdict(true, "verdict: PASS (2 checks)".into()), &mut plain);
+        assert_eq!(plain, "\nverdict: PASS (2 checks)\n");
     }
 
     #[test]
