@@ -372,7 +372,7 @@ fn analyse_with(
     let scuffing = rating.as_ref().zip(rated_set).map(|(r, g)| stage_scuffing(&design, r, g));
     if let Some(s) = &scuffing {
         checks.extend(named_checks(rating::scuffing::checks(s)));
-        notes.extend(rating::scuffing::ranked_notes(&s.notes));
+        notes.extend(s.notes.iter().cloned());
     }
     let efficiency =
         rated_set.map(|g| rating::efficiency::drivetrain_cases(&design, g, &couplings)).unwrap_or_default();

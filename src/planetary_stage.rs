@@ -243,7 +243,7 @@ fn scuffing_checked(
     for (name, pass, detail) in crate::rating::scuffing::checks(&s) {
         checks.push(Check { name: crate::detail!("{name}"), pass, detail: crate::detail!("{detail}") });
     }
-    notes.extend(crate::rating::scuffing::ranked_notes(&s.notes));
+    notes.extend(s.notes.iter().cloned());
     s
 }
 

@@ -74,7 +74,7 @@ impl std::fmt::Display for SizeShortfall {
 /// No catalogue size meets the duty: why the largest falls short (`None` for a catalogue
 /// without sizes). Formatted from its numbers, never through the quiet switch.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("no size large enough: {}", .largest.as_ref().map(ToString::to_string).unwrap_or_default())]
+#[error("no size large enough: {}", .largest.as_ref().map_or_else(|| "the catalogue lists no size".to_string(), ToString::to_string))]
 pub struct NoSizeError {
     /// Why the largest size falls short.
     pub largest: Option<SizeShortfall>,
@@ -144,6 +144,13 @@ pub fn choose(
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn no_size_names_an_empty_catalogue() {
+        // A catalogue built in code without sizes: the message says so instead of ending blank.
+        let e = super::NoSizeError { largest: None };
+        assert_eq!(e.to_string(), "no size large enough: the catalogue lists no size");
+    }
+
     use super::*;
 
     fn size(name: &str, torque_nm: f64) -> CatalogueSize {

@@ -356,7 +356,12 @@ fn read_share(
             known_names.iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(", ")
         };
         let what = if of == ShareOf::LoadCase { "load case" } else { "manoeuvre" };
-        t.reader().problem(t.key(key), t.raw(key), format!("no {what} of that name; known: {known}"));
+        t.reader().problem_of(
+            crate::error::ProblemKind::Value,
+            t.key(key),
+            t.raw(key),
+            format!("no {what} of that name; known: {known}"),
+        );
         *ok = false;
         return None;
     }

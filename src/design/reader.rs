@@ -288,7 +288,7 @@ impl<'r, 't> Section<'r, 't> {
             }
             other => {
                 self.reader.problem_of(
-                    crate::error::ProblemKind::Value,
+                    crate::error::ProblemKind::NotANumber,
                     self.key(key),
                     Some(v),
                     format!("expected a whole number from {lo} to {hi}, found {}", type_name(other)),
@@ -564,7 +564,7 @@ mod tests {
     fn each_problem_carries_its_kind() {
         // The sweep sorts a bad value of its own from a variant's failure by the kind alone.
         use crate::error::ProblemKind::*;
-        let t: Table = toml::from_str("a = 5.0\nb = \"x\"\nc = 3\nd = 1.0\nf = 1.0").unwrap();
+        let t: Table = toml::from_str("a = 5.0\nb = \"x\"\nc = 3\nd = 1.0\nf = 1.0\ng = 2.5").unwrap();
         let r = Reader::default();
         let s = r.section("v", Some(&t));
         s.f64_opt("a", Range::ge_le(0.0, 1.0));
@@ -572,6 +572,8 @@ mod tests {
         s.choice("c", &["one"], None);
         s.f64_req("e", Range::ge_le(0.0, 1.0));
         s.f64_opt("f", Range::ge_le(0.0, 1.0));
+        // A whole number given as 2.5 is not a number of the kind asked for, as "x" is for b.
+        s.u32_opt("g", 1, 9);
         s.finish();
         r.problem("v.f", None, "a cross-check with another key");
         let got: Vec<(String, crate::error::ProblemKind)> =
@@ -581,6 +583,7 @@ mod tests {
             ("v.b", NotANumber),
             ("v.c", Value),
             ("v.e", Missing),
+            ("v.g", NotANumber),
             ("v.d", UnknownKey),
             ("v.f", Other),
         ];

@@ -445,9 +445,11 @@ fn ranges(rows: impl Iterator<Item = (f64, f64)>, p: &mut Vec<TableProblem>) {
         any = true;
         let row = RowAt { index: i, over_mm: over, up_to_mm: up };
         if !(over.is_finite() && up.is_finite() && over >= 0.0 && up > over) {
+            // Name the bound that is wrong: `over_mm` when it is not a finite start from 0 mm.
+            let (key, value) = if over.is_finite() && over >= 0.0 { ("up_to_mm", up) } else { ("over_mm", over) };
             p.push(TableProblem::new(
-                format!("rows[{i}].up_to_mm"),
-                Some(up.to_string()),
+                format!("rows[{i}].{key}"),
+                Some(value.to_string()),
                 format!("{row}: a range is finite, from 0 mm or more, and ends above its start"),
             ));
         }

@@ -390,6 +390,15 @@ source = "DIN 3967:1978 clause 3.4: 27cd at d = 100 mm, A_sni = -170 µm"
         assert!(refused(&reversed).starts_with(
             "standards/din3967.toml: rows[0].up_to_mm = -10: the row over 0 up to -10 mm: a range is finite, from 0 mm or more, and ends above its start"
         ));
+        // A start that is not a finite diameter is named by its own key and value.
+        let bad_start = small("over_mm = 0.0", "over_mm = nan");
+        assert!(
+            refused(&bad_start).starts_with(
+                "standards/din3967.toml: rows[0].over_mm = NaN: the row over NaN up to 10 mm: a range is finite, from 0 mm or more, and ends above its start"
+            ),
+            "{}",
+            refused(&bad_start)
+        );
     }
 
     #[test]

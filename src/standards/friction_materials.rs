@@ -105,7 +105,12 @@ pub fn parse(file: &str, text: &str) -> Result<Vec<FrictionMaterial>, FrictionFi
     if !problems.is_empty() {
         return Err(FrictionFileError(problems));
     }
-    toml::from_str::<MaterialFile>(text).map(|f| f.material).map_err(fail)
+    let materials = toml::from_str::<MaterialFile>(text).map(|f| f.material).map_err(fail)?;
+    if materials.is_empty() {
+        // The design reader's default is the first material: a file without one has no default.
+        return Err(FrictionFileError(vec![format!("{file}: material: at least one [[material]] is needed")]));
+    }
+    Ok(materials)
 }
 
 #[cfg(test)]
@@ -138,6 +143,11 @@ mod tests {
             parse("extra.toml", &format!("[[material]]{}[[material]]{}", row("a", "\"wet\""), row("b", "\"dry\"")))
                 .unwrap();
         assert_eq!(ok.iter().map(|m| m.lubrication).collect::<Vec<_>>(), [Lubrication::Wet, Lubrication::Dry]);
+        // A file without a material has no default for the design reader to take.
+        assert_eq!(
+            parse("extra.toml", "material = []\n").unwrap_err().to_string(),
+            "extra.toml: material: at least one [[material]] is needed"
+        );
         // Any other fault is the toml crate's, after the file's name.
         assert!(parse("extra.toml", "[[material]]\nname = 1\n").unwrap_err().to_string().starts_with("extra.toml: "));
     }

@@ -547,13 +547,6 @@ pub struct GoverningScuffing {
     pub s_int_min: f64,
 }
 
-/// The summary's notes with their severity, given where each is made: a method outside its
-/// documents' scope, an assumed oil property and a formula not verified against its document
-/// are warnings (the result stands, an engineer must look), the rest information.
-pub(crate) fn ranked_notes(notes: &[Note]) -> Vec<Note> {
-    notes.to_vec()
-}
-
 /// Collects `cases` into the summary: the lowest safeties per mesh, notes once each.
 pub(crate) fn summarise(edition: Edition, cases: Vec<CaseScuffing>) -> ScuffingSummary {
     let mut governing: Vec<GoverningScuffing> = Vec::new();
@@ -719,7 +712,6 @@ mod tests {
                 (Severity::Warning, "scuffing: oil dens"),
             ]
         );
-        assert_eq!(ranked_notes(&notes), notes);
         assert_eq!(fzg_pinion_torque_nm(14).1.map(|n| n.severity), Some(Severity::Info));
     }
 
