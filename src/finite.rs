@@ -547,4 +547,35 @@ mod tests {
         d.scuffing.as_mut().unwrap().cases[0].result = bad;
         assert!(named(&d).is_some_and(|p| p.starts_with("scuffing.cases[0].result.")), "{:?}", named(&d));
     }
+
+    #[test]
+    fn a_reused_device_result_carries_its_verdict_and_a_fresh_one_is_walked() {
+        use crate::rating::reuse;
+        let a = study();
+        // Outside a sweep: walked, and a NaN in any device is named.
+        assert!(!a.device_results.brake_1.audit.finite());
+        let mut b = a.clone();
+        b.device_results.clutch_2.required_static_nm = f64::NAN;
+        assert_eq!(named(&b).as_deref(), Some("device_results.clutch_2.required_static_nm"));
+        let mut b = a.clone();
+        b.device_results.brake_1.engagement.as_mut().unwrap().energy_j = f64::INFINITY;
+        assert_eq!(named(&b).as_deref(), Some("device_results.brake_1.engagement.energy_j"));
+        // In a sweep the second variant reuses the first's result with its verdict.
+        let second = reuse::within(|| {
+            reuse::clear();
+            study();
+            let second = study();
+            reuse::clear();
+            second
+        });
+        assert!(second.device_results.clutch_1.audit.finite());
+        let mut c = second.clone();
+        c.device_results.clutch_1.required_static_nm = f64::NAN;
+        assert_eq!(named(&c), None, "the verdict stands in for the walk");
+        // A result without a verdict next to it is still walked.
+        let mut c = second.clone();
+        c.device_results.clutch_2.audit = Verdict::default();
+        c.device_results.clutch_2.service_factor = f64::NAN;
+        assert_eq!(named(&c).as_deref(), Some("device_results.clutch_2.service_factor"));
+    }
 }

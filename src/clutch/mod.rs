@@ -52,7 +52,7 @@ pub const MU_0: f64 = 4.0e-7 * std::f64::consts::PI;
 pub const STEEL_DENSITY_KG_M3: f64 = 7850.0;
 
 /// What a device must carry.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Duty {
     /// Largest holding torque.
     pub static_torque_nm: f64,
@@ -157,16 +157,31 @@ pub struct DeviceResult {
     pub pass: bool,
     /// The paper's section 3.4 figures for comparison (torque, diameter, length).
     pub paper: (f64, f64, f64),
+    /// The audit's verdict when a sweep reuses the result ([`crate::rating::reuse::device`]):
+    /// audited once, when made; not part of the output.
+    #[serde(skip)]
+    pub audit: crate::finite::Verdict,
+}
+
+// A reused device result is walked by the audit only when its verdict does not say finite
+// (outside a sweep, or when it held a NaN or an infinity when it was made).
+impl crate::finite::Finite for DeviceResult {
+    fn is_finite(&self) -> bool {
+        self.audit.finite() || crate::finite::walk_is_finite(self)
+    }
 }
 
 /// Results for the three devices.
 #[derive(Debug, Clone, Serialize)]
 pub struct DeviceResults {
     /// EM clutch 1.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub clutch_1: DeviceResult,
     /// EM clutch 2.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub clutch_2: DeviceResult,
     /// Brake 1.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub brake_1: DeviceResult,
 }
 
@@ -323,7 +338,7 @@ fn device(
     g: Option<&GearSet>,
     paper: (f64, f64, f64),
 ) -> DeviceResult {
-    rate(spec, duty::duty(d, spec, couplings, g), paper)
+    crate::rating::reuse::device(spec, duty::duty(d, spec, couplings, g), paper)
 }
 
 /// Sizes and checks one device for its duty: the pack (see [`pack`]), pressure, p·v, sliding
@@ -378,6 +393,7 @@ pub fn rate(spec: &DeviceSpec, duty: Duty, paper: (f64, f64, f64)) -> DeviceResu
         checks,
         pass,
         paper,
+        audit: crate::finite::Verdict::default(),
     }
 }
 

@@ -100,7 +100,7 @@ pub(crate) fn preferred_series(name: &str) -> Option<Vec<f64>> {
 }
 
 /// The pack designer's options of one device.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PackOptions {
     /// A fixed friction outer diameter: the designer solves the inner one.
     pub outer_diameter_mm: Option<f64>,

@@ -624,7 +624,7 @@ impl PackKind {
 }
 
 /// A device's catalogue.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub enum CatalogueChoice {
     /// No catalogue selection.
     None,
@@ -635,7 +635,7 @@ pub enum CatalogueChoice {
 }
 
 /// Settings of one EM clutch or brake.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DeviceSpec {
     /// Which device.
     pub device: Device,

@@ -33,7 +33,7 @@ impl std::fmt::Display for Lubrication {
 }
 
 /// A friction material row of `standards/friction_materials.toml`.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FrictionMaterial {
     /// Name.
