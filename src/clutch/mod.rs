@@ -43,6 +43,7 @@ use crate::check::Check;
 use crate::design::device::PressureModel;
 use crate::design::{Design, Device, DeviceSpec, PackKind};
 use crate::gears::stage::GearSet;
+use crate::rating::reuse::Recent;
 use crate::units::{MM_PER_M, rpm_to_rad_s};
 use crate::vehicle::coupling::CaseCoupling;
 
@@ -338,7 +339,47 @@ fn device(
     g: Option<&GearSet>,
     paper: (f64, f64, f64),
 ) -> DeviceResult {
-    crate::rating::reuse::device(spec, duty::duty(d, spec, couplings, g), paper)
+    reused(spec, duty::duty(d, spec, couplings, g), paper)
+}
+
+/// What [`rate`] reads: the device's settings, its duty and the paper's figures,
+/// and whether its texts are written ([`crate::quiet()`]).
+type DeviceKey = (bool, crate::design::DeviceSpec, Duty, (f64, f64, f64));
+
+thread_local! {
+    static DEVICES: std::cell::RefCell<Recent<DeviceKey, DeviceResult>> =
+        const { std::cell::RefCell::new(Recent::new(6)) };
+}
+
+/// [`rate`] (the pack designed for the duty, its engagement and catalogue
+/// choice), reused in a sweep when the device's settings and duty are those of an earlier
+/// variant (a sweep of the rating, the materials or the load cases' hours changes neither);
+/// audited once, when made.
+pub fn reused(spec: &crate::design::DeviceSpec, duty: Duty, paper: (f64, f64, f64)) -> DeviceResult {
+    let quiet = crate::quiet();
+    let paper_bits = paper_bits(paper);
+    Recent::get_or_by(
+        &DEVICES,
+        |(q, s, d, p)| *q == quiet && paper_bits == self::paper_bits(*p) && *d == duty && s == spec,
+        || (quiet, spec.clone(), duty.clone(), paper),
+        || {
+            let mut r = rate(spec, duty.clone(), paper);
+            if crate::rating::reuse::on() {
+                r.audit = crate::finite::Verdict::of(&r);
+            }
+            r
+        },
+    )
+}
+
+/// The paper's figures as bits (equal figures, equal bits; the figures are constants).
+fn paper_bits(p: (f64, f64, f64)) -> [u64; 3] {
+    [p.0.to_bits(), p.1.to_bits(), p.2.to_bits()]
+}
+
+/// Forgets this thread's reused device results (after a panic in a sweep's worker).
+pub fn clear_reuse() {
+    Recent::clear(&DEVICES);
 }
 
 /// Sizes and checks one device for its duty: the pack (see [`pack`]), pressure, p·v, sliding
@@ -545,6 +586,45 @@ pub(crate) fn size_devices(d: &Design, couplings: &[CaseCoupling], g: Option<&Ge
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn a_device_result_is_reused_for_its_settings_and_duty_and_for_nothing_else() {
+        use crate::rating::reuse::within;
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
+        let d = crate::design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap();
+        let duty = crate::analyse(d.clone()).device_results.clutch_1.duty;
+        let spec = &d.clutch_1;
+        let json = |r: &DeviceResult| serde_json::to_string(r).unwrap();
+        let fresh = json(&crate::with_quiet(|| rate(spec, duty.clone(), PAPER_CLUTCH_1)));
+        // A field of each part of the key changed: the settings, the duty, the texts.
+        let mut wider = spec.clone();
+        wider.service_factor = 1.75;
+        let fresh_wider = json(&crate::with_quiet(|| rate(&wider, duty.clone(), PAPER_CLUTCH_1)));
+        let mut heavier = duty.clone();
+        heavier.dynamic_torque_nm *= 1.1;
+        let fresh_heavier = json(&crate::with_quiet(|| rate(spec, heavier.clone(), PAPER_CLUTCH_1)));
+        let loud = json(&rate(spec, duty.clone(), PAPER_CLUTCH_1));
+        assert!(fresh != fresh_wider && fresh != fresh_heavier && fresh != loud);
+        let kept = || DEVICES.with_borrow(|s| s.entries_len());
+        within(|| {
+            clear_reuse();
+            let first = crate::with_quiet(|| reused(spec, duty.clone(), PAPER_CLUTCH_1));
+            let again = crate::with_quiet(|| reused(spec, duty.clone(), PAPER_CLUTCH_1));
+            assert_eq!(kept(), 1, "the same inputs: the same entry");
+            assert_eq!((json(&first), json(&again)), (fresh.clone(), fresh.clone()));
+            assert!(again.audit.finite(), "audited when made");
+            assert_eq!(json(&crate::with_quiet(|| reused(&wider, duty.clone(), PAPER_CLUTCH_1))), fresh_wider);
+            assert_eq!(kept(), 2);
+            assert_eq!(json(&crate::with_quiet(|| reused(spec, heavier.clone(), PAPER_CLUTCH_1))), fresh_heavier);
+            assert_eq!(kept(), 3);
+            // Not quiet: the texts are written, so not the quiet run's result.
+            assert_eq!(json(&reused(spec, duty.clone(), PAPER_CLUTCH_1)), loud);
+            assert_eq!(kept(), 4);
+            clear_reuse();
+        });
+        // Outside a sweep: computed, and not audited.
+        assert!(!reused(spec, duty, PAPER_CLUTCH_1).audit.finite());
+    }
 
     #[test]
     fn catalogue_errors_are_typed() {

@@ -330,44 +330,6 @@ pub fn prepared(
     Recent::get_or_by(&PREPARED, |k| k.matches(method, p), || PairKey::of(method, p), compute)
 }
 
-/// What [`crate::clutch::rate`] reads: the device's settings, its duty and the paper's figures,
-/// and whether its texts are written ([`crate::quiet()`]).
-type DeviceKey = (bool, crate::design::DeviceSpec, crate::clutch::Duty, (f64, f64, f64));
-
-thread_local! {
-    static DEVICES: RefCell<Recent<DeviceKey, crate::clutch::DeviceResult>> = const { RefCell::new(Recent::new(6)) };
-}
-
-/// [`crate::clutch::rate`] (the pack designed for the duty, its engagement and catalogue
-/// choice), reused in a sweep when the device's settings and duty are those of an earlier
-/// variant (a sweep of the rating, the materials or the load cases' hours changes neither);
-/// audited once, when made.
-pub fn device(
-    spec: &crate::design::DeviceSpec,
-    duty: crate::clutch::Duty,
-    paper: (f64, f64, f64),
-) -> crate::clutch::DeviceResult {
-    let quiet = crate::quiet();
-    let paper_bits = paper_bits(paper);
-    Recent::get_or_by(
-        &DEVICES,
-        |(q, s, d, p)| *q == quiet && paper_bits == self::paper_bits(*p) && *d == duty && s == spec,
-        || (quiet, spec.clone(), duty.clone(), paper),
-        || {
-            let mut r = crate::clutch::rate(spec, duty.clone(), paper);
-            if on() {
-                r.audit = crate::finite::Verdict::of(&r);
-            }
-            r
-        },
-    )
-}
-
-/// The paper's figures as bits (equal figures, equal bits; the figures are constants).
-fn paper_bits(p: (f64, f64, f64)) -> [u64; 3] {
-    [p.0.to_bits(), p.1.to_bits(), p.2.to_bits()]
-}
-
 /// The inputs of a scuffing result kept on this thread (for tests that need a real mesh).
 #[cfg(test)]
 pub(crate) fn a_scuffing_key() -> Option<(super::scuffing::ScuffingMesh, super::scuffing::Settings)> {
@@ -378,7 +340,6 @@ pub(crate) fn a_scuffing_key() -> Option<(super::scuffing::ScuffingMesh, super::
 pub fn clear() {
     Recent::clear(&SCUFFING);
     Recent::clear(&PREPARED);
-    Recent::clear(&DEVICES);
 }
 
 #[cfg(test)]
@@ -409,45 +370,6 @@ mod tests {
             assert_eq!(calls.get(), 6);
         });
         assert!(!on());
-    }
-
-    #[test]
-    fn a_device_result_is_reused_for_its_settings_and_duty_and_for_nothing_else() {
-        use crate::clutch::{PAPER_CLUTCH_1, rate};
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
-        let d = crate::design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap();
-        let duty = crate::analyse(d.clone()).device_results.clutch_1.duty;
-        let spec = &d.clutch_1;
-        let json = |r: &crate::clutch::DeviceResult| serde_json::to_string(r).unwrap();
-        let fresh = json(&crate::with_quiet(|| rate(spec, duty.clone(), PAPER_CLUTCH_1)));
-        // A field of each part of the key changed: the settings, the duty, the texts.
-        let mut wider = spec.clone();
-        wider.service_factor = 1.75;
-        let fresh_wider = json(&crate::with_quiet(|| rate(&wider, duty.clone(), PAPER_CLUTCH_1)));
-        let mut heavier = duty.clone();
-        heavier.dynamic_torque_nm *= 1.1;
-        let fresh_heavier = json(&crate::with_quiet(|| rate(spec, heavier.clone(), PAPER_CLUTCH_1)));
-        let loud = json(&rate(spec, duty.clone(), PAPER_CLUTCH_1));
-        assert!(fresh != fresh_wider && fresh != fresh_heavier && fresh != loud);
-        let kept = || DEVICES.with_borrow(|s| s.entries.len());
-        within(|| {
-            clear();
-            let first = crate::with_quiet(|| device(spec, duty.clone(), PAPER_CLUTCH_1));
-            let again = crate::with_quiet(|| device(spec, duty.clone(), PAPER_CLUTCH_1));
-            assert_eq!(kept(), 1, "the same inputs: the same entry");
-            assert_eq!((json(&first), json(&again)), (fresh.clone(), fresh.clone()));
-            assert!(again.audit.finite(), "audited when made");
-            assert_eq!(json(&crate::with_quiet(|| device(&wider, duty.clone(), PAPER_CLUTCH_1))), fresh_wider);
-            assert_eq!(kept(), 2);
-            assert_eq!(json(&crate::with_quiet(|| device(spec, heavier.clone(), PAPER_CLUTCH_1))), fresh_heavier);
-            assert_eq!(kept(), 3);
-            // Not quiet: the texts are written, so not the quiet run's result.
-            assert_eq!(json(&device(spec, duty.clone(), PAPER_CLUTCH_1)), loud);
-            assert_eq!(kept(), 4);
-            clear();
-        });
-        // Outside a sweep: computed, and not audited.
-        assert!(!device(spec, duty, PAPER_CLUTCH_1).audit.finite());
     }
 
     #[test]

@@ -879,6 +879,7 @@ impl<'a> Plan<'a> {
                                         memos = Memos::default();
                                         crate::rating::reuse::clear();
                                         crate::duty::stage::clear_reuse();
+                                        crate::clutch::clear_reuse();
                                     }
                                 }
                                 done.fetch_add(1, Ordering::Relaxed);
