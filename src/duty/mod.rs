@@ -161,15 +161,43 @@ impl SnPoints {
 
     /// The strength at `n` cycles, N/mm².
     pub(crate) fn strength_mpa(&self, n: f64) -> f64 {
+        self.strength_with(n, || self.limited_slope(), || self.beyond_slope())
+    }
+
+    /// [`SnPoints::strength_mpa`] with the curve's exponents given or found when needed (the
+    /// same arithmetic, the same values).
+    fn strength_with(&self, n: f64, limited_slope: impl FnOnce() -> f64, beyond_slope: impl FnOnce() -> f64) -> f64 {
         if n <= self.n_static && !self.extended_below_static {
             self.sigma_static_mpa
         } else if n <= self.n_knee {
-            self.sigma_knee_mpa * (self.n_knee / n.max(1.0)).powf(self.limited_slope())
+            self.sigma_knee_mpa * (self.n_knee / n.max(1.0)).powf(limited_slope())
         } else if n <= self.n_plateau_end {
             self.sigma_knee_mpa
         } else {
-            self.sigma_knee_mpa * (self.n_plateau_end / n.min(N_FAR)).powf(self.beyond_slope())
+            self.sigma_knee_mpa * (self.n_plateau_end / n.min(N_FAR)).powf(beyond_slope())
         }
+    }
+
+    /// Whether `other` is this curve to the bit (so that its exponents are these: every field
+    /// named, so that a field added must be compared).
+    fn same_bits(&self, other: &SnPoints) -> bool {
+        let SnPoints {
+            n_static,
+            sigma_static_mpa,
+            n_knee,
+            n_plateau_end,
+            sigma_knee_mpa,
+            sigma_far_mpa,
+            extended_below_static,
+        } = *other;
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        same(self.n_static, n_static)
+            && same(self.sigma_static_mpa, sigma_static_mpa)
+            && same(self.n_knee, n_knee)
+            && same(self.n_plateau_end, n_plateau_end)
+            && same(self.sigma_knee_mpa, sigma_knee_mpa)
+            && same(self.sigma_far_mpa, sigma_far_mpa)
+            && self.extended_below_static == extended_below_static
     }
 
     /// Cycles to failure at stress `sigma` (ISO 6336-6:2019: the S–N curve read at the bin's
@@ -380,12 +408,33 @@ impl ReadyBin<'_> {
 /// result is the bisection's own, bit for bit, from 6 sums instead of 47 (the mean over the
 /// nine Miner sums of designs/ngw-study.toml; 15 over the test's 3000 random spectra).
 pub fn equivalent_safety(bins: &[BinLoad]) -> Option<f64> {
+    equivalent_safety_with(bins, &curve_slopes(bins))
+}
+
+/// [`equivalent_safety`] with each bin's curve exponents given ([`curve_slopes`]).
+fn equivalent_safety_with(bins: &[BinLoad], slopes: &[(f64, f64)]) -> Option<f64> {
     let ready: Vec<ReadyBin> = bins
         .iter()
-        .map(|b| ReadyBin { bin: b, limited_slope: b.curve.limited_slope(), beyond_slope: b.curve.beyond_slope() })
+        .zip(slopes)
+        .map(|(b, &(limited_slope, beyond_slope))| ReadyBin { bin: b, limited_slope, beyond_slope })
         .collect();
     let (a, b) = newton_bracket(&ready);
     replay_bisection(&ready, a, b)
+}
+
+/// Each bin's curve exponents (limited life, beyond the knee), computed once for a run of bins
+/// on the same curve (the bins of one gear share it but for their speed's factors): the values
+/// of `limited_slope` and `beyond_slope`, four logarithms a curve instead of a bin.
+fn curve_slopes(bins: &[BinLoad]) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(bins.len());
+    for (i, b) in bins.iter().enumerate() {
+        let slopes = match i.checked_sub(1) {
+            Some(j) if bins[j].curve.same_bits(&b.curve) => out[j],
+            _ => (b.curve.limited_slope(), b.curve.beyond_slope()),
+        };
+        out.push(slopes);
+    }
+    out
 }
 
 /// The lower end of [`equivalent_safety`]'s bisection on S.
@@ -419,24 +468,31 @@ fn newton_bracket(ready: &[ReadyBin]) -> (Option<f64>, Option<f64>) {
     // Start where the most damaging bin alone would reach D = 1 (its strength at its cycles
     // over its stress): D is at least 1 there, and Newton from that side of a convex ln D
     // stays on it and converges.
-    let alone = smallest_over_loaded(ready, |b| b.curve.strength_mpa(b.cycles) / b.stress_mpa);
+    let alone = ready
+        .iter()
+        .filter(|r| r.bin.cycles > 0.0 && r.bin.stress_mpa > 0.0)
+        .map(|r| r.bin.curve.strength_with(r.bin.cycles, || r.limited_slope, || r.beyond_slope) / r.bin.stress_mpa)
+        .fold(f64::INFINITY, f64::min);
     let mut s = if alone > S_LO_END && alone < S_HI_END { alone } else { 1.0 };
     // Newton's step is taken while it shrinks at least as fast as bisection's, else a
     // bisection step (`rtsafe`, Press et al., Numerical Recipes 9.4): D's pieces can make
     // Newton cycle between two points.
     let (mut step, mut step_before) = (f64::INFINITY, f64::INFINITY);
+    // ln a and ln b, kept as the ends move (each the logarithm of the point it was summed at).
+    let (mut la, mut lb) = (S_LO_END.ln(), S_HI_END.ln());
     for _ in 0..60 {
         let (ds, dds) = damage_and_slope(ready, s);
+        let u = s.ln();
         if ds <= 1.0 {
             a = Some(s);
+            la = u;
         } else {
             b = Some(s);
+            lb = u;
         }
-        let (la, lb) = (a.unwrap_or(S_LO_END).ln(), b.unwrap_or(S_HI_END).ln());
         if lb - la < S_MARGIN {
             break;
         }
-        let u = s.ln();
         let next = if ds > 0.0 && dds > 0.0 {
             // Newton on ln D: u − ln D / (d ln D / d u).
             u - ds.ln() * ds / dds
@@ -512,7 +568,8 @@ fn replay_bisection(ready: &[ReadyBin], mut a: Option<f64>, mut b: Option<f64>) 
 
 /// Miner summation of one gear and kind of damage over its bins.
 pub(crate) fn miner(failure: Failure, bins: Vec<BinLoad>, min_safety: f64, duty_h: f64) -> Life {
-    let s_eq = equivalent_safety(&bins);
+    let slopes = curve_slopes(&bins);
+    let s_eq = equivalent_safety_with(&bins, &slopes);
     let s = s_eq.unwrap_or(f64::INFINITY);
     // Each bin's curve read twice, at its stress and at S times it, its exponents computed
     // once: the values of `permissible_cycles` and `damage`, the same arithmetic.
@@ -522,8 +579,8 @@ pub(crate) fn miner(failure: Failure, bins: Vec<BinLoad>, min_safety: f64, duty_
     };
     let results: Vec<BinResult> = bins
         .into_iter()
-        .map(|b| {
-            let (lim, beyond) = (b.curve.limited_slope(), b.curve.beyond_slope());
+        .zip(slopes)
+        .map(|(b, (lim, beyond))| {
             let at_s = if s.is_finite() { s * b.stress_mpa } else { 0.0 };
             let n = b.curve.cycles_with(b.stress_mpa, lim, beyond).map(|(n, _)| n);
             let n_s = if s.is_finite() { b.curve.cycles_with(at_s, lim, beyond).map(|(n, _)| n) } else { None };
@@ -972,6 +1029,35 @@ mod tests {
         }
         // Most cases have a safety strictly inside the bisection's range.
         assert!(some > 2000, "{some}");
+    }
+
+    #[test]
+    fn a_run_of_bins_on_one_curve_shares_its_exponents_and_another_curve_has_its_own() {
+        let c = eh_contact(BeyondEndurance::Descending);
+        // Each field changed alone makes another curve (its bits), whose exponents are its own.
+        let others = [
+            SnPoints { n_static: 2e5, ..c },
+            SnPoints { sigma_static_mpa: 1700.0, ..c },
+            SnPoints { n_knee: 6e7, ..c },
+            SnPoints { n_plateau_end: 1e8, ..c },
+            SnPoints { sigma_knee_mpa: 990.0, ..c },
+            SnPoints { sigma_far_mpa: 800.0, ..c },
+            SnPoints { extended_below_static: false, ..c },
+            SnPoints { sigma_far_mpa: -0.0, ..SnPoints { sigma_far_mpa: 0.0, ..c } },
+        ];
+        for o in others {
+            assert!(!c.same_bits(&o) && !o.same_bits(&c) && o.same_bits(&o));
+            let bins: Vec<BinLoad> = [c, c, o, o, c].iter().map(|k| bin(1100.0, 1e6, *k)).collect();
+            let each: Vec<(u64, u64)> =
+                bins.iter().map(|b| (b.curve.limited_slope().to_bits(), b.curve.beyond_slope().to_bits())).collect();
+            let shared: Vec<(u64, u64)> = curve_slopes(&bins).iter().map(|(l, b)| (l.to_bits(), b.to_bits())).collect();
+            assert_eq!(shared, each);
+        }
+        assert_eq!(
+            SnPoints { sigma_far_mpa: 0.0, ..c }.same_bits(&SnPoints { sigma_far_mpa: -0.0, ..c }),
+            false,
+            "+0 and -0 are other bits"
+        );
     }
 
     #[test]
