@@ -1053,9 +1053,8 @@ mod tests {
             let shared: Vec<(u64, u64)> = curve_slopes(&bins).iter().map(|(l, b)| (l.to_bits(), b.to_bits())).collect();
             assert_eq!(shared, each);
         }
-        assert_eq!(
-            SnPoints { sigma_far_mpa: 0.0, ..c }.same_bits(&SnPoints { sigma_far_mpa: -0.0, ..c }),
-            false,
+        assert!(
+            !SnPoints { sigma_far_mpa: 0.0, ..c }.same_bits(&SnPoints { sigma_far_mpa: -0.0, ..c }),
             "+0 and -0 are other bits"
         );
     }
