@@ -65,6 +65,25 @@ impl<A: Finite, B: Finite> Finite for (A, B) {
     }
 }
 
+/// A check holds no number: its name and detail are text, its verdict a bool (every field
+/// named, so that a number added to it must be audited here).
+impl Finite for crate::check::Check {
+    fn is_finite(&self) -> bool {
+        let crate::check::Check { name: _, pass: _, detail: _ } = self;
+        true
+    }
+}
+
+/// A note holds no number: a severity, its text and its clause.
+impl Finite for crate::check::Note {
+    fn is_finite(&self) -> bool {
+        let crate::check::Note { severity, text: _, clause: _ } = self;
+        match severity {
+            crate::check::Severity::Error | crate::check::Severity::Warning | crate::check::Severity::Info => true,
+        }
+    }
+}
+
 /// Whether `value` was found finite when it was made: a result a sweep reuses from an earlier
 /// variant ([`crate::rating::reuse`]) is audited once, when it is computed, and carries the
 /// verdict, so the audit of each later variant that reuses it need not walk it again (issue

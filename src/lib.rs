@@ -82,9 +82,11 @@ pub struct Analysis {
     /// empty without a rated gear set.
     pub efficiency: Vec<rating::efficiency::CaseEfficiency>,
     /// Every check of the verdict.
+    #[serde(serialize_with = "finite::audited")]
     pub checks: Vec<Check>,
     /// Notes: limits applied, methods outside their range, differences from the paper, each
     /// with its severity.
+    #[serde(serialize_with = "finite::audited")]
     pub notes: Vec<Note>,
     /// With `load_cases_from = "simulation"`: the device sizing iterated against the
     /// simulation, pass by pass; None otherwise.

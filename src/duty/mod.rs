@@ -871,7 +871,7 @@ impl crate::finite::Finite for DeviceWear {
 /// The first part to fail.
 #[derive(Debug, Clone, Serialize)]
 pub struct FirstToFail {
-    /// The part (`sun flank (sun_planet)`, `clutch_1 wear`, ...).
+    /// The part (`sun flank (sun_planet)`, `clutch_1 wear`, ...; empty in a quiet run).
     pub part: String,
     /// Hours until it fails.
     pub life_h: f64,
@@ -925,8 +925,8 @@ impl DutyResult {
         }
         best.map(|(part, life_h)| FirstToFail {
             part: match part {
-                Part::Gear(g, l) => format!("{} {} ({})", g.gear, l.failure.as_str(), g.mesh),
-                Part::Device(d) => format!("{} lining wear", d.device),
+                Part::Gear(g, l) => crate::detail!("{} {} ({})", g.gear, l.failure.as_str(), g.mesh),
+                Part::Device(d) => crate::detail!("{} lining wear", d.device),
             },
             life_h,
         })

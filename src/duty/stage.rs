@@ -72,7 +72,7 @@ pub fn life(d: &Design, g: &GearSet, couplings: &[CaseCoupling], devices: &crate
     if duty.from_life_shares {
         r.notes.insert(
             0,
-            format!(
+            crate::detail!(
                 "no [duty]: the duty is rating.life_h = {} h shared by load_cases[].life_share_pct, the rest unloaded",
                 duty.settings.life_h
             ),
