@@ -4,7 +4,11 @@
 //! includes. A broken bundled table stops the build with its file and every problem; the
 //! program never parses these tables (their toml parse was 1.3 M of the 4.1 M instructions of
 //! `check designs/kisssoft-helical-pair-24-95.toml`). `standards::fits`' tests parse the same
-//! files again and compare them with the constants.
+//! files again and compare them with the constants. The other bundled tables (gear and friction
+//! materials, the clutch and brake catalogues, the module series, the Y_Fa / Y_Sa table, the
+//! fuzzy PID rule base, the preferred numbers) are read here with their own strict readers and
+//! written as Rust expressions the library includes, so that the program parses no bundled
+//! table at all; `standards`' tests compare each with a fresh parse of its file.
 
 #[allow(dead_code)]
 #[path = "src/standards/fit_tables.rs"]
@@ -77,11 +81,27 @@ fn main() {
         // other_tables() above has reported and stopped on either.
         std::process::exit(1)
     };
+    // other_tables() above has reported and stopped on any of these.
+    let friction = friction_materials::parse("standards/friction_materials.toml", friction_materials::FRICTION_TOML);
+    let modules = tables::parse_module_series("standards/module_series.toml", tables::MODULE_SERIES_TOML);
+    let tooth_form = tables::parse_tooth_form("standards/tooth_form_factor.toml", tables::TOOTH_FORM_TOML);
+    let fuzzy = tables::parse_fuzzy_pid("standards/fuzzy_pid.toml", tables::FUZZY_PID_TOML);
+    let preferred = tables::parse_preferred_numbers("standards/preferred_numbers.toml", tables::PREFERRED_NUMBERS_TOML);
+    let (Ok(friction), Ok(modules), Ok(tooth_form), Ok(fuzzy), Ok(preferred)) =
+        (friction, modules, tooth_form, fuzzy, preferred)
+    else {
+        std::process::exit(1)
+    };
     for (name, text) in [
         ("fit_tables.rs", out),
         ("gear_materials.rs", gear_materials_rust(&materials)),
         ("clutch_catalogue.rs", catalogue_rust(&clutch)),
         ("brake_catalogue.rs", catalogue_rust(&brake)),
+        ("friction_materials.rs", friction_rust(&friction)),
+        ("module_series.rs", module_series_rust(&modules)),
+        ("tooth_form.rs", tooth_form_rust(&tooth_form)),
+        ("fuzzy_pid.rs", fuzzy_pid_rust(&fuzzy)),
+        ("preferred_numbers.rs", preferred_rust(&preferred)),
     ] {
         let target = std::path::Path::new(&dir).join(name);
         if let Err(e) = std::fs::write(&target, text) {
@@ -144,6 +164,100 @@ fn catalogue_rust(c: &catalogues::Catalogue) -> String {
     }
     out.push_str("] }\n");
     out
+}
+
+/// The bundled friction materials as one Rust expression (a `vec!` of `FrictionMaterial`s).
+fn friction_rust(ms: &[friction_materials::FrictionMaterial]) -> String {
+    let mut out = String::from("vec![\n");
+    for m in ms {
+        let _ = writeln!(
+            out,
+            "    FrictionMaterial {{ name: String::from({:?}), lubrication: Lubrication::{:?}, mu_dynamic: {:?}, \
+             mu_static: {:?}, max_pressure_mpa: {:?}, max_temperature_c: {:?}, max_sliding_speed_m_s: {:?}, \
+             pv_limit_mpa_m_s: {:?}, energy_per_area_j_mm2: {:?}, slip_power_per_area_w_mm2: {:?}, \
+             mean_power_per_area_w_mm2: {:?}, wear_rate_mm3_per_j: {:?}, specific_heat_j_kgk: {:?} }},",
+            m.name,
+            m.lubrication,
+            m.mu_dynamic,
+            m.mu_static,
+            m.max_pressure_mpa,
+            m.max_temperature_c,
+            m.max_sliding_speed_m_s,
+            m.pv_limit_mpa_m_s,
+            m.energy_per_area_j_mm2,
+            m.slip_power_per_area_w_mm2,
+            m.mean_power_per_area_w_mm2,
+            m.wear_rate_mm3_per_j,
+            m.specific_heat_j_kgk
+        );
+    }
+    out.push_str("]\n");
+    out
+}
+
+/// `String::from("…")`.
+fn string(s: &str) -> String {
+    format!("String::from({s:?})")
+}
+
+/// `vec![…]` of strings.
+fn strings(v: &[String]) -> String {
+    let items: Vec<String> = v.iter().map(|s| string(s)).collect();
+    format!("vec![{}]", items.join(", "))
+}
+
+/// `vec![…]` of numbers (`{:?}` of an f64 reads back to the same value).
+fn floats(v: &[f64]) -> String {
+    format!("vec!{v:?}")
+}
+
+fn module_series_rust(m: &tables::ModuleSeries) -> String {
+    format!(
+        "ModuleSeries {{ source: {}, unit: {}, first_mm: {}, second_mm: {} }}\n",
+        string(&m.source),
+        string(&m.unit),
+        floats(&m.first_mm),
+        floats(&m.second_mm)
+    )
+}
+
+fn tooth_form_rust(t: &tables::ToothFormTable) -> String {
+    format!(
+        "ToothFormTable {{ source: {}, unit_z_v: {}, unit_y_fa: {}, unit_y_sa: {}, z_v: {}, y_fa: {}, y_sa: {} }}\n",
+        string(&t.source),
+        string(&t.unit_z_v),
+        string(&t.unit_y_fa),
+        string(&t.unit_y_sa),
+        floats(&t.z_v),
+        floats(&t.y_fa),
+        floats(&t.y_sa)
+    )
+}
+
+fn fuzzy_pid_rust(r: &tables::FuzzyRuleBase) -> String {
+    let rules = |t: &[Vec<String>]| {
+        let rows: Vec<String> = t.iter().map(|row| strings(row)).collect();
+        format!("vec![{}]", rows.join(", "))
+    };
+    format!(
+        "FuzzyRuleBase {{ source: {}, terms: {}, values: {}, delta_kp: {}, delta_ki: {}, delta_kd: {} }}\n",
+        string(&r.source),
+        strings(&r.terms),
+        floats(&r.values),
+        rules(&r.delta_kp),
+        rules(&r.delta_ki),
+        rules(&r.delta_kd)
+    )
+}
+
+fn preferred_rust(p: &tables::PreferredNumbers) -> String {
+    format!(
+        "PreferredNumbers {{ source: {}, r10: {}, r20: {}, r40: {} }}\n",
+        string(&p.source),
+        floats(&p.r10),
+        floats(&p.r20),
+        floats(&p.r40)
+    )
 }
 
 /// Every other bundled table read with the reader the program uses: the problems, each with its

@@ -33,7 +33,7 @@ impl std::fmt::Display for Lubrication {
 }
 
 /// A friction material row of `standards/friction_materials.toml`.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FrictionMaterial {
     /// Name.
@@ -72,11 +72,14 @@ struct MaterialFile {
 
 /// The bundled friction materials.
 pub const FRICTION_TOML: &str = include_str!("../../standards/friction_materials.toml");
-/// The friction materials, parsed once (build.rs runs the same parse on the same file, so a
-/// broken file stops the build and the fallback is never taken).
+/// The bundled friction materials: build.rs parsed `standards/friction_materials.toml` with
+/// [`parse`] and wrote the rows as Rust (a broken file stops the build), so the program builds
+/// them from literals instead of parsing the file twice (0.48 M instructions per process).
+/// Absent from the build script itself, which is what writes them.
+#[cfg(bundled_tables)]
 pub fn friction_materials() -> &'static [FrictionMaterial] {
     static CELL: std::sync::OnceLock<Vec<FrictionMaterial>> = std::sync::OnceLock::new();
-    CELL.get_or_init(|| parse("standards/friction_materials.toml", FRICTION_TOML).unwrap_or_default())
+    CELL.get_or_init(|| include!(concat!(env!("OUT_DIR"), "/friction_materials.rs")))
 }
 
 /// Why a friction material file cannot be read: every problem, one a line, each naming the

@@ -1,9 +1,10 @@
 //! Data tables of `standards/`, embedded with `include_str!` so the binary needs no data folder:
 //! the ground floor of the crate, imported by every stage and importing none. Each file names
-//! its source (a `source` field or its header); each table is parsed once with a strict reader
-//! (unknown fields refused, axes checked). `build.rs` runs every one of those readers on the
-//! bundled files, so a broken bundled table stops the build with its file and cause instead of
-//! reading as empty at run time, and a test loads them all again.
+//! its source (a `source` field or its header) and has a strict reader (unknown fields refused,
+//! axes checked). `build.rs` runs every one of those readers on the bundled files and writes
+//! what they read into the binary as Rust, so a broken bundled table stops the build with its
+//! file and cause, and the program parses none of them at run time; a test reads them all
+//! again and compares them with what the binary holds.
 //!
 //! Here: the ISO 54 module series, the Y_Fa / Y_Sa table, the fuzzy PID rule base, ISO 3
 //! preferred numbers and interpolation; in the submodules the gear materials, the friction
@@ -24,34 +25,19 @@ pub use tables::{
     TOOTH_FORM_TOML, ToothFormTable, parse_fuzzy_pid, parse_module_series, parse_preferred_numbers, parse_tooth_form,
 };
 
-/// The module series, parsed once (build.rs runs the same parse on the same file, so a broken
-/// file stops the build and the fallback here is never taken).
+/// The module series: build.rs parsed `standards/module_series.toml` with
+/// [`parse_module_series`] and wrote it as Rust (a broken file stops the build), so the program
+/// builds it from literals instead of parsing it.
 pub fn module_series() -> &'static ModuleSeries {
     static CELL: std::sync::OnceLock<ModuleSeries> = std::sync::OnceLock::new();
-    CELL.get_or_init(|| {
-        parse_module_series("standards/module_series.toml", MODULE_SERIES_TOML).unwrap_or_else(|_| ModuleSeries {
-            source: "unavailable".into(),
-            unit: "mm".into(),
-            first_mm: Vec::new(),
-            second_mm: Vec::new(),
-        })
-    })
+    CELL.get_or_init(|| include!(concat!(env!("OUT_DIR"), "/module_series.rs")))
 }
 
-/// The Y_Fa / Y_Sa table, parsed once.
+/// The Y_Fa / Y_Sa table, written into the binary by build.rs from [`parse_tooth_form`] of
+/// `standards/tooth_form_factor.toml` (its parse was 0.16 M instructions per process).
 pub(crate) fn tooth_form() -> &'static ToothFormTable {
     static CELL: std::sync::OnceLock<ToothFormTable> = std::sync::OnceLock::new();
-    CELL.get_or_init(|| {
-        parse_tooth_form("standards/tooth_form_factor.toml", TOOTH_FORM_TOML).unwrap_or_else(|_| ToothFormTable {
-            source: "unavailable".into(),
-            unit_z_v: "1".into(),
-            unit_y_fa: "1".into(),
-            unit_y_sa: "1".into(),
-            z_v: Vec::new(),
-            y_fa: Vec::new(),
-            y_sa: Vec::new(),
-        })
-    })
+    CELL.get_or_init(|| include!(concat!(env!("OUT_DIR"), "/tooth_form.rs")))
 }
 
 /// Linear interpolation in a monotonic table; None outside its range.
@@ -64,19 +50,26 @@ pub(crate) fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
     Some(ys[i] + t * (ys[i + 1] - ys[i]))
 }
 
-/// The three 7×7 rule tables as values (−3 … +3), [ΔK_p, ΔK_i, ΔK_d][e][ec]; the parse refuses
-/// a term that is not in `terms` (and build.rs runs it on the bundled file).
+/// The fuzzy PID rule base: build.rs read `standards/fuzzy_pid.toml` with [`parse_fuzzy_pid`]
+/// (which refuses a term that is not in `terms`; a broken bundled file stops the build) and
+/// wrote it into the binary.
+pub(crate) fn fuzzy_rule_base() -> &'static FuzzyRuleBase {
+    static CELL: std::sync::OnceLock<FuzzyRuleBase> = std::sync::OnceLock::new();
+    CELL.get_or_init(|| include!(concat!(env!("OUT_DIR"), "/fuzzy_pid.rs")))
+}
+
+/// The three 7×7 rule tables of [`fuzzy_rule_base`] as values (−3 … +3), [ΔK_p, ΔK_i,
+/// ΔK_d][e][ec].
 pub(crate) fn fuzzy_pid_tables() -> &'static [[[f64; 7]; 7]; 3] {
     static CELL: std::sync::OnceLock<[[[f64; 7]; 7]; 3]> = std::sync::OnceLock::new();
     CELL.get_or_init(|| {
         let mut out = [[[0.0; 7]; 7]; 3];
-        if let Ok(r) = parse_fuzzy_pid("standards/fuzzy_pid.toml", FUZZY_PID_TOML) {
-            for (t, table) in [&r.delta_kp, &r.delta_ki, &r.delta_kd].into_iter().enumerate() {
-                for (i, row) in table.iter().enumerate().take(7) {
-                    for (j, term) in row.iter().enumerate().take(7) {
-                        let idx = r.terms.iter().position(|x| x == term);
-                        out[t][i][j] = idx.and_then(|k| r.values.get(k).copied()).unwrap_or(0.0);
-                    }
+        let r = fuzzy_rule_base();
+        for (t, table) in [&r.delta_kp, &r.delta_ki, &r.delta_kd].into_iter().enumerate() {
+            for (i, row) in table.iter().enumerate().take(7) {
+                for (j, term) in row.iter().enumerate().take(7) {
+                    let idx = r.terms.iter().position(|x| x == term);
+                    out[t][i][j] = idx.and_then(|k| r.values.get(k).copied()).unwrap_or(0.0);
                 }
             }
         }
@@ -84,16 +77,16 @@ pub(crate) fn fuzzy_pid_tables() -> &'static [[[f64; 7]; 7]; 3] {
     })
 }
 
-/// The preferred numbers, parsed once.
-pub(crate) fn preferred_numbers() -> Option<&'static PreferredNumbers> {
-    static CELL: std::sync::OnceLock<Option<PreferredNumbers>> = std::sync::OnceLock::new();
-    CELL.get_or_init(|| parse_preferred_numbers("standards/preferred_numbers.toml", PREFERRED_NUMBERS_TOML).ok())
-        .as_ref()
+/// The preferred numbers, written into the binary by build.rs from [`parse_preferred_numbers`]
+/// of `standards/preferred_numbers.toml`.
+pub(crate) fn preferred_numbers() -> &'static PreferredNumbers {
+    static CELL: std::sync::OnceLock<PreferredNumbers> = std::sync::OnceLock::new();
+    CELL.get_or_init(|| include!(concat!(env!("OUT_DIR"), "/preferred_numbers.rs")))
 }
 
 /// The mantissas of preferred-number series `name` (R10, R20 or R40), parsed once.
 pub(crate) fn preferred_series(name: &str) -> Option<&'static [f64]> {
-    let f = preferred_numbers()?;
+    let f = preferred_numbers();
     match name {
         "R10" => Some(&f.r10),
         "R20" => Some(&f.r20),
@@ -135,7 +128,8 @@ mod tests {
         let f = friction_materials::parse("standards/friction_materials.toml", friction_materials::FRICTION_TOML);
         let f = f.unwrap();
         assert!(!f.is_empty());
-        assert_eq!(friction_materials::friction_materials().len(), f.len());
+        // build.rs wrote these five tables into the binary from the same parses.
+        assert_eq!(friction_materials::friction_materials(), &f[..]);
         assert!(friction_materials::FRICTION_TOML.contains("Shigley"));
         for (brake, text) in [(false, catalogues::CLUTCH_CATALOGUE_TOML), (true, catalogues::BRAKE_CATALOGUE_TOML)] {
             let c = catalogues::parse_catalogue(text).unwrap();
@@ -143,13 +137,13 @@ mod tests {
             assert_eq!(catalogues::bundled_catalogue(brake), Some(&c));
         }
         let m = parse_module_series("standards/module_series.toml", MODULE_SERIES_TOML).unwrap();
-        assert!(!m.source.is_empty() && module_series().first_mm == m.first_mm);
+        assert!(!m.source.is_empty() && *module_series() == m);
         let t = parse_tooth_form("standards/tooth_form_factor.toml", TOOTH_FORM_TOML).unwrap();
-        assert!(!t.source.is_empty() && tooth_form().z_v == t.z_v);
+        assert!(!t.source.is_empty() && *tooth_form() == t);
         let r = parse_fuzzy_pid("standards/fuzzy_pid.toml", FUZZY_PID_TOML).unwrap();
-        assert!(!r.source.is_empty());
+        assert!(!r.source.is_empty() && *fuzzy_rule_base() == r);
         let p = parse_preferred_numbers("standards/preferred_numbers.toml", PREFERRED_NUMBERS_TOML).unwrap();
-        assert!(p.source.contains("ISO 3"));
+        assert!(p.source.contains("ISO 3") && *preferred_numbers() == p);
         // The fit tables: build.rs read them into the binary with this reader (a broken file
         // stops the build); here the files are read again and must be what the binary holds.
         let din = fit_tables::parse_din3967("standards/din3967.toml", fits::DIN3967_TOML).unwrap();

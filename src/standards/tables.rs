@@ -11,7 +11,7 @@ use serde::Deserialize;
 use super::fit_tables::{TableError, TableProblem, checked, from_toml};
 
 /// ISO 54:1996 normal module series.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ModuleSeries {
     /// Where the values come from.
@@ -25,7 +25,7 @@ pub struct ModuleSeries {
 }
 
 /// Y_Fa and Y_Sa against z_v.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ToothFormTable {
     /// Where the values come from.
@@ -45,7 +45,7 @@ pub struct ToothFormTable {
 }
 
 /// The fuzzy self-tuning PID rule base (`standards/fuzzy_pid.toml`).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FuzzyRuleBase {
     /// Where the rules come from.
@@ -63,7 +63,7 @@ pub struct FuzzyRuleBase {
 }
 
 /// ISO 3 preferred-number mantissas of one decade, [1, 10).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PreferredNumbers {
     /// Where the values come from.
