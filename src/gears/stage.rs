@@ -616,19 +616,13 @@ fn helix_and_sun_shift(
     })
 }
 
-/// The ratio against its target and the concentricity of the two meshes' working centre
-/// distances; returns the ratio and its error, %.
-fn ratio_and_concentricity(
-    p: &PlanetarySpec,
-    t: Teeth,
-    sun_planet: &Mesh,
-    planet_ring: &Mesh,
-    c: &mut Vec<Condition>,
-) -> (f64, f64) {
+/// The ratio against its target: the ratio, its error, % and the ratio condition. The only
+/// part of a built stage that reads `planetary.target_ratio` (see [`retarget`]).
+fn ratio_condition(p: &PlanetarySpec, t: Teeth) -> (f64, f64, Condition) {
     let ratio = 1.0 + f64::from(t.ring) / f64::from(t.sun);
     let err = (ratio / p.target_ratio - 1.0) * 100.0;
     let ratio_ok = err.abs() <= p.ratio_tolerance_pct + 1e-12;
-    c.push(cond(
+    let c = cond(
         ConditionKind::Ratio,
         ratio_ok,
         crate::detail!(
@@ -640,7 +634,33 @@ fn ratio_and_concentricity(
             if ratio_ok { "<=" } else { ">" },
             p.ratio_tolerance_pct
         ),
-    ));
+    );
+    (ratio, err, c)
+}
+
+/// `g`, built by [`build`] for a design that differs from `p` at most in
+/// `planetary.target_ratio` and `planetary.ratio_tolerance_pct`, made what [`build`] gives for
+/// `p`: nothing else of a stage reads them, so only its ratio error and its ratio condition
+/// are computed again (the same function, so the same bits and text).
+pub(crate) fn retarget(g: &mut GearSet, p: &PlanetarySpec) {
+    let (_, err, c) = ratio_condition(p, g.teeth);
+    g.ratio_error_pct = err;
+    if let Some(at) = g.conditions.iter().position(|k| k.kind == ConditionKind::Ratio) {
+        g.conditions[at] = c;
+    }
+}
+
+/// The ratio against its target and the concentricity of the two meshes' working centre
+/// distances; returns the ratio and its error, %.
+fn ratio_and_concentricity(
+    p: &PlanetarySpec,
+    t: Teeth,
+    sun_planet: &Mesh,
+    planet_ring: &Mesh,
+    c: &mut Vec<Condition>,
+) -> (f64, f64) {
+    let (ratio, err, ratio_cond) = ratio_condition(p, t);
+    c.push(ratio_cond);
     let gap_a = (sun_planet.working_center_distance_mm - planet_ring.working_center_distance_mm).abs();
     let standard = t.ring == t.sun + 2 * t.planet;
     let tol = p.concentricity_tolerance_mm;

@@ -406,15 +406,52 @@ fn score_before_build(objective: SearchObjective, s: &Slot) -> Option<f64> {
 /// ranking order as far as the tooth counts decide it, each evaluated (sized, built and judged)
 /// when first needed and kept for the next variant with the same search inputs
 /// ([`READS`] and the sun torque). Only the strength gate's rating depends on the variant.
+/// The ranking order is found as far as a search walks it (a heap of the sets' keys, popped in
+/// order), not sorted whole: a search stops after a few groups. A set evaluated for an earlier
+/// search that differs only in the ratio's target or tolerance is taken from this thread's
+/// [`Evaluations`], retargeted.
 #[derive(Debug, Clone)]
 pub struct Memo {
-    order: Vec<(Slot, usize)>,
+    /// The sets in their enumeration order.
+    slots: Vec<Slot>,
+    /// The sets not ranked yet, as their ranking keys (score, |ratio error|, enumeration index):
+    /// a heap, smallest first.
+    pending: std::collections::BinaryHeap<std::cmp::Reverse<OrderKey>>,
+    /// The sets ranked so far: enumeration index and group (score, |ratio error|), in ranking
+    /// order; all of them, in enumeration order, when the objective is not known before the build.
+    order: Vec<(usize, (f64, f64))>,
     /// Whether `order` is the ranking order (objectives scored before the build).
     ordered: bool,
+    /// What is known of each set, by enumeration index.
     evaluated: Vec<Eval>,
     /// The smallest module any set can get (for the concentricity pre-check), 0 when unknown.
     smallest_module_mm: f64,
 }
+
+/// A set's place in the ranking order as far as its tooth counts decide it: its score and
+/// |ratio error| (both quantised, [`q`]), then its enumeration index, which makes the order total.
+#[derive(Debug, Clone, Copy)]
+struct OrderKey(f64, f64, usize);
+
+impl Ord for OrderKey {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&o.0).then(self.1.total_cmp(&o.1)).then(self.2.cmp(&o.2))
+    }
+}
+
+impl PartialOrd for OrderKey {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+impl PartialEq for OrderKey {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o).is_eq()
+    }
+}
+
+impl Eq for OrderKey {}
 
 /// What the memo knows of one set.
 #[derive(Debug, Clone)]
@@ -474,37 +511,51 @@ impl Memo {
     pub fn new(d: &Design) -> Self {
         let p = &d.planetary;
         let objective = p.search_objective;
-        let mut order: Vec<(Slot, usize)> =
-            slots(d, p.planets..=p.planets_max).into_iter().enumerate().map(|(i, s)| (s, i)).collect();
-        let ordered = order.first().is_some_and(|(s, _)| score_before_build(objective, s).is_some());
-        if ordered {
-            // Each set's key once (the hunting-tooth score takes two gcds), then the keys and
-            // indices sorted. The enumeration index breaks every tie, so the order is total
-            // and an unstable sort gives the one order a stable sort gives.
-            let mut keyed: Vec<(f64, f64, usize)> = order
+        let slots = slots(d, p.planets..=p.planets_max);
+        let n = slots.len();
+        let ordered = slots.first().is_some_and(|s| score_before_build(objective, s).is_some());
+        let (pending, order) = if ordered {
+            // Each set's key once (the hunting-tooth score takes two gcds). The enumeration
+            // index breaks every tie, so the order is total: the heap pops the one order a
+            // stable sort gives.
+            let keys: Vec<std::cmp::Reverse<OrderKey>> = slots
                 .iter()
-                .map(|(s, i)| (q(score_before_build(objective, s).unwrap_or(0.0)), q(s.ratio_error_pct.abs()), *i))
+                .enumerate()
+                .map(|(i, s)| {
+                    let score = q(score_before_build(objective, s).unwrap_or(0.0));
+                    std::cmp::Reverse(OrderKey(score, q(s.ratio_error_pct.abs()), i))
+                })
                 .collect();
-            keyed.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)).then(a.2.cmp(&b.2)));
-            order = keyed.into_iter().map(|(_, _, i)| order[i]).collect();
-        }
-        let n = order.len();
+            (std::collections::BinaryHeap::from(keys), Vec::with_capacity(16))
+        } else {
+            (std::collections::BinaryHeap::new(), (0..n).map(|i| (i, (0.0, 0.0))).collect())
+        };
         let smallest_module_mm = match (p.normal_module_mm, p.ring_diameter_target) {
             (Some(m), _) => m,
             (None, Some(_)) => 0.0,
             (None, None) => sizing::series(p.module_series).first().map_or(0.0, |s| s.0),
         };
-        Memo { order, ordered, evaluated: vec![Eval::Unknown; n], smallest_module_mm }
+        Memo { slots, pending, order, ordered, evaluated: vec![Eval::Unknown; n], smallest_module_mm }
     }
 
     /// How many sets the search holds.
     pub fn len(&self) -> usize {
-        self.order.len()
+        self.slots.len()
     }
 
     /// Whether the search holds no set.
     pub fn is_empty(&self) -> bool {
-        self.order.is_empty()
+        self.slots.is_empty()
+    }
+
+    /// The `k`-th set in ranking order (enumeration index and group), ranked from the heap as
+    /// far as needed; None past the last.
+    fn ranked(&mut self, k: usize) -> Option<(usize, (f64, f64))> {
+        while self.order.len() <= k {
+            let std::cmp::Reverse(OrderKey(score, err, i)) = self.pending.pop()?;
+            self.order.push((i, (score, err)));
+        }
+        Some(self.order[k])
     }
 
     /// The best set of the search, rated with `rater` for the strength gate, evaluating sets in
@@ -514,14 +565,15 @@ impl Memo {
     /// when no set is feasible. The second value counts the sets built for this call (sets
     /// built for an earlier variant, or skipped by [`surely_infeasible`], are not counted).
     pub fn best(&mut self, d: &Design, sun: &SunLoad, rater: Option<Rater>) -> (Option<Candidate>, usize) {
-        let objective = d.planetary.search_objective;
         let mut best: Option<(RankKey, Candidate)> = None;
         let mut group: Option<(f64, f64)> = None;
         let mut used = 0;
-        for k in 0..self.order.len() {
-            let (slot, seq) = self.order[k];
+        let mut key: Option<Vec<u64>> = None;
+        let mut k = 0;
+        while let Some((seq, g)) = self.ranked(k) {
+            k += 1;
+            let slot = self.slots[seq];
             if self.ordered {
-                let g = (q(score_before_build(objective, &slot).unwrap_or(0.0)), q(slot.ratio_error_pct.abs()));
                 // A set whose rating passes ends the search at the end of its group; one that
                 // misses it ranks after every set that passes, so the search goes on.
                 if group.is_some_and(|h| h != g) && best.as_ref().is_some_and(|(b, _)| !b.weak) {
@@ -529,16 +581,12 @@ impl Memo {
                 }
                 group = Some(g);
             }
-            if matches!(self.evaluated[k], Eval::Unknown) {
-                self.evaluated[k] =
-                    if surely_infeasible(&d.planetary, slot.teeth, slot.planets, self.smallest_module_mm) {
-                        Eval::Infeasible
-                    } else {
-                        used += 1;
-                        Eval::Done(Box::new(candidate_rated(d, slot.teeth, slot.planets, sun, None)))
-                    };
+            if matches!(self.evaluated[seq], Eval::Unknown) {
+                let (e, built) = evaluation(d, slot, sun, self.smallest_module_mm, &mut key);
+                used += usize::from(built);
+                self.evaluated[seq] = e;
             }
-            let Eval::Done(base) = &self.evaluated[k] else { continue };
+            let Eval::Done(base) = &self.evaluated[seq] else { continue };
             if !base.feasible {
                 continue;
             }
@@ -552,6 +600,161 @@ impl Memo {
     }
 }
 
+/// How many evaluated sets a thread keeps in its [`Evaluations`]; beyond, they are dropped
+/// all at once (so memory stays flat).
+const EVALUATIONS_KEPT: usize = 256;
+
+/// The sets this thread evaluated (sized, built and judged, not rated) for the searches of one
+/// set of inputs less the ratio's target and tolerance ([`evaluation_key`]), by tooth counts
+/// and planets: neighbouring ratios of a sweep search mostly the same sets, and only the
+/// ratio's error and condition of a set depend on the target ([`retargeted`]). Each held as
+/// evaluated for the ratio it was first needed at.
+#[derive(Default)]
+struct Evaluations {
+    key: Vec<u64>,
+    sets: std::collections::HashMap<(u32, u32, u32, u32), Eval>,
+}
+
+thread_local! {
+    static EVALUATIONS: std::cell::RefCell<Evaluations> = std::cell::RefCell::new(Evaluations::default());
+}
+
+/// Everything the evaluation of a set reads, but the ratio's target and tolerance, as words:
+/// every field of the sections [`READS`] (each named, so that a field added to one cannot be
+/// left out: the destructuring would not compile), numbers by their bits, then the sun torque's
+/// bits and whether the run is quiet (a quiet set's texts are empty).
+fn evaluation_key(d: &Design, sun: &SunLoad) -> Vec<u64> {
+    use crate::design::{BasicRack, ModuleSizing, PlanetarySpec, RingDiameterTarget};
+    fn num(k: &mut Vec<u64>, x: f64) {
+        k.push(x.to_bits());
+    }
+    fn opt(k: &mut Vec<u64>, x: Option<f64>) {
+        match x {
+            Some(x) => k.extend([1, x.to_bits()]),
+            None => k.push(0),
+        }
+    }
+    let mut k = Vec::with_capacity(64);
+    let PlanetarySpec {
+        target_ratio: _,
+        ratio_tolerance_pct: _,
+        planets,
+        planets_max,
+        teeth,
+        min_sun_teeth,
+        max_sun_teeth,
+        max_ring_reference_diameter_mm,
+        min_planet_tip_gap_mm,
+        normal_module_mm,
+        module_series,
+        helix_angle_deg,
+        center_distance_mm,
+        max_helix_angle_deg,
+        normal_pressure_angle_deg,
+        profile_shift_sun,
+        profile_shift_planet,
+        profile_shift_ring,
+        max_profile_shift,
+        face_width_sun_mm,
+        face_width_planet_mm,
+        face_width_ring_mm,
+        ring_tip,
+        ring_cutter_teeth,
+        ring_cutter_shift,
+        ring_cutter_tip_radius_coefficient,
+        ring_tooth_form_rack,
+        min_tip_thickness_modules,
+        spacing,
+        concentricity_tolerance_mm,
+        search_objective,
+        phasing_preference,
+        ring_diameter_target,
+    } = &d.planetary;
+    k.extend([u64::from(*planets), u64::from(*planets_max), u64::from(*min_sun_teeth), u64::from(*max_sun_teeth)]);
+    match teeth {
+        Some(Teeth { sun, planet, ring }) => k.extend([1, u64::from(*sun), u64::from(*planet), u64::from(*ring)]),
+        None => k.push(0),
+    }
+    opt(&mut k, *max_ring_reference_diameter_mm);
+    num(&mut k, *min_planet_tip_gap_mm);
+    opt(&mut k, *normal_module_mm);
+    k.push(*module_series as u64);
+    opt(&mut k, *helix_angle_deg);
+    opt(&mut k, *center_distance_mm);
+    num(&mut k, *max_helix_angle_deg);
+    num(&mut k, *normal_pressure_angle_deg);
+    opt(&mut k, *profile_shift_sun);
+    num(&mut k, *profile_shift_planet);
+    opt(&mut k, *profile_shift_ring);
+    num(&mut k, *max_profile_shift);
+    opt(&mut k, *face_width_sun_mm);
+    opt(&mut k, *face_width_planet_mm);
+    opt(&mut k, *face_width_ring_mm);
+    k.push(*ring_tip as u64);
+    k.push(ring_cutter_teeth.map_or(0, |z| 1 + u64::from(z)));
+    num(&mut k, *ring_cutter_shift);
+    opt(&mut k, *ring_cutter_tip_radius_coefficient);
+    k.push(u64::from(*ring_tooth_form_rack));
+    num(&mut k, *min_tip_thickness_modules);
+    k.push(*spacing as u64);
+    num(&mut k, *concentricity_tolerance_mm);
+    k.push(*search_objective as u64);
+    k.push(*phasing_preference as u64);
+    match ring_diameter_target {
+        Some(RingDiameterTarget { diameter_mm, kind }) => k.extend([1, diameter_mm.to_bits(), *kind as u64]),
+        None => k.push(0),
+    }
+    let BasicRack { addendum_coefficient, dedendum_coefficient, root_radius_coefficient } = &d.basic_rack;
+    k.extend([addendum_coefficient.to_bits(), dedendum_coefficient.to_bits(), root_radius_coefficient.to_bits()]);
+    let ModuleSizing { k_m, application_factor, k_f_sigma, k_fp, y_fa1, phi_d, sigma_flim_mpa } = &d.module_sizing;
+    k.extend([k_m.to_bits(), application_factor.to_bits(), k_f_sigma.to_bits(), k_fp.to_bits()]);
+    opt(&mut k, *y_fa1);
+    opt(&mut k, *phi_d);
+    num(&mut k, *sigma_flim_mpa);
+    k.extend([sun.torque_nm.to_bits(), u64::from(crate::quiet::quiet())]);
+    k
+}
+
+/// The evaluation of `slot` for `d` (not rated): this thread's earlier one for the same
+/// [`evaluation_key`] retargeted, else made (and kept); the second value says whether the set
+/// was built for this call. `key` is the evaluation key, made when first needed.
+fn evaluation(
+    d: &Design,
+    slot: Slot,
+    sun: &SunLoad,
+    smallest_module_mm: f64,
+    key: &mut Option<Vec<u64>>,
+) -> (Eval, bool) {
+    let key = key.get_or_insert_with(|| evaluation_key(d, sun));
+    let id = (slot.teeth.sun, slot.teeth.planet, slot.teeth.ring, slot.planets);
+    let kept = EVALUATIONS.with_borrow_mut(|ev| {
+        if ev.key != *key {
+            ev.key.clone_from(key);
+            ev.sets.clear();
+        }
+        match ev.sets.get(&id) {
+            Some(Eval::Done(c)) => Some(Eval::Done(Box::new(retargeted(d, c)))),
+            Some(Eval::Infeasible) => Some(Eval::Infeasible),
+            Some(Eval::Unknown) | None => None,
+        }
+    });
+    if let Some(e) = kept {
+        return (e, false);
+    }
+    let (e, built) = if surely_infeasible(&d.planetary, slot.teeth, slot.planets, smallest_module_mm) {
+        (Eval::Infeasible, false)
+    } else {
+        (Eval::Done(Box::new(candidate_rated(d, slot.teeth, slot.planets, sun, None))), true)
+    };
+    EVALUATIONS.with_borrow_mut(|ev| {
+        if ev.sets.len() >= EVALUATIONS_KEPT {
+            ev.sets.clear();
+        }
+        ev.sets.insert(id, e.clone());
+    });
+    (e, built)
+}
+
 /// Evaluates one tooth-count set (scored by the design's objective; `strength` unrated).
 pub fn candidate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Candidate {
     candidate_rated(d, t, planets, sun, None)
@@ -560,45 +763,69 @@ pub fn candidate(d: &Design, t: Teeth, planets: u32, sun: &SunLoad) -> Candidate
 /// Evaluates one tooth-count set and scores it, rating it with `rater` for the strength gate
 /// and the `strength` objective when it meets every condition.
 pub(crate) fn candidate_rated(d: &Design, t: Teeth, planets: u32, sun: &SunLoad, rater: Option<Rater>) -> Candidate {
-    let ratio = 1.0 + f64::from(t.ring) / f64::from(t.sun);
-    let err = (ratio / d.planetary.target_ratio - 1.0) * 100.0;
     let c = match evaluate(d, t, planets, sun) {
-        Ok((s, g)) => {
-            let feasible = g.pass();
-            let reason = match g.first_failure() {
-                None => "every condition holds".to_string(),
-                Some(c) => crate::detail!("{}: {}", c.name, c.detail),
-            };
-            let score = ranking::score(d.planetary.search_objective, d.planetary.phasing_preference, &g, None);
-            Candidate {
-                teeth: t,
-                planets,
-                ratio,
-                ratio_error_pct: err,
-                sizing: s,
-                gear_set: Some(g),
-                feasible,
-                reason,
-                score,
-                strength: None,
-                rated: false,
-            }
-        }
-        Err(e) => Candidate {
-            teeth: t,
-            planets,
-            ratio,
-            ratio_error_pct: err,
-            sizing: None,
-            gear_set: None,
-            feasible: false,
-            reason: e.to_string(),
-            score: None,
-            strength: None,
-            rated: false,
-        },
+        Ok((s, g)) => judged(d, t, planets, s, g),
+        Err(e) => unbuilt(d, t, planets, e.to_string()),
     };
     rate_candidate(d, c, rater)
+}
+
+/// The candidate of a built set `g` sized by `s`, judged and scored for `d` (not rated).
+fn judged(d: &Design, t: Teeth, planets: u32, s: Option<Sizing>, g: GearSet) -> Candidate {
+    let ratio = 1.0 + f64::from(t.ring) / f64::from(t.sun);
+    let err = (ratio / d.planetary.target_ratio - 1.0) * 100.0;
+    let feasible = g.pass();
+    let reason = match g.first_failure() {
+        None => "every condition holds".to_string(),
+        Some(c) => crate::detail!("{}: {}", c.name, c.detail),
+    };
+    let score = ranking::score(d.planetary.search_objective, d.planetary.phasing_preference, &g, None);
+    Candidate {
+        teeth: t,
+        planets,
+        ratio,
+        ratio_error_pct: err,
+        sizing: s,
+        gear_set: Some(g),
+        feasible,
+        reason,
+        score,
+        strength: None,
+        rated: false,
+    }
+}
+
+/// The candidate of a set that could not be sized or built, for `reason`.
+fn unbuilt(d: &Design, t: Teeth, planets: u32, reason: String) -> Candidate {
+    let ratio = 1.0 + f64::from(t.ring) / f64::from(t.sun);
+    Candidate {
+        teeth: t,
+        planets,
+        ratio,
+        ratio_error_pct: (ratio / d.planetary.target_ratio - 1.0) * 100.0,
+        sizing: None,
+        gear_set: None,
+        feasible: false,
+        reason,
+        score: None,
+        strength: None,
+        rated: false,
+    }
+}
+
+/// `c`, evaluated (not rated) for a design whose search inputs are those of `d` but for
+/// `planetary.target_ratio` and `planetary.ratio_tolerance_pct`, as [`candidate_rated`] would
+/// evaluate it for `d`: the stage is retargeted ([`stage::retarget`]) and judged again; a set
+/// that could not be built keeps its reason (sizing and building do not read the ratio).
+fn retargeted(d: &Design, c: &Candidate) -> Candidate {
+    match &c.gear_set {
+        Some(g) => {
+            let mut g = g.clone();
+            stage::retarget(&mut g, &d.planetary);
+            judged(d, c.teeth, c.planets, c.sizing.clone(), g)
+        }
+        None => unbuilt(d, c.teeth, c.planets, c.reason.clone()),
+    }
 }
 
 /// Rates a feasible candidate with `rater` (the strength gate and, for `strength`, its score).
@@ -820,4 +1047,141 @@ pub(crate) fn select_memo(d: &Design, sun: SunLoad, rater: Option<Rater>, memo: 
         if rater.is_some() { " and the rating's minimum safeties" } else { "" }
     );
     GearStage::unlisted(sun, memo.len(), Some(best), choice, p.search_objective)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn study() -> Design {
+        let text = include_str!("../../designs/ngw-study.toml");
+        crate::design::parse("designs/ngw-study.toml", text).expect("the study design reads")
+    }
+
+    fn sun() -> SunLoad {
+        SunLoad { torque_nm: 271.6, load_case: "0 B dynamic".into(), reason: String::new() }
+    }
+
+    #[test]
+    fn a_kept_evaluation_retargeted_is_the_fresh_one_bit_for_bit() {
+        // Every set of the study's search at ratios 5.0 to 5.4, evaluated at one target and
+        // tolerance and retargeted to another, against its fresh evaluation there: the same
+        // record to the last bit and character (Debug prints every field, numbers exactly),
+        // loud and quiet. The targets move sets across the tolerance, so the ratio condition
+        // both passes and fails, and some sets cannot be built at all.
+        let base = study();
+        let sun = sun();
+        let (mut compared, mut ratio_failed, mut unbuilt_seen, mut changed) = (0, 0, 0, 0);
+        for quiet in [false, true] {
+            for (from, to, tol, spur) in [(5.0, 5.013, 1.0, false), (5.2, 5.23, 0.5, false), (5.4, 5.1, 2.0, true)] {
+                let mut a = base.clone();
+                if spur {
+                    // β from a centre distance: sets that cannot reach it are not built.
+                    a.planetary.helix_angle_deg = None;
+                    a.planetary.center_distance_mm = Some(62.0);
+                    a.planetary.normal_module_mm = Some(1.5);
+                }
+                a.planetary.target_ratio = from;
+                let mut b = a.clone();
+                b.planetary.target_ratio = to;
+                b.planetary.ratio_tolerance_pct = tol;
+                let mut run = || {
+                    for s in slots(&a, a.planetary.planets..=a.planetary.planets_max) {
+                        let old = candidate_rated(&a, s.teeth, s.planets, &sun, None);
+                        let fresh = candidate_rated(&b, s.teeth, s.planets, &sun, None);
+                        let again = retargeted(&b, &old);
+                        assert_eq!(format!("{again:?}"), format!("{fresh:?}"), "{:?} {from} -> {to}", s.teeth);
+                        compared += 1;
+                        ratio_failed +=
+                            usize::from(fresh.gear_set.as_ref().is_some_and(|g| {
+                                g.conditions.iter().any(|c| c.kind == ConditionKind::Ratio && !c.pass)
+                            }));
+                        unbuilt_seen += usize::from(fresh.gear_set.is_none());
+                        changed += usize::from(format!("{old:?}") != format!("{fresh:?}"));
+                    }
+                };
+                if quiet { crate::with_quiet(&mut run) } else { run() }
+            }
+        }
+        assert!(compared > 500 && ratio_failed > 0 && unbuilt_seen > 0, "{compared} {ratio_failed} {unbuilt_seen}");
+        // The retargeting did something: most records differ between the two targets.
+        assert!(changed * 2 > compared, "{changed} of {compared}");
+    }
+
+    #[test]
+    fn the_evaluation_key_holds_every_input_but_the_ratio() {
+        let d = study();
+        let sun = sun();
+        let key = |d: &Design, s: &SunLoad| evaluation_key(d, s);
+        let k0 = key(&d, &sun);
+        // The ratio's target and tolerance are not in it (a kept set is retargeted).
+        let mut x = d.clone();
+        x.planetary.target_ratio = 5.123;
+        x.planetary.ratio_tolerance_pct = 3.0;
+        assert_eq!(key(&x, &sun), k0);
+        // Each input an evaluation reads is: the planetary section, the basic rack, the
+        // module sizing, the sun torque and the quietness.
+        type Change = Box<dyn Fn(&mut Design)>;
+        let changes: Vec<(&str, Change)> = vec![
+            ("helix", Box::new(|d| d.planetary.helix_angle_deg = Some(14.0))),
+            ("planets", Box::new(|d| d.planetary.planets_max = 4)),
+            ("module", Box::new(|d| d.planetary.normal_module_mm = Some(2.0))),
+            ("face width", Box::new(|d| d.planetary.face_width_sun_mm = Some(30.0))),
+            ("shift", Box::new(|d| d.planetary.profile_shift_planet = 0.1)),
+            ("objective", Box::new(|d| d.planetary.search_objective = SearchObjective::Size)),
+            ("gap", Box::new(|d| d.planetary.min_planet_tip_gap_mm = 2.5)),
+            ("rack", Box::new(|d| d.basic_rack.addendum_coefficient = 0.9)),
+            ("root radius", Box::new(|d| d.basic_rack.root_radius_coefficient = 0.3)),
+            ("k_m", Box::new(|d| d.module_sizing.k_m += 0.5)),
+            ("sigma", Box::new(|d| d.module_sizing.sigma_flim_mpa += 1.0)),
+        ];
+        for (what, change) in &changes {
+            let mut x = d.clone();
+            change(&mut x);
+            assert_ne!(key(&x, &sun), k0, "{what}");
+        }
+        // A change in the last bit of a number is a change.
+        let mut x = d.clone();
+        x.planetary.normal_pressure_angle_deg = f64::from_bits(x.planetary.normal_pressure_angle_deg.to_bits() + 1);
+        assert_ne!(key(&x, &sun), k0, "α_n, one bit");
+        let other = SunLoad { torque_nm: f64::from_bits(sun.torque_nm.to_bits() + 1), ..sun.clone() };
+        assert_ne!(key(&d, &other), k0, "sun torque");
+        assert_ne!(crate::with_quiet(|| key(&d, &sun)), k0, "quiet");
+    }
+
+    #[test]
+    fn the_memo_ranks_as_a_stable_sort_and_chooses_as_a_fresh_search() {
+        // The heap pops the sets in the order a stable sort of (score, |ratio error|) gives;
+        // and a search over neighbouring ratios, with this thread's kept evaluations, chooses
+        // what a search without them chooses, to the bit.
+        let base = study();
+        let sun = sun();
+        for objective in [SearchObjective::RatioError, SearchObjective::HuntingTooth] {
+            let mut d = base.clone();
+            d.planetary.search_objective = objective;
+            d.planetary.target_ratio = 5.3;
+            let mut m = Memo::new(&d);
+            let s = slots(&d, d.planetary.planets..=d.planetary.planets_max);
+            let mut sorted: Vec<usize> = (0..s.len()).collect();
+            let key =
+                |i: usize| (q(score_before_build(objective, &s[i]).unwrap_or(0.0)), q(s[i].ratio_error_pct.abs()));
+            sorted.sort_by(|a, b| key(*a).0.total_cmp(&key(*b).0).then(key(*a).1.total_cmp(&key(*b).1)));
+            let popped: Vec<usize> = (0..s.len()).map(|k| m.ranked(k).unwrap().0).collect();
+            assert_eq!(popped, sorted, "{objective:?}");
+            assert!(m.ranked(s.len()).is_none());
+        }
+        let (mut built_warm, mut built_fresh) = (0, 0);
+        for step in 0..40 {
+            let mut d = base.clone();
+            d.planetary.target_ratio = 5.0 + 0.002 * f64::from(step);
+            let (warm, built) = Memo::new(&d).best(&d, &sun, None);
+            built_warm += built;
+            EVALUATIONS.with_borrow_mut(|e| e.sets.clear());
+            let (fresh, built) = Memo::new(&d).best(&d, &sun, None);
+            built_fresh += built;
+            assert_eq!(format!("{warm:?}"), format!("{fresh:?}"), "i = {}", d.planetary.target_ratio);
+        }
+        // Neighbouring ratios mostly search the same sets (the test would not tell otherwise).
+        assert!(built_warm * 3 < built_fresh, "{built_warm} sets built with the kept ones, {built_fresh} without");
+    }
 }
