@@ -824,17 +824,19 @@ impl<'a> Plan<'a> {
             }
         };
         let search: Vec<usize> = self.search_keys.iter().map(|k| picks[*k]).collect();
-        let a = crate::with_quiet(|| {
+        // The outcome is taken where the analysis was made (an analysis is several kB: it is
+        // not moved out of the closure); `outcome` writes its reason with `format!`, the same
+        // text quiet or not.
+        crate::with_quiet(|| {
             let a = crate::analyse_staged(d, |d, couplings| {
                 let key = (search, crate::sun_load(couplings).torque_nm.to_bits());
                 crate::select_teeth_memo(d, couplings, memos.get(key, d))
             });
-            crate::audit_finite(self.path, &a).map(|()| a)
-        });
-        match a {
-            Ok(a) => outcome(i, shown, &a),
-            Err(e) => Outcome::failed(i, shown, format!("invalid results: {e}")),
-        }
+            match crate::audit_finite(self.path, &a) {
+                Ok(()) => outcome(i, shown, &a),
+                Err(e) => Outcome::failed(i, shown, format!("invalid results: {e}")),
+            }
+        })
     }
 
     /// Runs this run's variants on every core, each worker keeping its best, front and first

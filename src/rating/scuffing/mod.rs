@@ -594,9 +594,9 @@ pub fn checks(s: &ScuffingSummary) -> Vec<(String, bool, String)> {
     let mut out = Vec::new();
     for g in &s.governing {
         out.push((
-            format!("scuffing, flash temperature: {}", g.mesh.label()),
+            crate::detail!("scuffing, flash temperature: {}", g.mesh.label()),
             g.s_b >= g.s_b_min,
-            format!(
+            crate::detail!(
                 "{} ({}; θ_Bmax = {:.1} °C, θ_S = {:.1} °C)",
                 crate::check::safety_text("S_B", g.s_b, g.s_b_min, 3),
                 g.s_b_case,
@@ -605,9 +605,9 @@ pub fn checks(s: &ScuffingSummary) -> Vec<(String, bool, String)> {
             ),
         ));
         out.push((
-            format!("scuffing, integral temperature: {}", g.mesh.label()),
+            crate::detail!("scuffing, integral temperature: {}", g.mesh.label()),
             g.s_int >= g.s_int_min,
-            format!(
+            crate::detail!(
                 "{} ({}; θ_int = {:.1} °C, θ_intS = {:.1} °C)",
                 crate::check::safety_text("S_int", g.s_int, g.s_int_min, 3),
                 g.s_int_case,
