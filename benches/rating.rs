@@ -8,7 +8,10 @@
 //! figure is the CPU time per rating (the thread's, so that waiting for a core on a shared
 //! machine does not count): the median and the spread (fastest and slowest) of 21 samples of
 //! 20 000 ratings each, on one core. Cases: `full-override`, `full-plain`,
-//! `further-override`, `further-plain` (`cargo bench --bench rating -- further` runs the last two).
+//! `further-override`, `further-plain` (`cargo bench --bench rating -- further` runs these two),
+//! and `cycles-override`, `cycles-plain`: the further load case at a quarter of its cycles from
+//! its rating (`PreparedMesh::rate_at_cycles`, a sweep of the life hours), beside
+//! `fewer-plain`, the same load case at those cycles rated afresh.
 //!
 //! For instruction counts, run one case a given number of times under callgrind and take the
 //! difference of two counts (the set-up is the same in both):
@@ -101,8 +104,13 @@ fn main() {
         ..with_override.load()
     };
     let prepared = [Method::default().prepare(&with_override), Method::default().prepare(&without)];
+    // The further load case's rating at a quarter of its cycles, from that rating (a sweep of
+    // the life hours).
+    let prior = [prepared[0].rate(&further), prepared[1].rate(&further)];
+    let fewer = further.load_cycles.map(|n| 0.25 * n);
+    let further_fewer = PairLoad { load_cycles: fewer, ..further };
     type Case<'a> = (&'static str, &'static str, Box<dyn Fn() + 'a>);
-    let cases: [Case; 4] = [
+    let cases: [Case; 7] = [
         (
             "full-override",
             "one mesh rating, with K_Hβ given",
@@ -129,6 +137,27 @@ fn main() {
             "a further load case on the prepared mesh, no override",
             Box::new(|| {
                 black_box(black_box(&prepared[1]).rate(black_box(&further)));
+            }),
+        ),
+        (
+            "cycles-override",
+            "the further load case at other load cycles, from its rating, with K_Hβ given",
+            Box::new(|| {
+                black_box(black_box(&prepared[0]).rate_at_cycles(black_box(&prior[0]), black_box(fewer)));
+            }),
+        ),
+        (
+            "fewer-plain",
+            "the further load case at a quarter of its cycles, rated afresh, no override",
+            Box::new(|| {
+                black_box(black_box(&prepared[1]).rate(black_box(&further_fewer)));
+            }),
+        ),
+        (
+            "cycles-plain",
+            "the further load case at other load cycles, from its rating, no override",
+            Box::new(|| {
+                black_box(black_box(&prepared[1]).rate_at_cycles(black_box(&prior[1]), black_box(fewer)));
             }),
         ),
     ];

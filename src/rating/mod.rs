@@ -286,6 +286,23 @@ pub struct PairRating {
     /// Where the mesh runs against its resonance speed (its figures are in the factors too).
     #[serde(skip)]
     pub resonance: Resonance,
+    /// What [`PreparedMesh::rate_at_cycles`] takes from this rating to rate it again at other
+    /// load cycles.
+    #[serde(skip)]
+    pub(crate) again: Again,
+}
+
+/// Where a rating's notes of each part end and the mesh's Z_L Z_v Z_R, for
+/// [`PreparedMesh::rate_at_cycles`]: the notes run the mesh's, the pinion's, the wheel's, then
+/// any a caller added (a planetary stage's "larger of the meshes" K_v).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct Again {
+    /// The number of the mesh's notes.
+    pub mesh_notes: u32,
+    /// The number of the mesh's and both gears' notes.
+    pub gear_notes_end: u32,
+    /// Z_L Z_v Z_R as the gears took it.
+    pub z_lvr: f64,
 }
 
 pub use iso6336_1::ResonanceRange;
@@ -402,6 +419,20 @@ impl PreparedMesh {
     pub(crate) fn rate_with_k_v(&self, load: &PairLoad, k_v: f64) -> PairRating {
         match &self.0 {
             Prepared::Iso6336_2006B(m) => m.rate(load, Some(k_v)),
+        }
+    }
+
+    /// `prior`, a rating of this mesh (by [`PreparedMesh::rate`], or by a planetary stage's
+    /// rating, which may add its K_v note and K_v,own after), rated again at the load cycles
+    /// `load_cycles` of pinion and wheel: what rating the same load at those cycles returns, bit
+    /// for bit (factors, stresses, notes and their order), without rating the load again. The
+    /// cycles change only the life factors (Z_NT, Y_NT) and the limited-life interpolation of
+    /// ISO 6336-2:2006 and ISO 6336-3:2006 clause 10, hence the permissible stresses and the
+    /// safeties; the stresses, the load factors and the mesh's notes are the prior's. A sweep of
+    /// the life hours (`rating.life_h`) takes this instead of rating each load case again.
+    pub fn rate_at_cycles(&self, prior: &PairRating, load_cycles: [f64; 2]) -> PairRating {
+        match &self.0 {
+            Prepared::Iso6336_2006B(m) => m.rate_at_cycles(prior, load_cycles),
         }
     }
 

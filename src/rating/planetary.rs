@@ -239,10 +239,50 @@ impl KGammaNote {
 
 /// Rates the stage over the load cases.
 pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating {
+    rate_with(d, g, couplings, None, None)
+}
+
+/// What a stage's rating keeps so that it can be rated again at other life hours
+/// ([`rate_at_life`]): its two prepared meshes and each rated load point's pair ratings with
+/// their loads, in the order rated.
+#[derive(Debug, Clone, Default)]
+pub struct StageMemo {
+    meshes: Option<[PreparedMesh; 2]>,
+    points: Vec<([PairLoad; 2], [PairRating; 2])>,
+}
+
+/// [`rate`], keeping what [`rate_at_life`] takes to rate the stage again at other hours.
+pub fn rate_kept(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> (StageRating, StageMemo) {
+    let mut memo = StageMemo::default();
+    let r = rate_with(d, g, couplings, None, Some(&mut memo));
+    (r, memo)
+}
+
+/// What [`rate`] returns for `d`, bit for bit, from `memo`, kept by [`rate_kept`] of a design
+/// that differs from `d` at most in the hours of its load cases (`rating.life_h`, the load
+/// cases' `life_share_pct`), with the same gear set and couplings: the hours change only the
+/// load cycles, so each load point is rated again at its new cycles
+/// ([`PreparedMesh::rate_at_cycles`]: the life factors, permissible stresses and safeties)
+/// rather than from its loads. A load point whose force, speed or K_A is not the memo's is
+/// rated afresh (a memo of another design is still answered right, only slower); the memo's
+/// meshes are taken as they are, so the gear set, materials and settings must be the memo's.
+pub fn rate_at_life(d: &Design, g: &GearSet, couplings: &[CaseCoupling], memo: &StageMemo) -> StageRating {
+    rate_with(d, g, couplings, Some(memo), None)
+}
+
+/// [`rate`], from a memo's prior ratings where given, keeping its own where asked.
+fn rate_with(
+    d: &Design,
+    g: &GearSet,
+    couplings: &[CaseCoupling],
+    from: Option<&StageMemo>,
+    mut keep: Option<&mut StageMemo>,
+) -> StageRating {
     let r = &d.rating;
     let n_p = f64::from(g.planets);
     let none = crate::rating::Overrides::new();
-    let mut prepared: Option<[PreparedMesh; 2]> = None;
+    let mut prepared: Option<[PreparedMesh; 2]> = from.and_then(|m| m.meshes.clone());
+    let mut point = 0usize;
     let mut resonance: [Option<MeshResonance>; 2] = [None, None];
     let mut rows: Vec<RatingRow> = Vec::with_capacity(8 * couplings.len());
     let mut notes: Vec<(MeshId, Note)> = Vec::new();
@@ -284,13 +324,29 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
                 let [sp_in, pr_in] = pair_inputs(d, g, [cyc_sun, cyc_planet, cyc_ring], f_t, &sp, &none);
                 [Method::default().prepare(&sp_in), Method::default().prepare(&pr_in)]
             });
+            // The memo's rating of this point at the new cycles, when its loads are these.
+            let prior = from.and_then(|m| m.points.get(point)).filter(|(l, _)| same_but_cycles(l, &loads));
+            point += 1;
             // Read in place: a pair rating is large, and each move of it is a copy.
-            let rated = rate_prepared(meshes, &loads, r.planetary_k_v);
+            let rated = match prior {
+                Some((_, pr)) => {
+                    #[cfg(test)]
+                    AGAIN.with(|n| n.set(n.get() + 1));
+                    [0, 1].map(|k| meshes[k].rate_at_cycles(&pr[k], loads[k].load_cycles))
+                }
+                None => rate_prepared(meshes, &loads, r.planetary_k_v),
+            };
             for (k, (mesh, pr)) in MeshId::BOTH.into_iter().zip(&rated).enumerate() {
                 MeshResonance::update(&mut resonance[k], mesh, &case.name, Some(side), pr.resonance);
                 push_rows(&mut rows, &mut notes, mesh, &case.name, Some(side), pr);
             }
+            if let Some(m) = keep.as_deref_mut() {
+                m.points.push((loads, rated));
+            }
         }
+    }
+    if let Some(m) = keep {
+        m.meshes = prepared;
     }
     let governing = governing(&rows);
     let mut notes = within_mesh(notes);
@@ -551,6 +607,17 @@ pub(crate) fn rate_prepared(
     out
 }
 
+#[cfg(test)]
+thread_local! {
+    /// How many load points were rated again from a memo (for the tests).
+    static AGAIN: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// Whether two load points' loads differ at most in their load cycles.
+fn same_but_cycles(a: &[PairLoad; 2], b: &[PairLoad; 2]) -> bool {
+    a.iter().zip(b).all(|(a, b)| PairLoad { load_cycles: b.load_cycles, ..*a } == *b)
+}
+
 /// The governing rows of a set of rating rows (lowest S_H and S_F per mesh and gear).
 pub(crate) fn governing_rows(rows: &[RatingRow]) -> Vec<Governing> {
     governing(rows)
@@ -657,6 +724,64 @@ mod tests {
         let m = slot.unwrap();
         assert!(m.check().pass);
         assert_eq!(m.case, "c (inner)");
+    }
+
+    #[test]
+    fn a_stage_rated_again_at_other_hours_is_the_stage_rated_afresh() {
+        // The bundled designs/ngw.toml stage (its chosen gear set and couplings), kept at its
+        // 3000 h and rated again at other life hours and load-case shares: bit for bit what
+        // rating it afresh at those hours gives (every row's factors, the governing cases, the
+        // notes in order, the resonance), with each mesh's own K_v and with the larger of the
+        // two (a lifted mesh's K_v,own and note), on either rule beyond the knee. The hours run
+        // from a few seconds (every gear on or near its static limb) through the knees to 10^7 h
+        // (past 10^10 cycles, where the factors are held at 0.85 with a note).
+        use crate::design::BeyondEndurance;
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
+        let a =
+            crate::analyse(crate::design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap());
+        let g = a.gear_stage.chosen.as_ref().unwrap().gear_set.as_ref().unwrap();
+        let c = &a.couplings;
+        let mut compared = 0;
+        for variant in [PlanetaryKv::PerMesh, PlanetaryKv::LargerOfMeshes] {
+            for beyond in [BeyondEndurance::Descending, BeyondEndurance::Flat] {
+                let mut d = a.design.clone();
+                (d.rating.planetary_k_v, d.rating.beyond_endurance) = (variant, beyond);
+                let (kept, memo) = rate_kept(&d, g, c);
+                assert!(format!("{kept:?}") == format!("{:?}", rate(&d, g, c)));
+                for life_h in [1e-3, 0.5, 20.0, 3000.0, 4.5e4, 1e7] {
+                    let mut e = d.clone();
+                    e.rating.life_h = life_h;
+                    let want = format!("{:?}", rate(&e, g, c));
+                    let before = AGAIN.with(|n| n.get());
+                    assert!(format!("{:?}", rate_at_life(&e, g, c, &memo)) == want, "{variant:?} {beyond:?} {life_h}");
+                    // Every rated load point was taken from the memo, none rated afresh.
+                    assert_eq!(AGAIN.with(|n| n.get()) - before, memo.points.len());
+                    assert!(memo.points.len() >= 18, "{}", memo.points.len());
+                    if life_h != d.rating.life_h {
+                        assert!(want != format!("{kept:?}"), "the hours change the rating ({life_h} h)");
+                    }
+                    // Another share of the hours for the first load case that has one.
+                    let k = e.load_cases.iter().position(|l| l.life_share_pct > 0.0).unwrap();
+                    e.load_cases[k].life_share_pct *= 3.0;
+                    let want = format!("{:?}", rate(&e, g, c));
+                    assert!(format!("{:?}", rate_at_life(&e, g, c, &memo)) == want, "{variant:?} {life_h} share");
+                    compared += 2;
+                }
+                if variant == PlanetaryKv::LargerOfMeshes {
+                    let lifted = kept.rows.iter().any(|r| r.factors.value(Symbol::KVOwn).is_some());
+                    assert!(lifted, "a mesh takes the other's K_v somewhere");
+                }
+            }
+        }
+        assert_eq!(compared, 2 * 2 * 6 * 2);
+        // A memo of other loads is not taken for them: a design with twice the life and another
+        // application factor rated from the 3000 h memo is still rated right.
+        let (_, memo) = rate_kept(&a.design, g, c);
+        let mut e = a.design.clone();
+        (e.rating.life_h, e.rating.application_factor) = (6000.0, 1.4);
+        let before = AGAIN.with(|n| n.get());
+        assert!(format!("{:?}", rate_at_life(&e, g, c, &memo)) == format!("{:?}", rate(&e, g, c)));
+        assert_eq!(AGAIN.with(|n| n.get()), before, "no load point of other loads is taken from the memo");
     }
 
     #[test]

@@ -62,6 +62,18 @@ impl Prepared {
         s_min: f64,
         c: &mut Rec,
     ) -> Stress {
+        let (y_f, y_s, limit) = self.permissible(life, n, c);
+        let k = &m.loads;
+        let sigma_f0 = load.f_t_n / g.b_m_n * y_f * y_s * m.y_beta; // ISO 6336-3:2006 Eq. (2)
+        let sigma = sigma_f0 * k.k_a * k.k_gamma * k.k_v * k.k_f_beta * k.k_f_alpha; // Eq. (1)
+        c.set(Symbol::SigmaF0Mpa, sigma_f0);
+        Stress { sigma_mpa: sigma, permissible_mpa: limit / s_min, safety: limit / sigma } // Eq. (3)
+    }
+
+    /// Every note and factor of this gear's bending step but σ_F0, at `n` load cycles: Y_F and
+    /// Y_S as taken (for σ_F0) and σ_FG = σ_Flim Y_ST Y_NT Y_δrelT Y_RrelT Y_X (Y_M), the limit of
+    /// Eq. (3), which is what the load cycles change.
+    pub fn permissible(&self, life: &life_factors::Prepared, n: f64, c: &mut Rec) -> (f64, f64, f64) {
         if let Some(t) = &self.form_note {
             c.note(t.clone());
         }
@@ -88,13 +100,9 @@ impl Prepared {
         let y_nt = c.put(Symbol::YNT, life.y_nt(n));
         let y_st = c.put(Symbol::YST, 2.0);
         let y_m = c.put(Symbol::YM, self.y_m);
-        let k = &m.loads;
-        let sigma_f0 = load.f_t_n / g.b_m_n * y_f * y_s * m.y_beta; // ISO 6336-3:2006 Eq. (2)
-        let sigma = sigma_f0 * k.k_a * k.k_gamma * k.k_v * k.k_f_beta * k.k_f_alpha; // Eq. (1)
         let limit = self.sigma_flim * y_st * y_nt * y_delta * y_r * y_x * y_m;
-        c.set(Symbol::SigmaF0Mpa, sigma_f0);
         c.set(Symbol::SigmaFgMpa, limit);
-        Stress { sigma_mpa: sigma, permissible_mpa: limit / s_min, safety: limit / sigma } // Eq. (3)
+        (y_f, y_s, limit)
     }
 }
 

@@ -15,7 +15,7 @@ pub mod pitting;
 use std::borrow::Cow;
 
 use crate::rating::iso6336_3::RootForm;
-use crate::rating::{Factors, GearRating, Overrides, PairInput, PairLoad, PairRating, Symbol};
+use crate::rating::{Again, Factors, GearRating, Overrides, PairInput, PairLoad, PairRating, Symbol};
 use crate::units::DEG_PER_RAD;
 
 /// The scalars of a mesh's geometry the steps share, each computed once (angles in radians).
@@ -325,9 +325,50 @@ impl Mesh {
             gears: [empty(), empty()],
             notes: Vec::new(),
             resonance: Default::default(),
+            again: Default::default(),
         };
         self.rate_into(load, k_v, &mut out);
         out
+    }
+
+    /// `prior`, a rating of this mesh, at the load cycles `cycles` (see
+    /// [`crate::rating::PreparedMesh::rate_at_cycles`]): the mesh's factors and notes, the
+    /// stresses and the notes a caller added after are the prior's; each gear's permissible
+    /// stresses are found again by the same steps as in a fresh rating.
+    pub fn rate_at_cycles(&self, prior: &PairRating, cycles: [f64; 2]) -> PairRating {
+        let a = prior.again;
+        let (mesh_end, gear_end) = (a.mesh_notes as usize, a.gear_notes_end as usize);
+        let mut notes = Vec::with_capacity(prior.notes.len());
+        notes.extend_from_slice(&prior.notes[..mesh_end]);
+        // Built where the caller receives it, and changed in place (a rating is 1.9 kB).
+        let mut again = PairRating {
+            mesh_factors: prior.mesh_factors.clone(),
+            gears: prior.gears.clone(),
+            notes,
+            resonance: prior.resonance,
+            again: a,
+        };
+        for (i, out) in again.gears.iter_mut().enumerate() {
+            let g = &self.gears[i];
+            let mut rec = Rec {
+                factors: &mut out.factors,
+                notes: &mut again.notes,
+                over: &self.over[1 + i],
+                which: Some(g.which),
+                heads: &self.heads[1 + i],
+            };
+            let n = cycles[i];
+            let h = g.pitting.permissible(&g.life, a.z_lvr, n, out.sigma_h_mpa, self.s_min.0, &mut rec);
+            let (_, _, limit) = g.bending.permissible(&g.life, n, &mut rec);
+            // σ_FP and S_F of ISO 6336-3:2006 Eq. (3) with the prior's σ_F, as `bending` forms them.
+            (out.sigma_hp_mpa, out.s_h) = (h.permissible_mpa, h.safety);
+            (out.sigma_fp_mpa, out.s_f) = (limit / self.s_min.1, limit / out.sigma_f_mpa);
+        }
+        // The gears' notes at these cycles may be more or fewer than the prior's (N_L beyond
+        // 10^10 cycles has one).
+        again.again.gear_notes_end = again.notes.len() as u32;
+        again.notes.extend_from_slice(&prior.notes[gear_end..]);
+        again
     }
 
     /// [`Mesh::rate`] into `out`, whose factors are empty.
@@ -345,11 +386,15 @@ impl Mesh {
         // contact, where the whole load acts (ISO 6336-3:2006 Eq. (2) carries no Y_ε).
         let y_beta = rec.put(Symbol::YBeta, self.y_beta);
         out.resonance = loads.resonance;
+        let mesh_notes = out.notes.len();
         let mesh = MeshState { loads, pitting, y_beta };
         for i in 0..2 {
             out.gears[i].factors.clone_from(&out.mesh_factors);
             self.rate_gear(i, &mesh, load, &mut out.gears[i], &mut out.notes);
         }
+        // A rating has a few dozen notes at most (each a different limit or method).
+        out.again =
+            Again { mesh_notes: mesh_notes as u32, gear_notes_end: out.notes.len() as u32, z_lvr: mesh.pitting.z_lvr };
     }
 
     /// One gear's contact and bending at this load case, into `out`.
@@ -474,6 +519,82 @@ pub(crate) mod fixture {
 mod tests {
     use super::fixture::spur_18_37;
     use crate::rating::{Method, PairLoad, Symbol, rate_pair};
+
+    /// Load cycles of pinion and wheel across the life curves of ISO 6336-2:2006 Table 2 and
+    /// ISO 6336-3:2006 Table 3: static (none, and on the static limbs), the static knees of the
+    /// bending curves (10^3 Eh and NV, 10^4 V) and the contact curves (10^5), the endurance knees
+    /// (3·10^6 bending, 5·10^7 contact Eh and V, 2·10^6 contact NV), between them, beyond them on
+    /// the descending line, at its end 10^10, and past it (where the factors are held at 0.85,
+    /// with a note).
+    const CYCLES: [[f64; 2]; 12] = [
+        [0.0, 0.0],
+        [500.0, 1e3],
+        [1e4, 1e5],
+        [4.2e4, 7.7e6],
+        [3e6, 5e7],
+        [2e6, 1e5],
+        [5e7, 3e6],
+        [3e8, 1.2e9],
+        [1e10, 1e10],
+        [2e10, 3e9],
+        [1e9, 3e11],
+        [1e8, 1e8],
+    ];
+
+    #[test]
+    fn a_rating_at_other_cycles_is_the_fresh_rating_at_those_cycles() {
+        use crate::design::BeyondEndurance;
+        use crate::rating::Overrides;
+        use crate::rating::materials::{Material, catalogue};
+        // Each material pairing (case-hardened on both; a through-hardened pinion against a
+        // case-hardened wheel, with Z_W and its notes; nitrided against through-hardened, whose
+        // curves have other knees), with and without factors given (mesh K_v; the pinion's Z_NT
+        // and Y_X; the wheel's Y_NT, Y_δrelT and Z_X, whose notes carry the computed value at the
+        // cycles), both rules beyond the knee: a rating at other cycles from a prior rating is,
+        // bit for bit, what rating the same load at those cycles gives (every factor, stress,
+        // note with its severity and their order). The prior is at 10^8 cycles, and at 3·10^11
+        // (past 10^10, with its note).
+        let mat = |name: &str| -> &'static Material {
+            Box::leak(Box::new(catalogue(&[]).into_iter().find(|m| m.name == name).unwrap()))
+        };
+        let leak = |o: &[(Symbol, f64)]| -> &'static Overrides { Box::leak(Box::new(o.iter().copied().collect())) };
+        let pairings = [("18CrNiMo7-6", "18CrNiMo7-6"), ("42CrMo4", "18CrNiMo7-6"), ("42CrMo nitrided", "42CrMo4")];
+        let load = PairLoad { f_t_n: 4200.0, n1_rpm: 2100.0, k_a: 1.1, load_cycles: [1e8, 1e8] };
+        let mut compared = 0;
+        for (m1, m2) in pairings {
+            for given in [false, true] {
+                for beyond in [BeyondEndurance::Descending, BeyondEndurance::Flat] {
+                    let mut p = spur_18_37(if given { &[(Symbol::KV, 1.07)] } else { &[] });
+                    (p.g1.material, p.g2.material, p.beyond) = (mat(m1), mat(m2), beyond);
+                    (p.g1.sigma_hlim_mpa, p.g2.sigma_hlim_mpa) =
+                        (p.g1.material.sigma_hlim_mpa[1], p.g2.material.sigma_hlim_mpa[1]);
+                    if given {
+                        p.g1.overrides = leak(&[(Symbol::ZNT, 0.97), (Symbol::YX, 0.99)]);
+                        p.g2.overrides = leak(&[(Symbol::YNT, 0.95), (Symbol::YDeltaRelT, 1.01), (Symbol::ZX, 0.98)]);
+                    }
+                    let mesh = Method::default().prepare(&p);
+                    let fresh = |c: [f64; 2]| mesh.rate(&PairLoad { load_cycles: c, ..load });
+                    for prior_at in [[1e8, 1e8], [3e11, 2e10]] {
+                        let prior = fresh(prior_at);
+                        for c in CYCLES {
+                            let again = mesh.rate_at_cycles(&prior, c);
+                            let want = fresh(c);
+                            assert_eq!(format!("{again:?}"), format!("{want:?}"), "{m1}/{m2} {given} {beyond:?} {c:?}");
+                            // Once more from that rating, at the prior's cycles.
+                            let back = mesh.rate_at_cycles(&again, prior_at);
+                            assert_eq!(format!("{back:?}"), format!("{prior:?}"), "{m1}/{m2} {given} {beyond:?} {c:?}");
+                            if c != prior_at {
+                                // The cycles matter: the comparison is not of the prior with itself.
+                                assert_ne!(format!("{want:?}"), format!("{prior:?}"), "{c:?}");
+                            }
+                            compared += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(compared, 3 * 2 * 2 * 2 * CYCLES.len());
+    }
 
     #[test]
     fn preparing_a_mesh_keeps_nothing_of_the_load() {

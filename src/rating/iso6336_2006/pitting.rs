@@ -156,6 +156,22 @@ impl GearPrepared {
         s_min: f64,
         c: &mut Rec,
     ) -> Stress {
+        let sigma = zbd * m.pitting.sigma_h0 * m.pitting.k_root; // ISO 6336-2 Eqs. (3), (4)
+        self.permissible(life, m.pitting.z_lvr, n, sigma, s_min, c)
+    }
+
+    /// σ_HP (Eq. (5)) and S_H at `n` load cycles for the contact stress `sigma` (what the load
+    /// cycles change), with the mesh's Z_L Z_v Z_R `z_lvr`: every note and factor of this gear's
+    /// pitting step.
+    pub fn permissible(
+        &self,
+        life: &life_factors::Prepared,
+        z_lvr: f64,
+        n: f64,
+        sigma: f64,
+        s_min: f64,
+        c: &mut Rec,
+    ) -> Stress {
         if self.hb_limited {
             c.note(Cow::Borrowed("core hardness limited to 130..470 HB for Z_W (ISO 6336-2:2006 Eq. (39))"));
         }
@@ -167,9 +183,8 @@ impl GearPrepared {
         let z_w = c.put(Symbol::ZW, self.z_w);
         let z_x = c.put(Symbol::ZX, self.z_x);
         let (z_nt, t_h) = life.contact(n, c);
-        let lvr = pow_life(m.pitting.z_lvr, t_h);
+        let lvr = pow_life(z_lvr, t_h);
         let zx_eff = pow_life(z_x, t_h);
-        let sigma = zbd * m.pitting.sigma_h0 * m.pitting.k_root; // ISO 6336-2 Eqs. (3), (4)
         let limit = self.sigma_hlim * z_nt * lvr * z_w * zx_eff;
         c.set(Symbol::LubricationLifeProduct, lvr);
         c.set(Symbol::LoadCycles, n);
