@@ -234,44 +234,63 @@ impl FlashAlong<'_> {
     }
 
     /// The sum of θ_fl over the [`STEPS`] midpoints from Γ_A to Γ_E, and θ_fl's maximum with its
-    /// Γ over the midpoints and the ends themselves (the maximum is often at A or E). X_Γ and
-    /// X_G at each point depend on the mesh's geometry only and come from [`Geometric`], made
-    /// once per mesh; θ_fl is the product of [`FlashAlong::at`] in the same order, so the same
-    /// bits.
-    fn scan(&mut self, points: &[AlongPoint]) -> (f64, f64, f64) {
+    /// Γ over the midpoints and the ends themselves (the maximum is often at A or E). X_Γ, X_G,
+    /// the side of the pitch point and |Γ|/(Γ_E − Γ_A) at each point depend on the mesh's
+    /// geometry only and come from [`Geometric`], made once per mesh; θ_fl is the product of
+    /// [`FlashAlong::at`] in the same order, so the same bits. (X_Γ w_Bt)^0.75 is computed again
+    /// only where X_Γ differs from the point before, as [`LoadPower`] would.
+    fn scan(&self, points: &[AlongPoint]) -> (f64, f64, f64) {
         let mut sum = 0.0;
         let (mut max_t, mut max_g) = (f64::NEG_INFINITY, self.path.ge);
         let (mid, ends) = points.split_at(STEPS);
+        let w_bt = self.load_power.w_bt;
+        // X_J's approach side: Γ < 0 when the pinion drives, Γ > 0 when the wheel drives; no
+        // approach term where Γ_E <= Γ_A (Path::approach_factor: so a NaN keeps the term).
+        let relieved = !matches!(
+            self.path.ge.partial_cmp(&self.path.ga),
+            Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+        );
+        let (drives, relief, scale) = (self.path.pinion_drives, self.path.relief, self.scale);
+        let mut load = 0.0;
+        let mut theta = |p: &AlongPoint| {
+            if !p.same_x_gamma {
+                load = (p.x_gamma * w_bt).powf(0.75);
+            }
+            let approach = relieved && if drives { p.below_pitch } else { p.above_pitch };
+            let xj = if approach { (1.0 + relief * p.r * p.r * p.r).max(1.0) } else { 1.0 };
+            scale * xj * p.x_geo * load
+        };
         for p in mid {
-            let t = self.theta_at(p);
+            let t = theta(p);
             sum += t;
             if t > max_t {
                 (max_t, max_g) = (t, p.gamma);
             }
         }
         for p in ends {
-            let t = self.theta_at(p);
+            let t = theta(p);
             if t > max_t {
                 (max_t, max_g) = (t, p.gamma);
             }
         }
         (sum, max_t, max_g)
     }
-
-    /// θ_fl at a point whose X_Γ and X_G are known: [`FlashAlong::at`]'s last product.
-    #[inline(always)]
-    fn theta_at(&mut self, p: &AlongPoint) -> f64 {
-        let xj = self.path.approach_factor(p.gamma);
-        self.scale * xj * p.x_geo * self.load_power.at(p.x_gamma)
-    }
 }
 
-/// One point of the scan with its load-independent factors: Γ, X_Γ and X_G = X_αβ X_BE-form(Γ).
+/// One point of the scan with its load-independent factors: Γ, X_Γ, X_G = X_αβ X_BE-form(Γ),
+/// the side of the pitch point, r = |Γ|/(Γ_E − Γ_A) of X_J, and whether X_Γ is the point
+/// before's to the bit (the first point's is not).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct AlongPoint {
     gamma: f64,
     x_gamma: f64,
     x_geo: f64,
+    /// Γ < 0.
+    below_pitch: bool,
+    /// Γ > 0.
+    above_pitch: bool,
+    r: f64,
+    same_x_gamma: bool,
 }
 
 /// The scan's [`STEPS`] midpoints and its two ends (Γ_A, Γ_E) with their X_Γ and X_G: what
@@ -308,11 +327,21 @@ impl Geometric {
     /// Computes the points (the Γ of each as the scan always took it).
     fn new(path: &Path, c: &Common) -> Self {
         let (ga, ge) = (path.ga, path.ge);
-        let point =
-            |g: f64| AlongPoint { gamma: g, x_gamma: path.load_sharing(g), x_geo: c.x_alpha_beta * path.shape.at(g) };
+        let point = |g: f64| AlongPoint {
+            gamma: g,
+            x_gamma: path.load_sharing(g),
+            x_geo: c.x_alpha_beta * path.shape.at(g),
+            below_pitch: g < 0.0,
+            above_pitch: g > 0.0,
+            r: g.abs() / (ge - ga),
+            same_x_gamma: false,
+        };
         let mut points = Vec::with_capacity(STEPS + 2);
         points.extend((0..STEPS).map(|i| point(ga + (ge - ga) * (i as f64 + 0.5) / STEPS as f64)));
         points.extend([point(ga), point(ge)]);
+        for i in 1..points.len() {
+            points[i].same_x_gamma = points[i].x_gamma.to_bits() == points[i - 1].x_gamma.to_bits();
+        }
         Geometric { key: Self::key(path, c), points }
     }
 }
@@ -378,7 +407,7 @@ pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -
     let scale = mu_m * c.x_m * m.v_m_s.sqrt() / m.center_distance_mm.powf(0.25);
     let path = Path::new(m, c, c_eff);
     let (sum, max_t, max_g) = with_geometric(&path, c, |geo| {
-        let mut along =
+        let along =
             FlashAlong { path: &path, scale, common: c, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
         along.scan(&geo.points)
     });
@@ -515,6 +544,7 @@ mod tests {
         meshes.push(ScuffingMesh { teeth: [24.0, 96.0], ..base }); // u
         meshes.push(ScuffingMesh { pinion_drives: false, ..base }); // X_J's side (not geometry)
         meshes.push(ScuffingMesh { f_t_n: 150000.0, k: [1.0, 1.0, 1.05, 1.2, 1.1], ..base }); // a load case
+        meshes.push(ScuffingMesh { tip_relief_um: 90.0, ..base }); // C_a beyond C_eff: X_J = 1
         let s = settings();
         for round in 0..2 {
             for (k, m) in meshes.iter().enumerate() {
