@@ -64,6 +64,43 @@ pub struct FrictionMaterial {
     pub specific_heat_j_kgk: f64,
 }
 
+impl FrictionMaterial {
+    /// Every number of the row with its key, so that the reader can refuse a non-finite one
+    /// (TOML reads `nan` and `inf`; build.rs could not write them as Rust literals, and no
+    /// clutch rule holds for them). Destructured whole: a field added fails to compile here
+    /// until it is listed.
+    fn numbers(&self) -> [(&'static str, f64); 11] {
+        let FrictionMaterial {
+            name: _,
+            lubrication: _,
+            mu_dynamic,
+            mu_static,
+            max_pressure_mpa,
+            max_temperature_c,
+            max_sliding_speed_m_s,
+            pv_limit_mpa_m_s,
+            energy_per_area_j_mm2,
+            slip_power_per_area_w_mm2,
+            mean_power_per_area_w_mm2,
+            wear_rate_mm3_per_j,
+            specific_heat_j_kgk,
+        } = *self;
+        [
+            ("mu_dynamic", mu_dynamic),
+            ("mu_static", mu_static),
+            ("max_pressure_mpa", max_pressure_mpa),
+            ("max_temperature_c", max_temperature_c),
+            ("max_sliding_speed_m_s", max_sliding_speed_m_s),
+            ("pv_limit_mpa_m_s", pv_limit_mpa_m_s),
+            ("energy_per_area_j_mm2", energy_per_area_j_mm2),
+            ("slip_power_per_area_w_mm2", slip_power_per_area_w_mm2),
+            ("mean_power_per_area_w_mm2", mean_power_per_area_w_mm2),
+            ("wear_rate_mm3_per_j", wear_rate_mm3_per_j),
+            ("specific_heat_j_kgk", specific_heat_j_kgk),
+        ]
+    }
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MaterialFile {
@@ -109,6 +146,26 @@ pub fn parse(file: &str, text: &str) -> Result<Vec<FrictionMaterial>, FrictionFi
         return Err(FrictionFileError(problems));
     }
     let materials = toml::from_str::<MaterialFile>(text).map(|f| f.material).map_err(fail)?;
+    let not_finite: Vec<String> = materials
+        .iter()
+        .enumerate()
+        .flat_map(|(i, m)| {
+            m.numbers().into_iter().filter(|(_, v)| !v.is_finite()).map(move |(key, v)| {
+                // TOML's spelling of the value, as the file has it.
+                let v = if v.is_nan() {
+                    "nan"
+                } else if v > 0.0 {
+                    "inf"
+                } else {
+                    "-inf"
+                };
+                format!("{file}: material[{i}].{key} = {v}: allowed a finite number")
+            })
+        })
+        .collect();
+    if !not_finite.is_empty() {
+        return Err(FrictionFileError(not_finite));
+    }
     if materials.is_empty() {
         // The design reader's default is the first material: a file without one has no default.
         return Err(FrictionFileError(vec![format!("{file}: material: at least one [[material]] is needed")]));
@@ -150,6 +207,23 @@ mod tests {
         assert_eq!(
             parse("extra.toml", "material = []\n").unwrap_err().to_string(),
             "extra.toml: material: at least one [[material]] is needed"
+        );
+        let swap = |text: &str, from: &str, to: &str| {
+            assert!(text.contains(from), "the bundled first row has {from}");
+            text.replace(from, to)
+        };
+        // A non-finite number (TOML reads nan and inf) is refused by its key, every one at
+        // once: build.rs writes the rows as Rust, where NaN is no literal, and no clutch rule
+        // holds for it.
+        let broken = format!(
+            "[[material]]{}[[material]]{}",
+            swap(&row("a", "\"wet\""), "mu_dynamic = 0.07", "mu_dynamic = nan"),
+            swap(&row("b", "\"wet\""), "max_pressure_mpa = 3.4", "max_pressure_mpa = -inf")
+        );
+        assert_eq!(
+            parse("extra.toml", &broken).unwrap_err().to_string(),
+            "extra.toml: material[0].mu_dynamic = nan: allowed a finite number\n\
+             extra.toml: material[1].max_pressure_mpa = -inf: allowed a finite number"
         );
         // Any other fault is the toml crate's, after the file's name.
         assert!(parse("extra.toml", "[[material]]\nname = 1\n").unwrap_err().to_string().starts_with("extra.toml: "));
