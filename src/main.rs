@@ -207,7 +207,10 @@ fn check(args: CheckArgs) -> Result<ExitCode, Error> {
             let text = if json {
                 json_text(&report::json::document(&a, &shown))
             } else {
-                terminal_view(&args, &report::document::drivetrain_text(&a, &shown))?
+                // Only the sections the view shows are built (the summary alone by default).
+                let t = terminal(&args);
+                let doc = report::document::drivetrain_text_for(&a, &shown, &|id| t.view.shows(id));
+                terminal_text(&t, &doc)?
             };
             (text, a.pass())
         }
@@ -247,6 +250,11 @@ fn check(args: CheckArgs) -> Result<ExitCode, Error> {
 
 /// `check`'s terminal text: the summary, the `--detail` sections, or the verdict alone.
 fn terminal_view(args: &CheckArgs, doc: &report::document::Document) -> Result<String, Error> {
+    terminal_text(&terminal(args), doc)
+}
+
+/// The terminal `check`'s flags ask for: its view (`--quiet`, `--detail`) and colour.
+fn terminal(args: &CheckArgs) -> report::terminal::Terminal {
     use report::terminal::{Detail, Terminal, View};
     let view = if args.quiet {
         View::Quiet
@@ -266,13 +274,17 @@ fn terminal_view(args: &CheckArgs, doc: &report::document::Document) -> Result<S
             !set("NO_COLOR") && (std::io::stdout().is_terminal() || set("CLICOLOR_FORCE"))
         }
     };
-    let t = Terminal { view, color, width: report::terminal::DEFAULT_WIDTH };
+    Terminal { view, color, width: report::terminal::DEFAULT_WIDTH }
+}
+
+/// `doc` as `t` shows it; a `--detail` section the document does not have is a usage error.
+fn terminal_text(t: &report::terminal::Terminal, doc: &report::document::Document) -> Result<String, Error> {
     t.check_detail(doc).map_err(|u| UsageError::BadFlag {
         flag: "--detail".into(),
         value: u.section.to_string(),
         message: format!("no such section in this design; allowed: {}, all", u.known.join(", ")),
     })?;
-    Ok(report::render_text(&t, doc))
+    Ok(report::render_text(t, doc))
 }
 
 /// A report's content: one document, or CSV tables (a folder, or one stream of tables).

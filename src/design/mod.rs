@@ -56,7 +56,10 @@ pub fn read_text_file(path: &Path) -> std::io::Result<String> {
             format!("{} bytes; at most {MAX_FILE_BYTES} are read", meta.len()),
         ));
     }
-    let mut text = String::new();
+    // Room for the whole file and one byte more, so that it is read in one call and its end
+    // found by the next (from an empty string, the reader probed 32 bytes, then doubled: eleven
+    // reads for the 10 kB design).
+    let mut text = String::with_capacity(meta.len() as usize + 1);
     // The size was checked, but a file may grow meanwhile: never read past the cap.
     std::fs::File::open(path)?.take(MAX_FILE_BYTES + 1).read_to_string(&mut text)?;
     if text.len() as u64 > MAX_FILE_BYTES {

@@ -470,24 +470,42 @@ pub fn drivetrain(a: &crate::Analysis, file: &str) -> Document {
 
 /// The document of a drivetrain design with the figures of simulated manoeuvres (`runs`).
 pub fn drivetrain_with_simulation(a: &crate::Analysis, file: &str, runs: &[crate::simulate::Run]) -> Document {
-    drivetrain_document(a, file, Some(runs))
+    drivetrain_document(a, file, Some(runs), &|_| true)
 }
 
 /// The document of a drivetrain design for the terminal: the same sections, checks, notes and
 /// summary, without the figures and the CSV data tables, which a terminal never shows (building
 /// the stage drawing's SVG was most of a `check` run).
 pub fn drivetrain_text(a: &crate::Analysis, file: &str) -> Document {
-    drivetrain_document(a, file, None)
+    drivetrain_document(a, file, None, &|_| true)
+}
+
+/// [`drivetrain_text`] for a terminal that shows only the sections `shows` accepts (`check`
+/// without `--detail` shows none but the summary): every section is listed, with its id and
+/// title, but only those shown hold their blocks. Only for such a terminal view: another
+/// exporter would draw the others empty.
+pub fn drivetrain_text_for(a: &crate::Analysis, file: &str, shows: &dyn Fn(SectionId) -> bool) -> Document {
+    drivetrain_document(a, file, None, shows)
 }
 
 /// `runs`: `Some` (possibly empty) builds the figures and the data tables; `None` leaves them out.
-fn drivetrain_document(a: &crate::Analysis, file: &str, runs: Option<&[crate::simulate::Run]>) -> Document {
+/// `shows`: the sections whose blocks are built (the others are listed empty).
+fn drivetrain_document(
+    a: &crate::Analysis,
+    file: &str,
+    runs: Option<&[crate::simulate::Run]>,
+    shows: &dyn Fn(SectionId) -> bool,
+) -> Document {
     let mut d = base(Kind::Drivetrain, &a.design.name, file, DRIVETRAIN_METHODS, &a.checks);
-    d.sections.extend(super::drivetrain::sections(a));
+    d.sections.extend(super::drivetrain::sections_for(a, shows));
     if let Some(runs) = runs {
         place(&mut d.sections, drivetrain_figures(a, runs));
     }
-    d.sections.push(check_table_section(&a.checks));
+    d.sections.push(if shows(SectionId::Checks) {
+        check_table_section(&a.checks)
+    } else {
+        Section::new(SectionId::Checks, "checks")
+    });
     d.notes = a.notes.clone();
     d.defaulted = a.design.defaulted.clone();
     if runs.is_some() {

@@ -12,27 +12,45 @@ use crate::vehicle::coupling::SideCoupling;
 
 /// The sections of `loads` (load cases, coupling, steering motor, device torques, notes).
 pub(crate) fn load_sections(a: &Analysis) -> Vec<Section> {
+    load_sections_for(a, &|_| true)
+}
+
+/// [`load_sections`], each section whose id `shows` refuses left with its id and title only
+/// (see [`sections_for`]).
+fn load_sections_for(a: &Analysis, shows: &dyn Fn(SectionId) -> bool) -> Vec<Section> {
     let mut out = Vec::new();
     let mut s = Section::new(SectionId::Loads, "load cases");
-    s.table(load_case_table(a).captioned("load cases (Eqs. (1)–(7), analogue of Table 3)"));
+    if shows(s.id) {
+        s.table(load_case_table(a).captioned("load cases (Eqs. (1)–(7), analogue of Table 3)"));
+    }
     out.push(s);
     let mut s = Section::new(SectionId::Coupling, "coupling");
-    s.table(coupling_table(a).captioned("coupling (Table 5, Fig. 9, analogue of Table 6); motor-equivalent torques"));
+    if shows(s.id) {
+        s.table(
+            coupling_table(a).captioned("coupling (Table 5, Fig. 9, analogue of Table 6); motor-equivalent torques"),
+        );
+    }
     out.push(s);
     let mut s = Section::new(SectionId::Motor, "steering motor");
-    s.table(steering_motor_table(a).captioned("steering motor"));
+    if shows(s.id) {
+        s.table(steering_motor_table(a).captioned("steering motor"));
+    }
     out.push(s);
     let mut s = Section::new(SectionId::Torques, "device torques");
-    s.table(devices_table(a).captioned("devices (section 3.4)"));
+    if shows(s.id) {
+        s.table(devices_table(a).captioned("devices (section 3.4)"));
+    }
     out.push(s);
     let mut s = Section::new(SectionId::Notes, "notes");
-    s.push(Block::Line(match a.r0_m {
-        Some(r0) => format!("R0 (Eq. (7), inner track force zero): {} m", num(r0, 2)),
-        None => "R0 (Eq. (7)): no radius above B/2 makes the inner track force zero".to_string(),
-    }));
-    if !a.notes.is_empty() {
-        s.push(Block::Para("notes:".into()));
-        s.extend(super::document::note_items(&a.notes));
+    if shows(s.id) {
+        s.push(Block::Line(match a.r0_m {
+            Some(r0) => format!("R0 (Eq. (7), inner track force zero): {} m", num(r0, 2)),
+            None => "R0 (Eq. (7)): no radius above B/2 makes the inner track force zero".to_string(),
+        }));
+        if !a.notes.is_empty() {
+            s.push(Block::Para("notes:".into()));
+            s.extend(super::document::note_items(&a.notes));
+        }
     }
     out.push(s);
     out
@@ -41,35 +59,57 @@ pub(crate) fn load_sections(a: &Analysis) -> Vec<Section> {
 /// Every section of `check`: those of `loads`, then the gear stage, the ratings, the drawing
 /// data, the EM clutches and brake, the life over the duty, the checks and the verdict.
 pub fn sections(a: &Analysis) -> Vec<Section> {
-    let mut out = load_sections(a);
+    sections_for(a, &|_| true)
+}
+
+/// [`sections`], with the content only of those whose id `shows` accepts: the others keep their
+/// id and title, with no blocks, so that the document lists the same sections (`check
+/// --detail`'s names) without building text the terminal does not show (the sections of
+/// `check` without `--detail` were 1.2 M instructions, a seventh of the run).
+pub(crate) fn sections_for(a: &Analysis, shows: &dyn Fn(SectionId) -> bool) -> Vec<Section> {
+    let mut out = load_sections_for(a, shows);
     let notes = out.pop();
     let mut s = Section::new(SectionId::Gears, "gear set and geometry");
-    s.extend(gear_stage(a));
+    if shows(s.id) {
+        s.extend(gear_stage(a));
+    }
     out.push(s);
     let mut s = Section::new(SectionId::Ratings, "ratings and load factors");
-    s.extend(ratings(a));
+    if shows(s.id) {
+        s.extend(ratings(a));
+    }
     out.push(s);
     if let Some(d) = &a.drawings {
         let mut s = Section::new(SectionId::Drawings, "drawing data");
-        s.extend(super::drawing::text(d));
+        if shows(s.id) {
+            s.extend(super::drawing::text(d));
+        }
         out.push(s);
     }
     if let Some(sc) = &a.scuffing {
         let mut s = Section::new(SectionId::Scuffing, "scuffing");
-        s.extend(super::scuffing::text(sc));
+        if shows(s.id) {
+            s.extend(super::scuffing::text(sc));
+        }
         out.push(s);
     }
     if !a.efficiency.is_empty() {
         let mut s = Section::new(SectionId::Efficiency, "mesh efficiency per load case");
-        s.extend(super::scuffing::efficiency_text(&a.efficiency));
+        if shows(s.id) {
+            s.extend(super::scuffing::efficiency_text(&a.efficiency));
+        }
         out.push(s);
     }
     let mut s = Section::new(SectionId::Clutches, "EM clutches and brake");
-    s.extend(device_design(a));
+    if shows(s.id) {
+        s.extend(device_design(a));
+    }
     out.push(s);
     if let Some(l) = &a.life {
         let mut s = Section::new(SectionId::Life, "life over the duty");
-        s.extend(super::life::text(l));
+        if shows(s.id) {
+            s.extend(super::life::text(l));
+        }
         out.push(s);
     }
     out.extend(notes);

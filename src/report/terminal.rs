@@ -41,6 +41,19 @@ pub enum View {
     Quiet,
 }
 
+impl View {
+    /// Whether this view draws section `id` (the summary aside): every section for
+    /// [`View::Full`] and `--detail all`, those named for `--detail NAMES`, none for the summary
+    /// alone and [`View::Quiet`].
+    pub fn shows(&self, id: SectionId) -> bool {
+        match self {
+            View::Full | View::Summary(Detail::All) => true,
+            View::Summary(Detail::Sections(ids)) => ids.contains(&id),
+            View::Summary(Detail::None) | View::Quiet => false,
+        }
+    }
+}
+
 /// Renders a document for a terminal.
 #[derive(Debug, Clone)]
 pub struct Terminal {
@@ -100,16 +113,8 @@ impl Terminal {
                 if let Some(s) = &doc.summary {
                     out.push_str(&self.section(s));
                 }
-                let shown: Vec<&Section> = doc
-                    .sections
-                    .iter()
-                    .filter(|s| !is_figures(s))
-                    .filter(|s| match detail {
-                        Detail::None => false,
-                        Detail::All => true,
-                        Detail::Sections(ids) => ids.contains(&s.id),
-                    })
-                    .collect();
+                let shown: Vec<&Section> =
+                    doc.sections.iter().filter(|s| !is_figures(s)).filter(|s| self.view.shows(s.id)).collect();
                 for s in &shown {
                     out.push_str(&self.section(s));
                 }
@@ -307,24 +312,35 @@ pub fn widest(text: &str) -> usize {
 
 /// Word-wraps one line at `width` columns; continuation lines start with `indent`. A word
 /// longer than the width is cut.
+///
+/// The width of the line being filled is kept as a sum, each word measured once (measuring
+/// the whole line again at every word was 0.4 M instructions of a `check`): words are joined
+/// at a space, and no width rule of `unicode-width` reaches across one. A test holds this to
+/// the measure-again version.
 fn wrap_line(line: &str, width: usize, indent: &str) -> String {
     if line.width() <= width {
         return line.to_string();
     }
     let mut out = String::new();
     let mut cur = String::new();
+    // cur.width(), kept as cur grows; `indent` is spaces, one column each.
+    let mut cur_w = 0;
     for word in line.split(' ') {
+        let word_w = word.width();
         let sep = if cur.is_empty() || cur == indent { "" } else { " " };
-        if !cur.is_empty() && cur.width() + sep.len() + word.width() > width && cur != indent {
+        if !cur.is_empty() && cur_w + sep.len() + word_w > width && cur != indent {
             out.push_str(cur.trim_end());
             out.push('\n');
-            cur = indent.to_string();
+            cur.clear();
+            cur.push_str(indent);
             cur.push_str(word);
+            cur_w = indent.width() + word_w;
         } else {
             cur.push_str(sep);
             cur.push_str(word);
+            cur_w += sep.len() + word_w;
         }
-        while cur.width() > width {
+        while cur_w > width {
             let cut: String = cur
                 .chars()
                 .scan(0, |w, c| {
@@ -336,6 +352,7 @@ fn wrap_line(line: &str, width: usize, indent: &str) -> String {
             out.push_str(&cut);
             out.push('\n');
             cur = format!("{indent}{rest}");
+            cur_w = cur.width();
         }
     }
     out.push_str(cur.trim_end());
@@ -550,6 +567,96 @@ mod tests {
         let w = wrap_line(&"x".repeat(25), 10, "");
         assert!(w.lines().all(|l| l.width() <= 10), "{w}");
         assert_eq!(w.replace('\n', ""), "x".repeat(25));
+    }
+
+    /// The wrap as it was, measuring the line again at every word: the reference for
+    /// `wrap_line`'s running sum.
+    fn wrap_line_measured_again(line: &str, width: usize, indent: &str) -> String {
+        if line.width() <= width {
+            return line.to_string();
+        }
+        let mut out = String::new();
+        let mut cur = String::new();
+        for word in line.split(' ') {
+            let sep = if cur.is_empty() || cur == indent { "" } else { " " };
+            if !cur.is_empty() && cur.width() + sep.len() + word.width() > width && cur != indent {
+                out.push_str(cur.trim_end());
+                out.push('\n');
+                cur = indent.to_string();
+                cur.push_str(word);
+            } else {
+                cur.push_str(sep);
+                cur.push_str(word);
+            }
+            while cur.width() > width {
+                let cut: String = cur
+                    .chars()
+                    .scan(0, |w, c| {
+                        *w += unicode_width::UnicodeWidthChar::width(c).unwrap_or(0);
+                        (*w <= width).then_some(c)
+                    })
+                    .collect();
+                let rest = cur[cut.len()..].to_string();
+                out.push_str(&cut);
+                out.push('\n');
+                cur = format!("{indent}{rest}");
+            }
+        }
+        out.push_str(cur.trim_end());
+        out
+    }
+
+    #[test]
+    fn the_running_width_wraps_as_measuring_again_does() {
+        // Words of ASCII, wide CJK, combining marks and the sequences whose width is not the
+        // sum of their characters' (emoji ZWJ and presentation sequences, Arabic lam-alef,
+        // Lisu tones), runs of spaces, words longer than the width.
+        let pieces = [
+            "x",
+            "word",
+            "μ_m",
+            "θ_Bmax",
+            "°C",
+            "界",
+            "界界界",
+            "e\u{301}",
+            "👩\u{200D}💻",
+            "☺\u{FE0F}",
+            "\u{FE0F}",
+            "\u{200D}",
+            "لا",
+            "ل",
+            "ا",
+            "ꓹꓼ",
+            "",
+            " ",
+            "verdict:",
+            "0.060",
+            "(w_Bt/(v_ΣC",
+            &"y".repeat(30),
+        ];
+        let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = |n: usize| {
+            state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            (state >> 33) as usize % n
+        };
+        for _ in 0..2000 {
+            let words: Vec<&str> = (0..1 + next(40)).map(|_| pieces[next(pieces.len())]).collect();
+            let line = words.join(" ");
+            // Wide enough for the indent and a wide character (narrower, no wrap can progress).
+            let width = 6 + next(60);
+            let indent = ["", "  ", "    "][next(3)];
+            assert_eq!(
+                wrap_line(&line, width, indent),
+                wrap_line_measured_again(&line, width, indent),
+                "{line:?} {width}"
+            );
+        }
+        // The notes of the bundled design, as `check` wraps them.
+        let note = "- warning: scuffing: the mean coefficient of friction of ISO/TS 6336-20:2017's flash method is not verified here; μ_m is ISO/TR 13989-1:2000's (Eq. (25): 0.060 (w_Bt/(v_ΣC ρ_redC))^0.2 X_L X_R, X_R = 3.8 (R_a/d_1)^0.25)";
+        for width in [20, 40, 60, 100] {
+            assert_eq!(wrap_line(note, width, "  "), wrap_line_measured_again(note, width, "  "));
+        }
     }
 
     #[test]
