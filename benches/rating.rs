@@ -11,7 +11,9 @@
 //! `further-override`, `further-plain` (`cargo bench --bench rating -- further` runs these two),
 //! and `cycles-override`, `cycles-plain`: the further load case at a quarter of its cycles from
 //! its rating (`PreparedMesh::rate_at_cycles`, a sweep of the life hours), beside
-//! `fewer-plain`, the same load case at those cycles rated afresh.
+//! `fewer-plain`, the same load case at those cycles rated afresh; `stage-fresh` and
+//! `stage-again`: the designs/ngw-study.toml stage at 1.5 times its hours, rated afresh and from
+//! its rating at its own hours (`planetary::rate_at_life`), as a sweep of `rating.life_h` does.
 //!
 //! For instruction counts, run one case a given number of times under callgrind and take the
 //! difference of two counts (the set-up is the same in both):
@@ -24,7 +26,7 @@ use std::time::Instant;
 
 use coupler_design::design::{AnyDesign, PairScope};
 use coupler_design::rating::gear_pair::{self, LoadPoint};
-use coupler_design::rating::{Method, Overrides, PairLoad, rate_pair};
+use coupler_design::rating::{Method, Overrides, PairLoad, planetary, rate_pair};
 
 /// The allocator the binary uses (src/main.rs), so that in-process figures match it.
 #[global_allocator]
@@ -109,8 +111,19 @@ fn main() {
     let prior = [prepared[0].rate(&further), prepared[1].rate(&further)];
     let fewer = further.load_cycles.map(|n| 0.25 * n);
     let further_fewer = PairLoad { load_cycles: fewer, ..further };
+    // The stage of designs/ngw-study.toml over its load cases, as a sweep of rating.life_h
+    // rates it per variant: afresh, and from the rating at the design's hours.
+    let study = {
+        let path = root.join("designs/ngw-study.toml");
+        let text = std::fs::read_to_string(&path).expect("the bundled study reads");
+        coupler_design::analyse(coupler_design::design::parse("designs/ngw-study.toml", &text).expect("it parses"))
+    };
+    let set = study.gear_stage.chosen.as_ref().and_then(|c| c.gear_set.as_ref()).expect("the study has a gear set");
+    let (_, memo) = planetary::rate_kept(&study.design, set, &study.couplings);
+    let mut longer = study.design.clone();
+    longer.rating.life_h *= 1.5;
     type Case<'a> = (&'static str, &'static str, Box<dyn Fn() + 'a>);
-    let cases: [Case; 7] = [
+    let cases: [Case; 9] = [
         (
             "full-override",
             "one mesh rating, with K_Hβ given",
@@ -158,6 +171,20 @@ fn main() {
             "the further load case at other load cycles, from its rating, no override",
             Box::new(|| {
                 black_box(black_box(&prepared[1]).rate_at_cycles(black_box(&prior[1]), black_box(fewer)));
+            }),
+        ),
+        (
+            "stage-fresh",
+            "the designs/ngw-study.toml stage over its load cases at 1.5 times its hours, rated afresh",
+            Box::new(|| {
+                black_box(planetary::rate(black_box(&longer), set, &study.couplings));
+            }),
+        ),
+        (
+            "stage-again",
+            "the same from the stage's rating at its own hours (planetary::rate_at_life)",
+            Box::new(|| {
+                black_box(planetary::rate_at_life(black_box(&longer), set, &study.couplings, &memo));
             }),
         ),
     ];

@@ -281,7 +281,9 @@ fn rate_with(
     let r = &d.rating;
     let n_p = f64::from(g.planets);
     let none = crate::rating::Overrides::new();
-    let mut prepared: Option<[PreparedMesh; 2]> = from.and_then(|m| m.meshes.clone());
+    // The memo's meshes, read where they are (a prepared mesh is a few kB), else our own.
+    let memo_meshes = from.and_then(|m| m.meshes.as_ref());
+    let mut prepared: Option<[PreparedMesh; 2]> = None;
     let mut point = 0usize;
     let mut resonance: [Option<MeshResonance>; 2] = [None, None];
     let mut rows: Vec<RatingRow> = Vec::with_capacity(8 * couplings.len());
@@ -320,10 +322,13 @@ fn rate_with(
             let loads = stage_loads(r.application_factor, f_t, &sp, [cyc_sun, cyc_planet, cyc_ring]);
             // The meshes are prepared once, at the first load case: nothing of them but the
             // loads changes from one case to the next.
-            let meshes = prepared.get_or_insert_with(|| {
-                let [sp_in, pr_in] = pair_inputs(d, g, [cyc_sun, cyc_planet, cyc_ring], f_t, &sp, &none);
-                [Method::default().prepare(&sp_in), Method::default().prepare(&pr_in)]
-            });
+            let meshes = match memo_meshes {
+                Some(m) => m,
+                None => prepared.get_or_insert_with(|| {
+                    let [sp_in, pr_in] = pair_inputs(d, g, [cyc_sun, cyc_planet, cyc_ring], f_t, &sp, &none);
+                    [Method::default().prepare(&sp_in), Method::default().prepare(&pr_in)]
+                }),
+            };
             // The memo's rating of this point at the new cycles, when its loads are these.
             let prior = from.and_then(|m| m.points.get(point)).filter(|(l, _)| same_but_cycles(l, &loads));
             point += 1;
@@ -332,7 +337,10 @@ fn rate_with(
                 Some((_, pr)) => {
                     #[cfg(test)]
                     AGAIN.with(|n| n.set(n.get() + 1));
-                    [0, 1].map(|k| meshes[k].rate_at_cycles(&pr[k], loads[k].load_cycles))
+                    [
+                        meshes[0].rate_at_cycles(&pr[0], loads[0].load_cycles),
+                        meshes[1].rate_at_cycles(&pr[1], loads[1].load_cycles),
+                    ]
                 }
                 None => rate_prepared(meshes, &loads, r.planetary_k_v),
             };
@@ -346,7 +354,7 @@ fn rate_with(
         }
     }
     if let Some(m) = keep {
-        m.meshes = prepared;
+        m.meshes = prepared.or_else(|| memo_meshes.cloned());
     }
     let governing = governing(&rows);
     let mut notes = within_mesh(notes);

@@ -343,7 +343,7 @@ impl Mesh {
         // Built where the caller receives it, and changed in place (a rating is 1.9 kB).
         let mut again = PairRating {
             mesh_factors: prior.mesh_factors.clone(),
-            gears: prior.gears.clone(),
+            gears: [prior.gears[0].clone(), prior.gears[1].clone()],
             notes,
             resonance: prior.resonance,
             again: a,
