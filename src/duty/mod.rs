@@ -1264,7 +1264,7 @@ pub fn checks(r: &DutyResult) -> Vec<crate::check::Check> {
     let hours = |h: Option<f64>| h.map_or("no damage".to_string(), |h| format!("{h:.4e} h"));
     for g in &r.gears {
         let mesh = match g.mesh {
-            crate::ids::RatedMesh::Stage(m) => format!(" in {}", m.label()),
+            crate::ids::RatedMesh::Stage(m) => crate::detail!(" in {}", m.label()),
             crate::ids::RatedMesh::Pair => String::new(),
         };
         for l in [&g.flank, &g.root] {
