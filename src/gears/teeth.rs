@@ -725,6 +725,11 @@ fn evaluation(
     smallest_module_mm: f64,
     key: &mut Option<Vec<u64>>,
 ) -> (Eval, bool) {
+    // Kept only within a sweep's worker, as every store of `rating::reuse`: outside it (every
+    // `check`, every test's fresh side) each set is evaluated afresh.
+    if !crate::rating::reuse::on() {
+        return evaluate_fresh(d, slot, sun, smallest_module_mm);
+    }
     let key = key.get_or_insert_with(|| evaluation_key(d, sun));
     let id = (slot.teeth.sun, slot.teeth.planet, slot.teeth.ring, slot.planets);
     let kept = EVALUATIONS.with_borrow_mut(|ev| {
@@ -741,11 +746,7 @@ fn evaluation(
     if let Some(e) = kept {
         return (e, false);
     }
-    let (e, built) = if surely_infeasible(&d.planetary, slot.teeth, slot.planets, smallest_module_mm) {
-        (Eval::Infeasible, false)
-    } else {
-        (Eval::Done(Box::new(candidate_rated(d, slot.teeth, slot.planets, sun, None))), true)
-    };
+    let (e, built) = evaluate_fresh(d, slot, sun, smallest_module_mm);
     EVALUATIONS.with_borrow_mut(|ev| {
         if ev.sets.len() >= EVALUATIONS_KEPT {
             ev.sets.clear();
@@ -753,6 +754,24 @@ fn evaluation(
         ev.sets.insert(id, e.clone());
     });
     (e, built)
+}
+
+/// The evaluation of `slot` for `d`, made now; the second value says whether the set was built.
+fn evaluate_fresh(d: &Design, slot: Slot, sun: &SunLoad, smallest_module_mm: f64) -> (Eval, bool) {
+    if surely_infeasible(&d.planetary, slot.teeth, slot.planets, smallest_module_mm) {
+        (Eval::Infeasible, false)
+    } else {
+        (Eval::Done(Box::new(candidate_rated(d, slot.teeth, slot.planets, sun, None))), true)
+    }
+}
+
+/// Forgets this thread's evaluated sets (a sweep worker's panic may have left a search half
+/// made; entries are inserted whole, but the store is cleared with the others all the same).
+pub fn clear_reuse() {
+    EVALUATIONS.with_borrow_mut(|e| {
+        e.key.clear();
+        e.sets.clear();
+    });
 }
 
 /// Evaluates one tooth-count set (scored by the design's objective; `strength` unrated).
@@ -1174,9 +1193,9 @@ mod tests {
         for step in 0..40 {
             let mut d = base.clone();
             d.planetary.target_ratio = 5.0 + 0.002 * f64::from(step);
-            let (warm, built) = Memo::new(&d).best(&d, &sun, None);
+            // Kept sets within a sweep's reuse only; outside it the search evaluates afresh.
+            let (warm, built) = crate::rating::reuse::within(|| Memo::new(&d).best(&d, &sun, None));
             built_warm += built;
-            EVALUATIONS.with_borrow_mut(|e| e.sets.clear());
             let (fresh, built) = Memo::new(&d).best(&d, &sun, None);
             built_fresh += built;
             assert_eq!(format!("{warm:?}"), format!("{fresh:?}"), "i = {}", d.planetary.target_ratio);

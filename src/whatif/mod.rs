@@ -882,6 +882,7 @@ impl<'a> Plan<'a> {
                                         crate::rating::reuse::clear();
                                         crate::duty::stage::clear_reuse();
                                         crate::clutch::clear_reuse();
+                                        crate::gears::teeth::clear_reuse();
                                     }
                                 }
                                 done.fetch_add(1, Ordering::Relaxed);
