@@ -727,7 +727,7 @@ fn evaluation(
 ) -> (Eval, bool) {
     // Kept only within a sweep's worker, as every store of `rating::reuse`: outside it (every
     // `check`, every test's fresh side) each set is evaluated afresh.
-    if !crate::rating::reuse::on() {
+    if !crate::quiet::reuse_on() {
         return evaluate_fresh(d, slot, sun, smallest_module_mm);
     }
     let key = key.get_or_insert_with(|| evaluation_key(d, sun));
@@ -1194,7 +1194,7 @@ mod tests {
             let mut d = base.clone();
             d.planetary.target_ratio = 5.0 + 0.002 * f64::from(step);
             // Kept sets within a sweep's reuse only; outside it the search evaluates afresh.
-            let (warm, built) = crate::rating::reuse::within(|| Memo::new(&d).best(&d, &sun, None));
+            let (warm, built) = crate::quiet::with_reuse(|| Memo::new(&d).best(&d, &sun, None));
             built_warm += built;
             let (fresh, built) = Memo::new(&d).best(&d, &sun, None);
             built_fresh += built;

@@ -8,25 +8,19 @@
 //! would return: the rule of what depends on what needs no upkeep. A stage keeps its few
 //! most recent entries, so memory stays flat in the variant count.
 
-use std::cell::{Cell, RefCell};
+use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::thread::LocalKey;
 
-thread_local! {
-    static ON: Cell<bool> = const { Cell::new(false) };
-}
-
 /// Runs `f` with reuse switched on for this thread (a sweep's worker wraps its loop in it).
+/// The switch is [`crate::quiet::with_reuse`]'s, which the tooth-count search reads too.
 pub fn within<T>(f: impl FnOnce() -> T) -> T {
-    let before = ON.with(|q| q.replace(true));
-    let out = f();
-    ON.with(|q| q.set(before));
-    out
+    crate::quiet::with_reuse(f)
 }
 
 /// Whether reuse is on for this thread.
 pub fn on() -> bool {
-    ON.with(|q| q.get())
+    crate::quiet::reuse_on()
 }
 
 /// The most recent results of one stage, by their inputs.
@@ -345,6 +339,7 @@ pub fn clear() {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::cell::Cell;
 
     thread_local! {
         static T: RefCell<Recent<u32, u32>> = const { RefCell::new(Recent::new(2)) };
