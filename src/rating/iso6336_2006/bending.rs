@@ -73,6 +73,7 @@ impl Prepared {
     /// Every note and factor of this gear's bending step but σ_F0, at `n` load cycles: Y_F and
     /// Y_S as taken (for σ_F0) and σ_FG = σ_Flim Y_ST Y_NT Y_δrelT Y_RrelT Y_X (Y_M), the limit of
     /// Eq. (3), which is what the load cycles change.
+    #[inline(always)]
     pub fn permissible(&self, life: &life_factors::Prepared, n: f64, c: &mut Rec) -> (f64, f64, f64) {
         if let Some(t) = &self.form_note {
             c.note(t.clone());

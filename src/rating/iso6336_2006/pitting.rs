@@ -163,6 +163,7 @@ impl GearPrepared {
     /// σ_HP (Eq. (5)) and S_H at `n` load cycles for the contact stress `sigma` (what the load
     /// cycles change), with the mesh's Z_L Z_v Z_R `z_lvr`: every note and factor of this gear's
     /// pitting step.
+    #[inline(always)]
     pub fn permissible(
         &self,
         life: &life_factors::Prepared,
