@@ -111,6 +111,8 @@ fn main() {
     let prior = [prepared[0].rate(&further), prepared[1].rate(&further)];
     let fewer = further.load_cycles.map(|n| 0.25 * n);
     let further_fewer = PairLoad { load_cycles: fewer, ..further };
+    // A rating of the prepared mesh is rated again (a None would time the refusal only).
+    assert!(prior.iter().zip(&prepared).all(|(r, m)| m.rate_at_cycles(r, fewer).is_some()));
     // The stage of designs/ngw-study.toml over its load cases, as a sweep of rating.life_h
     // rates it per variant: afresh, and from the rating at the design's hours.
     let study = {

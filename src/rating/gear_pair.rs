@@ -99,6 +99,8 @@ pub fn rate(d: &PairDesign, geo: &PairGeometry, at: LoadPoint, mesh_overrides: &
     let (input, swapped) = input(d, geo, at, mesh_overrides, &none);
     let mut r = rate_pair(&input);
     if swapped {
+        // Its gears and notes are no longer in the prepared mesh's order (review-11 R2).
+        r.again.rerate = false;
         r.gears.swap(0, 1);
         r.notes.insert(
             0,

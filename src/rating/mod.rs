@@ -303,6 +303,10 @@ pub(crate) struct Again {
     pub gear_notes_end: u32,
     /// Z_L Z_v Z_R as the gears took it.
     pub z_lvr: f64,
+    /// Whether the rating is as [`PreparedMesh::rate`] made it, in the mesh's order of gears
+    /// and notes: false by default and for a pair rated with its gears' roles exchanged
+    /// (`gear_pair::rate` swaps the gears and puts a note first), which cannot be rated again.
+    pub rerate: bool,
 }
 
 pub use iso6336_1::ResonanceRange;
@@ -430,7 +434,9 @@ impl PreparedMesh {
     /// ISO 6336-2:2006 and ISO 6336-3:2006 clause 10, hence the permissible stresses and the
     /// safeties; the stresses, the load factors and the mesh's notes are the prior's. A sweep of
     /// the life hours (`rating.life_h`) takes this instead of rating each load case again.
-    pub fn rate_at_cycles(&self, prior: &PairRating, load_cycles: [f64; 2]) -> PairRating {
+    /// `None` when `prior` is not such a rating (made otherwise than by [`PreparedMesh::rate`],
+    /// or rated with its gears exchanged, or its notes cut), whose parts cannot be found again.
+    pub fn rate_at_cycles(&self, prior: &PairRating, load_cycles: [f64; 2]) -> Option<PairRating> {
         match &self.0 {
             Prepared::Iso6336_2006B(m) => m.rate_at_cycles(prior, load_cycles),
         }

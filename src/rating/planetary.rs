@@ -244,11 +244,23 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
 
 /// What a stage's rating keeps so that it can be rated again at other life hours
 /// ([`rate_at_life`]): its two prepared meshes and each rated load point's pair ratings with
-/// their loads, in the order rated.
+/// their loads, in the order rated, with what the meshes were prepared from (their inputs less
+/// the load, as the sweep's reuse keys a prepared mesh) and the K_v rule the ratings took.
 #[derive(Debug, Clone, Default)]
 pub struct StageMemo {
     meshes: Option<[PreparedMesh; 2]>,
+    keys: Option<[crate::rating::reuse::PairKey; 2]>,
+    k_v: PlanetaryKv,
     points: Vec<([PairLoad; 2], [PairRating; 2])>,
+}
+
+impl StageMemo {
+    /// Whether the memo's meshes are those `inputs` prepare and its ratings took `k_v`.
+    fn fits(&self, inputs: &[PairInput; 2], k_v: PlanetaryKv) -> bool {
+        self.k_v == k_v
+            && self.meshes.is_some()
+            && self.keys.as_ref().is_some_and(|k| k.iter().zip(inputs).all(|(k, p)| k.matches(Method::default(), p)))
+    }
 }
 
 /// [`rate`], keeping what [`rate_at_life`] takes to rate the stage again at other hours.
@@ -264,8 +276,11 @@ pub fn rate_kept(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> (StageR
 /// load cycles, so each load point is rated again at its new cycles
 /// ([`PreparedMesh::rate_at_cycles`]: the life factors, permissible stresses and safeties)
 /// rather than from its loads. A load point whose force, speed or K_A is not the memo's is
-/// rated afresh (a memo of another design is still answered right, only slower); the memo's
-/// meshes are taken as they are, so the gear set, materials and settings must be the memo's.
+/// rated afresh, and a memo whose meshes are not those of `d` and `g` (another gear set,
+/// material, lubricant, setting or override: their inputs less the load are compared whole, as
+/// the sweep's reuse compares a prepared mesh's) or whose ratings took another
+/// `rating.planetary_k_v` is not taken at all: a memo of another design is still answered
+/// right, only slower.
 pub fn rate_at_life(d: &Design, g: &GearSet, couplings: &[CaseCoupling], memo: &StageMemo) -> StageRating {
     rate_with(d, g, couplings, Some(memo), None)
 }
@@ -281,9 +296,11 @@ fn rate_with(
     let r = &d.rating;
     let n_p = f64::from(g.planets);
     let none = crate::rating::Overrides::new();
-    // The memo's meshes, read where they are (a prepared mesh is a few kB), else our own.
-    let memo_meshes = from.and_then(|m| m.meshes.as_ref());
+    // The memo, once its meshes are known to be this design's (at the first load point).
+    let mut from = from;
+    let mut checked = false;
     let mut prepared: Option<[PreparedMesh; 2]> = None;
+    let mut prepared_keys: Option<[crate::rating::reuse::PairKey; 2]> = None;
     let mut point = 0usize;
     let mut resonance: [Option<MeshResonance>; 2] = [None, None];
     let mut rows: Vec<RatingRow> = Vec::with_capacity(8 * couplings.len());
@@ -321,11 +338,23 @@ fn rate_with(
             }
             let loads = stage_loads(r.application_factor, f_t, &sp, [cyc_sun, cyc_planet, cyc_ring]);
             // The meshes are prepared once, at the first load case: nothing of them but the
-            // loads changes from one case to the next.
-            let meshes = match memo_meshes {
+            // loads changes from one case to the next. A memo's are taken only when they are
+            // what this design's inputs prepare.
+            let inputs = || pair_inputs(d, g, [cyc_sun, cyc_planet, cyc_ring], f_t, &sp, &none);
+            if !checked {
+                checked = true;
+                from = from.filter(|m| m.fits(&inputs(), r.planetary_k_v));
+            }
+            let meshes = match from.and_then(|m| m.meshes.as_ref()) {
+                // Read where they are (a prepared mesh is a few kB).
                 Some(m) => m,
                 None => prepared.get_or_insert_with(|| {
-                    let [sp_in, pr_in] = pair_inputs(d, g, [cyc_sun, cyc_planet, cyc_ring], f_t, &sp, &none);
+                    let ins = inputs();
+                    if keep.is_some() {
+                        prepared_keys =
+                            Some(ins.each_ref().map(|p| crate::rating::reuse::PairKey::of(Method::default(), p)));
+                    }
+                    let [sp_in, pr_in] = ins;
                     [Method::default().prepare(&sp_in), Method::default().prepare(&pr_in)]
                 }),
             };
@@ -333,14 +362,15 @@ fn rate_with(
             let prior = from.and_then(|m| m.points.get(point)).filter(|(l, _)| same_but_cycles(l, &loads));
             point += 1;
             // Read in place: a pair rating is large, and each move of it is a copy.
-            let rated = match prior {
-                Some((_, pr)) => {
+            let again = prior.and_then(|(_, pr)| {
+                let sun_planet = meshes[0].rate_at_cycles(&pr[0], loads[0].load_cycles)?;
+                Some([sun_planet, meshes[1].rate_at_cycles(&pr[1], loads[1].load_cycles)?])
+            });
+            let rated = match again {
+                Some(rated) => {
                     #[cfg(test)]
                     AGAIN.with(|n| n.set(n.get() + 1));
-                    [
-                        meshes[0].rate_at_cycles(&pr[0], loads[0].load_cycles),
-                        meshes[1].rate_at_cycles(&pr[1], loads[1].load_cycles),
-                    ]
+                    rated
                 }
                 None => rate_prepared(meshes, &loads, r.planetary_k_v),
             };
@@ -354,7 +384,8 @@ fn rate_with(
         }
     }
     if let Some(m) = keep {
-        m.meshes = prepared.or_else(|| memo_meshes.cloned());
+        // Kept from a fresh rating only (rate_kept): a rating from a memo keeps nothing.
+        (m.meshes, m.keys, m.k_v) = (prepared, prepared_keys, r.planetary_k_v);
     }
     let governing = governing(&rows);
     let mut notes = within_mesh(notes);
@@ -790,6 +821,36 @@ mod tests {
         let before = AGAIN.with(|n| n.get());
         assert!(format!("{:?}", rate_at_life(&e, g, c, &memo)) == format!("{:?}", rate(&e, g, c)));
         assert_eq!(AGAIN.with(|n| n.get()), before, "no load point of other loads is taken from the memo");
+        // Nor a memo of other meshes or another K_v rule (review-11 R1: the memo's prepared
+        // meshes were taken whatever the design): another ring material, another lubricant
+        // viscosity, another accuracy grade, the other K_v rule, each at other hours, are rated
+        // as rated afresh, with no point from the memo.
+        let mut others = Vec::new();
+        let mut e = a.design.clone();
+        e.materials.ring.sigma_flim_mpa[1] *= 0.9;
+        others.push(("ring material", e));
+        let mut e = a.design.clone();
+        e.rating.lubricant_viscosity_40c_mm2_s *= 1.5;
+        others.push(("viscosity", e));
+        let mut e = a.design.clone();
+        e.rating.accuracy_grades[1] += 1;
+        others.push(("accuracy grade", e));
+        let mut e = a.design.clone();
+        e.rating.planetary_k_v = match e.rating.planetary_k_v {
+            PlanetaryKv::PerMesh => PlanetaryKv::LargerOfMeshes,
+            PlanetaryKv::LargerOfMeshes => PlanetaryKv::PerMesh,
+        };
+        others.push(("K_v rule", e));
+        for (what, mut e) in others {
+            e.rating.life_h = 4500.0;
+            let want = format!("{:?}", rate(&e, g, c));
+            let before = AGAIN.with(|n| n.get());
+            assert!(format!("{:?}", rate_at_life(&e, g, c, &memo)) == want, "{what}");
+            assert_eq!(AGAIN.with(|n| n.get()), before, "{what}: no point taken from a memo of other meshes");
+            let mut same = a.design.clone();
+            same.rating.life_h = 4500.0;
+            assert!(want != format!("{:?}", rate(&same, g, c)), "{what} changes the rating");
+        }
     }
 
     #[test]

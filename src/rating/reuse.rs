@@ -163,7 +163,7 @@ impl crate::finite::Finite for super::scuffing::ScuffingResult {
 
 /// What a mesh's preparation reads of one gear's input: [`super::GearInput`] without its
 /// load cycles, owned.
-#[derive(PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 struct GearKey {
     gear: crate::gears::mesh::CutGear,
     material: super::materials::Material,
@@ -228,7 +228,7 @@ impl GearKey {
 
 /// What [`super::Method::prepare`] reads of a pair's input: [`super::PairInput`] without its
 /// load case ([`super::PairInput::load`]), owned.
-#[derive(PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub(crate) struct PairKey {
     method: super::Method,
     gears: [GearKey; 2],

@@ -335,9 +335,13 @@ impl Mesh {
     /// [`crate::rating::PreparedMesh::rate_at_cycles`]): the mesh's factors and notes, the
     /// stresses and the notes a caller added after are the prior's; each gear's permissible
     /// stresses are found again by the same steps as in a fresh rating.
-    pub fn rate_at_cycles(&self, prior: &PairRating, cycles: [f64; 2]) -> PairRating {
+    /// `None` when `prior` is not as [`Self::rate`] made it (see [`crate::rating::Again`]).
+    pub fn rate_at_cycles(&self, prior: &PairRating, cycles: [f64; 2]) -> Option<PairRating> {
         let a = prior.again;
         let (mesh_end, gear_end) = (a.mesh_notes as usize, a.gear_notes_end as usize);
+        if !a.rerate || mesh_end > gear_end || gear_end > prior.notes.len() {
+            return None;
+        }
         let mut notes = Vec::with_capacity(prior.notes.len());
         notes.extend_from_slice(&prior.notes[..mesh_end]);
         // Built where the caller receives it, and changed in place (a rating is 1.9 kB).
@@ -368,7 +372,7 @@ impl Mesh {
         // 10^10 cycles has one).
         again.again.gear_notes_end = again.notes.len() as u32;
         again.notes.extend_from_slice(&prior.notes[gear_end..]);
-        again
+        Some(again)
     }
 
     /// [`Mesh::rate`] into `out`, whose factors are empty.
@@ -393,8 +397,12 @@ impl Mesh {
             self.rate_gear(i, &mesh, load, &mut out.gears[i], &mut out.notes);
         }
         // A rating has a few dozen notes at most (each a different limit or method).
-        out.again =
-            Again { mesh_notes: mesh_notes as u32, gear_notes_end: out.notes.len() as u32, z_lvr: mesh.pitting.z_lvr };
+        out.again = Again {
+            mesh_notes: mesh_notes as u32,
+            gear_notes_end: out.notes.len() as u32,
+            z_lvr: mesh.pitting.z_lvr,
+            rerate: true,
+        };
     }
 
     /// One gear's contact and bending at this load case, into `out`.
@@ -542,6 +550,29 @@ mod tests {
     ];
 
     #[test]
+    fn a_rating_not_as_the_mesh_made_it_is_not_rated_again() {
+        // review-11 R2: rate_at_cycles sliced the prior's notes at its recorded ends and took its
+        // gears in the mesh's order, whatever the prior was. A rating with its gears' roles
+        // exchanged (gear_pair::rate clears `rerate`), one with notes cut and one never made by
+        // a mesh (default parts, Z_L Z_v Z_R = 0) are refused instead of rated wrong or panicking.
+        let mesh = Method::default().prepare(&spur_18_37(&[]));
+        let load = PairLoad { f_t_n: 4200.0, n1_rpm: 2100.0, k_a: 1.1, load_cycles: [3e11, 2e10] };
+        let prior = mesh.rate(&load);
+        assert!(
+            prior.again.rerate && prior.notes.len() as u32 == prior.again.gear_notes_end && !prior.notes.is_empty()
+        );
+        assert!(mesh.rate_at_cycles(&prior, [1e8, 1e8]).is_some());
+        let mut exchanged = prior.clone();
+        exchanged.again.rerate = false;
+        assert!(mesh.rate_at_cycles(&exchanged, [1e8, 1e8]).is_none());
+        let mut cut = prior.clone();
+        cut.notes.pop();
+        assert!(mesh.rate_at_cycles(&cut, [1e8, 1e8]).is_none());
+        let never = crate::rating::PairRating { again: Default::default(), ..prior };
+        assert!(mesh.rate_at_cycles(&never, [1e8, 1e8]).is_none());
+    }
+
+    #[test]
     fn a_rating_at_other_cycles_is_the_fresh_rating_at_those_cycles() {
         use crate::design::BeyondEndurance;
         use crate::rating::Overrides;
@@ -577,11 +608,11 @@ mod tests {
                     for prior_at in [[1e8, 1e8], [3e11, 2e10]] {
                         let prior = fresh(prior_at);
                         for c in CYCLES {
-                            let again = mesh.rate_at_cycles(&prior, c);
+                            let again = mesh.rate_at_cycles(&prior, c).unwrap();
                             let want = fresh(c);
                             assert_eq!(format!("{again:?}"), format!("{want:?}"), "{m1}/{m2} {given} {beyond:?} {c:?}");
                             // Once more from that rating, at the prior's cycles.
-                            let back = mesh.rate_at_cycles(&again, prior_at);
+                            let back = mesh.rate_at_cycles(&again, prior_at).unwrap();
                             assert_eq!(format!("{back:?}"), format!("{prior:?}"), "{m1}/{m2} {given} {beyond:?} {c:?}");
                             if c != prior_at {
                                 // The cycles matter: the comparison is not of the prior with itself.
