@@ -434,8 +434,10 @@ impl PreparedMesh {
     /// ISO 6336-2:2006 and ISO 6336-3:2006 clause 10, hence the permissible stresses and the
     /// safeties; the stresses, the load factors and the mesh's notes are the prior's. A sweep of
     /// the life hours (`rating.life_h`) takes this instead of rating each load case again.
-    /// `None` when `prior` is not such a rating (made otherwise than by [`PreparedMesh::rate`],
-    /// or rated with its gears exchanged, or its notes cut), whose parts cannot be found again.
+    /// `None` when `prior`'s record of its parts says it is not such a rating: not made by
+    /// [`PreparedMesh::rate`], rated by `gear_pair::rate` with its gears exchanged, or with
+    /// fewer notes than it was made with. A caller that reorders a rating's public `gears` or
+    /// `notes` in another way is not detected: rate again only a rating as it was returned.
     pub fn rate_at_cycles(&self, prior: &PairRating, load_cycles: [f64; 2]) -> Option<PairRating> {
         match &self.0 {
             Prepared::Iso6336_2006B(m) => m.rate_at_cycles(prior, load_cycles),

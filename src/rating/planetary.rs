@@ -270,9 +270,9 @@ pub fn rate_kept(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> (StageR
     (r, memo)
 }
 
-/// What [`rate`] returns for `d`, bit for bit, from `memo`, kept by [`rate_kept`] of a design
-/// that differs from `d` at most in the hours of its load cases (`rating.life_h`, the load
-/// cases' `life_share_pct`), with the same gear set and couplings: the hours change only the
+/// What [`rate`] returns for `d`, bit for bit, from `memo`, kept by [`rate_kept`]: fastest when
+/// the memo's design differs from `d` at most in the hours of its load cases (`rating.life_h`,
+/// the load cases' `life_share_pct`), with the same gear set and couplings: the hours change only the
 /// load cycles, so each load point is rated again at its new cycles
 /// ([`PreparedMesh::rate_at_cycles`]: the life factors, permissible stresses and safeties)
 /// rather than from its loads. A load point whose force, speed or K_A is not the memo's is

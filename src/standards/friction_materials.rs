@@ -127,7 +127,8 @@ pub struct FrictionFileError(pub Vec<String>);
 
 /// Parses a friction material file shown as `file`. An unknown `lubrication` is named with its
 /// key and the values allowed (`file: material[1].lubrication = "damp": allowed "dry", "wet"`),
-/// every one at once; any other problem is the toml crate's, prefixed by the file.
+/// every one at once, and so is a number that is not finite (`material[0].mu_dynamic = nan:
+/// allowed a finite number`); any other problem is the toml crate's, prefixed by the file.
 pub fn parse(file: &str, text: &str) -> Result<Vec<FrictionMaterial>, FrictionFileError> {
     let fail = |e: toml::de::Error| FrictionFileError(vec![format!("{file}: {}", e.to_string().trim_end())]);
     let table: toml::Table = toml::from_str(text).map_err(fail)?;
