@@ -40,56 +40,70 @@ fn main() {
         println!("cargo::rerun-if-changed={path}");
     }
     println!("cargo::rustc-cfg=bundled_tables");
-    let others = other_tables();
     let read = |path: &str| {
         std::fs::read_to_string(path).unwrap_or_else(|e| {
             eprintln!("{path}: cannot read the bundled table: {e}");
             std::process::exit(1)
         })
     };
-    let din = fit_tables::parse_din3967(DIN3967, &read(DIN3967));
-    let iso = fit_tables::parse_iso286(ISO286, &read(ISO286));
-    let (din, iso) = match (din, iso) {
-        (Ok(din), Ok(iso)) => (din, iso),
-        (din, iso) => {
-            for e in [din.err().map(|e| e.to_string()), iso.err().map(|e| e.to_string())].into_iter().flatten() {
-                eprintln!("{e}");
-            }
-            for e in others {
-                eprintln!("{e}");
-            }
-            std::process::exit(1)
-        }
-    };
-    if !others.is_empty() {
-        for e in others {
+    // Each bundled table read once by its strict reader; every problem of every table is
+    // printed before the build stops.
+    let mut problems = Vec::new();
+    let din = take(fit_tables::parse_din3967(DIN3967, &read(DIN3967)), "", &mut problems);
+    let iso = take(fit_tables::parse_iso286(ISO286, &read(ISO286)), "", &mut problems);
+    let modules = take(
+        tables::parse_module_series("standards/module_series.toml", tables::MODULE_SERIES_TOML),
+        "",
+        &mut problems,
+    );
+    let tooth_form =
+        take(tables::parse_tooth_form("standards/tooth_form_factor.toml", tables::TOOTH_FORM_TOML), "", &mut problems);
+    let fuzzy = take(tables::parse_fuzzy_pid("standards/fuzzy_pid.toml", tables::FUZZY_PID_TOML), "", &mut problems);
+    let preferred = take(
+        tables::parse_preferred_numbers("standards/preferred_numbers.toml", tables::PREFERRED_NUMBERS_TOML),
+        "",
+        &mut problems,
+    );
+    let friction = take(
+        friction_materials::parse("standards/friction_materials.toml", friction_materials::FRICTION_TOML),
+        "",
+        &mut problems,
+    );
+    let materials =
+        take(gear_materials::parse(gear_materials::MATERIALS_TOML), "standards/materials.toml: ", &mut problems);
+    let clutch = take(
+        catalogues::parse_catalogue(catalogues::CLUTCH_CATALOGUE_TOML),
+        "standards/catalogues/em_clutches_generic.toml: ",
+        &mut problems,
+    );
+    let brake = take(
+        catalogues::parse_catalogue(catalogues::BRAKE_CATALOGUE_TOML),
+        "standards/catalogues/em_brakes_generic.toml: ",
+        &mut problems,
+    );
+    let (
+        Some(din),
+        Some(iso),
+        Some(modules),
+        Some(tooth_form),
+        Some(fuzzy),
+        Some(preferred),
+        Some(friction),
+        Some(materials),
+        Some(clutch),
+        Some(brake),
+    ) = (din, iso, modules, tooth_form, fuzzy, preferred, friction, materials, clutch, brake)
+    else {
+        for e in problems {
             eprintln!("{e}");
         }
         std::process::exit(1)
-    }
+    };
     let mut out = String::from("// Written by build.rs from standards/din3967.toml and standards/iso286.toml.\n");
     din3967(&mut out, &din);
     iso286(&mut out, &iso);
     let Some(dir) = std::env::var_os("OUT_DIR") else {
         eprintln!("build.rs: cargo sets no OUT_DIR");
-        std::process::exit(1)
-    };
-    let materials = gear_materials::parse(gear_materials::MATERIALS_TOML).unwrap_or_default();
-    let clutch = catalogues::parse_catalogue(catalogues::CLUTCH_CATALOGUE_TOML);
-    let brake = catalogues::parse_catalogue(catalogues::BRAKE_CATALOGUE_TOML);
-    let (Ok(clutch), Ok(brake)) = (clutch, brake) else {
-        // other_tables() above has reported and stopped on either.
-        std::process::exit(1)
-    };
-    // other_tables() above has reported and stopped on any of these.
-    let friction = friction_materials::parse("standards/friction_materials.toml", friction_materials::FRICTION_TOML);
-    let modules = tables::parse_module_series("standards/module_series.toml", tables::MODULE_SERIES_TOML);
-    let tooth_form = tables::parse_tooth_form("standards/tooth_form_factor.toml", tables::TOOTH_FORM_TOML);
-    let fuzzy = tables::parse_fuzzy_pid("standards/fuzzy_pid.toml", tables::FUZZY_PID_TOML);
-    let preferred = tables::parse_preferred_numbers("standards/preferred_numbers.toml", tables::PREFERRED_NUMBERS_TOML);
-    let (Ok(friction), Ok(modules), Ok(tooth_form), Ok(fuzzy), Ok(preferred)) =
-        (friction, modules, tooth_form, fuzzy, preferred)
-    else {
         std::process::exit(1)
     };
     for (name, text) in [
@@ -260,48 +274,10 @@ fn preferred_rust(p: &tables::PreferredNumbers) -> String {
     )
 }
 
-/// Every other bundled table read with the reader the program uses: the problems, each with its
-/// file.
-fn other_tables() -> Vec<String> {
-    let mut out = Vec::new();
-    let mut keep = |r: Result<(), String>| out.extend(r.err());
-    keep(
-        tables::parse_module_series("standards/module_series.toml", tables::MODULE_SERIES_TOML)
-            .map(drop)
-            .map_err(|e| e.to_string()),
-    );
-    keep(
-        tables::parse_tooth_form("standards/tooth_form_factor.toml", tables::TOOTH_FORM_TOML)
-            .map(drop)
-            .map_err(|e| e.to_string()),
-    );
-    keep(
-        tables::parse_fuzzy_pid("standards/fuzzy_pid.toml", tables::FUZZY_PID_TOML)
-            .map(drop)
-            .map_err(|e| e.to_string()),
-    );
-    keep(
-        tables::parse_preferred_numbers("standards/preferred_numbers.toml", tables::PREFERRED_NUMBERS_TOML)
-            .map(drop)
-            .map_err(|e| e.to_string()),
-    );
-    keep(
-        friction_materials::parse("standards/friction_materials.toml", friction_materials::FRICTION_TOML)
-            .map(drop)
-            .map_err(|e| e.to_string()),
-    );
-    keep(
-        gear_materials::parse(gear_materials::MATERIALS_TOML)
-            .map(drop)
-            .map_err(|e| format!("standards/materials.toml: {e}")),
-    );
-    for (path, text) in [
-        ("standards/catalogues/em_clutches_generic.toml", catalogues::CLUTCH_CATALOGUE_TOML),
-        ("standards/catalogues/em_brakes_generic.toml", catalogues::BRAKE_CATALOGUE_TOML),
-    ] {
-        keep(catalogues::parse_catalogue(text).map(drop).map_err(|e| format!("{path}: {e}")));
-    }
-    out
+/// The table `r` read, or `None` with its problem kept in `problems` (after `prefix`, where the
+/// reader's own message does not name the file).
+fn take<T, E: std::fmt::Display>(r: Result<T, E>, prefix: &str, problems: &mut Vec<String>) -> Option<T> {
+    r.map_err(|e| problems.push(format!("{prefix}{e}"))).ok()
 }
 
 /// `Cow::Borrowed("…")`: `{:?}` writes a valid Rust string literal.
