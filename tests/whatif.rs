@@ -482,7 +482,7 @@ fn a_broken_catalogue_is_named_with_its_cause_in_the_sweep() {
     let bad = fails.iter().find(|f| f["values"][0] == "bad.toml").expect("bad.toml fails");
     assert_eq!(
         bad["reason"],
-        "invalid design: ngw.toml: clutch_1.catalogue = \"bad.toml\": bad.toml: size \"G-1.25\": every rating must be a number > 0"
+        "invalid design: ngw.toml: clutch_1.catalogue = \"bad.toml\": bad.toml: size \"G-1.25\": dynamic_torque_nm = -12.5: allowed a finite number > 0"
     );
     // The good catalogue reads: whatever its variant's verdict, its reason is not a read error.
     assert!(

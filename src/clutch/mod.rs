@@ -634,8 +634,19 @@ mod tests {
         );
         let bad = "source = \"x\"\nkind = \"em_brake\"\n[[size]]\nsize = \"S\"\ndynamic_torque_nm = 0.0\nstatic_torque_nm = 1.0\nouter_diameter_mm = 1.0\nlength_mm = 1.0\nmax_speed_rpm = 1.0\ninertia_kgm2 = 0.0\nenergy_per_engagement_j = 1.0\nenergy_per_hour_j = 1.0\n";
         let e = parse_catalogue(bad).unwrap_err();
-        assert_eq!(e, CatalogueError::BadRating("S".into()));
-        assert_eq!(e.to_string(), "size \"S\": every rating must be a number > 0");
+        assert!(matches!(e, CatalogueError::BadRatings(_)));
+        assert_eq!(e.to_string(), "size \"S\": dynamic_torque_nm = 0: allowed a finite number > 0");
+        // Every problem at once, each by its key and value; a zero inertia is allowed, a
+        // non-finite one is not (build.rs writes the bundled rows as Rust, where NaN is no
+        // literal).
+        let worse =
+            bad.replace("inertia_kgm2 = 0.0", "inertia_kgm2 = nan").replace("length_mm = 1.0", "length_mm = -inf");
+        assert_eq!(
+            parse_catalogue(&worse).unwrap_err().to_string(),
+            "size \"S\": dynamic_torque_nm = 0: allowed a finite number > 0\n\
+             size \"S\": length_mm = -inf: allowed a finite number > 0\n\
+             size \"S\": inertia_kgm2 = nan: allowed a finite number >= 0"
+        );
         assert!(matches!(parse_catalogue("nonsense"), Err(CatalogueError::Format(_))));
     }
 

@@ -68,9 +68,10 @@ pub enum CatalogueError {
     /// No sizes.
     #[error("the catalogue lists no [[size]]")]
     Empty,
-    /// A size with a rating that is not a positive number.
-    #[error("size \"{0}\": every rating must be a number > 0")]
-    BadRating(String),
+    /// Ratings out of their range: every one, a line each (`size "S": dynamic_torque_nm = 0:
+    /// allowed a finite number > 0`).
+    #[error("{}", .0.join("\n"))]
+    BadRatings(Vec<String>),
 }
 
 /// Parses a catalogue; every size must have positive ratings.
@@ -80,19 +81,44 @@ pub fn parse_catalogue(text: &str) -> Result<Catalogue, CatalogueError> {
     if c.size.is_empty() {
         return Err(CatalogueError::Empty);
     }
+    let mut problems = Vec::new();
     for s in &c.size {
-        let v = [
-            s.dynamic_torque_nm,
-            s.static_torque_nm,
-            s.outer_diameter_mm,
-            s.length_mm,
-            s.max_speed_rpm,
-            s.energy_per_engagement_j,
-            s.energy_per_hour_j,
+        let positive = [
+            ("dynamic_torque_nm", s.dynamic_torque_nm),
+            ("static_torque_nm", s.static_torque_nm),
+            ("outer_diameter_mm", s.outer_diameter_mm),
+            ("length_mm", s.length_mm),
+            ("max_speed_rpm", s.max_speed_rpm),
+            ("energy_per_engagement_j", s.energy_per_engagement_j),
+            ("energy_per_hour_j", s.energy_per_hour_j),
         ];
-        if v.iter().any(|x| !(x.is_finite() && *x > 0.0)) || s.inertia_kgm2 < 0.0 {
-            return Err(CatalogueError::BadRating(s.size.clone()));
+        let bad = positive
+            .iter()
+            .filter(|(_, x)| !(x.is_finite() && *x > 0.0))
+            .map(|(key, x)| (*key, *x, "a finite number > 0"))
+            .chain(
+                // The inertia may be zero (not given by the maker), never negative or non-finite
+                // (build.rs could not write it as a Rust literal).
+                (!(s.inertia_kgm2.is_finite() && s.inertia_kgm2 >= 0.0)).then_some((
+                    "inertia_kgm2",
+                    s.inertia_kgm2,
+                    "a finite number >= 0",
+                )),
+            );
+        for (key, x, allowed) in bad {
+            // TOML's spelling of a non-finite value, as the file has it.
+            let x = if x.is_nan() {
+                "nan".to_string()
+            } else if x.is_infinite() {
+                (if x > 0.0 { "inf" } else { "-inf" }).to_string()
+            } else {
+                x.to_string()
+            };
+            problems.push(format!("size \"{}\": {key} = {x}: allowed {allowed}", s.size));
         }
+    }
+    if !problems.is_empty() {
+        return Err(CatalogueError::BadRatings(problems));
     }
     Ok(c)
 }
