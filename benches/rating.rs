@@ -10,10 +10,11 @@
 //! 20 000 ratings each, on one core. Cases: `full-override`, `full-plain`,
 //! `further-override`, `further-plain` (`cargo bench --bench rating -- further` runs these two),
 //! and `cycles-override`, `cycles-plain`: the further load case at a quarter of its cycles from
-//! its rating (`PreparedMesh::rate_at_cycles`, a sweep of the life hours), beside
+//! its rating (`PreparedMesh::rate_at_cycles`, library API the pipeline does not call), beside
 //! `fewer-plain`, the same load case at those cycles rated afresh; `stage-fresh` and
 //! `stage-again`: the designs/ngw-study.toml stage at 1.5 times its hours, rated afresh and from
-//! its rating at its own hours (`planetary::rate_at_life`), as a sweep of `rating.life_h` does.
+//! its rating at its own hours (`planetary::rate_at_life`; the stage afresh here prepares its
+//! meshes again, which a sweep reuses, so the sweep would gain far less: README "Speed").
 //!
 //! For instruction counts, run one case a given number of times under callgrind and take the
 //! difference of two counts (the set-up is the same in both):
