@@ -48,6 +48,8 @@ pub const TOP_SECTIONS: &[&str] = &[
     "control",
     "manoeuvres",
     "manufacturing",
+    "scuffing",
+    "efficiency",
     "duty",
 ];
 
@@ -232,6 +234,12 @@ fn reread(root: &Section, again: &Reread, d: &mut Design) -> bool {
     if has("manufacturing") {
         d.manufacturing = manufacturing::read(&root.table("manufacturing"), &["sun", "planet", "ring"]);
     }
+    if has("scuffing") {
+        d.scuffing = super::scuffing::read(&root.table("scuffing"));
+    }
+    if has("efficiency") {
+        d.efficiency = super::efficiency::read(&root.table("efficiency"));
+    }
     if has("duty") {
         take(read_duty(root, &d.load_cases, &d.rating, d.simulation.as_ref()).map(|x| d.duty = x));
     }
@@ -309,6 +317,9 @@ mod tests {
             ("terrain", "friction_coefficient", toml::Value::Float(0.8)),
             ("control", "slip_desired", toml::Value::Float(0.2)),
             ("manufacturing", "center_distance_tolerance", toml::Value::String("js7".into())),
+            // Not re-read before (a sweep of either kept the base's value).
+            ("scuffing", "fzg_load_stage", toml::Value::Integer(13)),
+            ("efficiency", "friction_coefficient", toml::Value::Float(0.06)),
         ];
         for (section, key, value) in edits {
             let mut whole_table = base_table.clone();

@@ -1223,6 +1223,45 @@ mod tests {
     }
 
     #[test]
+    fn a_swept_scuffing_or_efficiency_key_is_read_in_each_variant() {
+        // [scuffing] and [efficiency] were not among the sections a variant re-reads: every
+        // variant took the base file's value, so a sweep of the oil's FZG load stage passed
+        // every variant. Each variant's pass and reason equal those of the design read whole
+        // with its value.
+        let _one = SWEEPS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let dir = root.join("designs");
+        let text = std::fs::read_to_string(dir.join("ngw-study.toml")).unwrap();
+        let base = design::parse_toml("ngw-study.toml", &text).unwrap();
+        for vary in ["scuffing.fzg_load_stage=12,13,14", "efficiency.friction_coefficient=0.03,0.3"] {
+            let variation = parse_variation(vary).unwrap();
+            let sweep = run(SweepSpec {
+                path: "ngw-study.toml",
+                base: &base,
+                dir: &dir,
+                variations: vec![variation.clone()],
+                objective: Objective::MinMass,
+                keep: 5,
+                max_variants: 100,
+                progress: false,
+                shard: None,
+            })
+            .unwrap();
+            let mut fresh_passed = 0;
+            for (i, value) in variation.values.iter().enumerate() {
+                let mut t = base.clone();
+                set_key(&mut t, &variation.key, value.to_toml()).unwrap();
+                let a = analyse(design::from_table("ngw-study.toml", &t, &dir).unwrap());
+                let got = sweep.top.iter().chain(&sweep.failures).find(|o| o.index == i).unwrap();
+                assert_eq!(got.pass, a.pass(), "{vary}: variant {i}");
+                assert_eq!(got.reason, outcome(i, Vec::new(), &a).reason, "{vary}: variant {i}");
+                fresh_passed += usize::from(a.pass());
+            }
+            assert_eq!(sweep.passed, fresh_passed, "{vary}");
+        }
+    }
+
+    #[test]
     fn ranges_and_lists() {
         let v = parse_variation("planetary.target_ratio=5.5..7.5:0.05").unwrap();
         // (7.5 − 5.5)/0.05 + 1 = 41 values, the last exactly 7.5.
