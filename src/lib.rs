@@ -117,6 +117,14 @@ pub fn sun_load(couplings: &[CaseCoupling]) -> SunLoad {
     best
 }
 
+/// The top-level design sections the load cases, R0, the couplings and the device torques are
+/// computed from (`vehicle::steering::load_cases` and `r0_m`, `vehicle::coupling::couple` and
+/// `devices`): a sweep that re-reads none of them has the base design's in every variant (the
+/// sweep's audit takes their verdict once). A test changes a key of every other section and
+/// finds them unchanged.
+pub const CASES_READ: &[&str] =
+    &["vehicle", "propulsion_motor", "steering_motor", "coupling", "model", "load_cases", "planetary"];
+
 /// The tooth-count search of `coupler-design teeth`: load cases and coupling give the sun load,
 /// then every candidate is sized and judged.
 pub fn teeth_search(design: &Design) -> GearStage {

@@ -252,6 +252,65 @@ fn reread(root: &Section, again: &Reread, d: &mut Design) -> bool {
     ok
 }
 
+/// Whether every number of the sections `again` re-reads is finite in `d`, a design that
+/// [`from_table_partial`] made from a base (issue 14: the sweep's audit walks the base once and,
+/// for each variant, only what the variant re-read). Each section names the fields [`reread`]
+/// writes; every field of [`Design`] is named here, so that a field added fails to compile
+/// until it is placed. A name outside [`TOP_SECTIONS`] re-reads nothing.
+pub fn reread_is_finite(d: &Design, again: &Reread) -> bool {
+    use crate::finite::walk_is_finite as walk;
+    let Design {
+        name: _,
+        description: _,
+        vehicle,
+        propulsion_motor,
+        steering_motor,
+        coupling,
+        model,
+        load_cases,
+        planetary,
+        basic_rack,
+        module_sizing,
+        materials,
+        rating,
+        clutch_1,
+        clutch_2,
+        brake_1,
+        simulation,
+        load_cases_from: _,
+        duty,
+        manufacturing,
+        scuffing,
+        efficiency,
+        defaulted: _,
+        notes: _,
+    } = d;
+    again.sections().all(|s| match s {
+        "design" => true,
+        "vehicle" => walk(vehicle),
+        "propulsion_motor" => walk(propulsion_motor),
+        "steering_motor" => walk(steering_motor),
+        "coupling" => walk(coupling),
+        "model" => walk(model),
+        "load_cases" => walk(load_cases),
+        "planetary" => walk(planetary),
+        "basic_rack" => walk(basic_rack),
+        "module_sizing" => walk(module_sizing),
+        "materials" => walk(materials),
+        "rating" => walk(rating),
+        "clutch_1" => walk(clutch_1),
+        "clutch_2" => walk(clutch_2),
+        "brake_1" => walk(brake_1),
+        "simulation" | "terrain" | "control" | "manoeuvres" => walk(simulation),
+        "manufacturing" => walk(manufacturing),
+        "scuffing" => walk(scuffing),
+        "efficiency" => walk(efficiency),
+        "duty" => walk(duty),
+        // A section added to TOP_SECTIONS and not placed here is walked whole.
+        _ => walk(d),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -282,6 +341,33 @@ mod tests {
         assert_eq!(names(&Reread::of(&["duty"])), ["duty"]);
         let r = Reread::of(&["vehicle"]);
         assert!(r.key("load_cases[3].radius_m") && r.key("duty.life_h = 3000") && !r.key("rating.life_h"));
+    }
+
+    #[test]
+    fn a_re_read_section_is_audited_and_the_others_are_the_base_s() {
+        // A NaN in a re-read section is found; one in a section the variant takes from the
+        // base is not looked for (the base was walked whole once).
+        let (_, base, _) = ngw();
+        let again = Reread::of(&["rating"]);
+        assert_eq!(names(&again), ["rating", "duty"]);
+        assert!(reread_is_finite(&base, &again));
+        let mut d = base.clone();
+        d.rating.life_h = f64::NAN;
+        assert!(!reread_is_finite(&d, &again));
+        let mut d = base.clone();
+        d.duty.unloaded_h = f64::INFINITY;
+        assert!(!reread_is_finite(&d, &again));
+        let mut d = base.clone();
+        d.vehicle.mass_kg = f64::NAN;
+        assert!(reread_is_finite(&d, &again), "the vehicle is the base's");
+        assert!(!reread_is_finite(&d, &Reread::of(&["vehicle"])));
+        let mut d = base.clone();
+        d.load_cases[2].yaw_rate_rad_s = f64::NAN;
+        assert!(!reread_is_finite(&d, &Reread::of(&["vehicle"])), "load_cases is read against the vehicle");
+        assert!(reread_is_finite(&d, &Reread::of(&["load_cases_from"])), "a root key re-reads no section");
+        let mut d = base.clone();
+        d.scuffing.oil_temperature_c = Some(f64::NAN);
+        assert!(!reread_is_finite(&d, &Reread::of(&["scuffing"])));
     }
 
     fn ngw() -> (toml::Table, Design, std::path::PathBuf) {

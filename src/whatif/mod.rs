@@ -14,6 +14,7 @@ use crate::design::{self, Design};
 use crate::error::{DesignError, KeyError, ProblemKind, UsageError};
 use crate::{Analysis, analyse};
 
+mod audit;
 pub mod device;
 pub mod kinds;
 
@@ -736,6 +737,8 @@ struct Plan<'a> {
     variant_base: toml::Table,
     /// The variations in the sections the tooth-count search reads (`gears::teeth::READS`).
     search_keys: Vec<usize>,
+    /// What the audit of a variant may take from the base design (`audit::Rule`).
+    rule: audit::Rule,
 }
 
 impl<'a> Plan<'a> {
@@ -768,6 +771,7 @@ impl<'a> Plan<'a> {
             .filter(|k| design::partial::Reread::of(&[section(&variations[*k])]).any(crate::gears::teeth::READS))
             .collect();
         let variant_base = variant_table(&base, &changed);
+        let rule = audit::Rule::new(&base_design, design::partial::Reread::of(&changed));
         Ok(Plan {
             path,
             dir,
@@ -781,6 +785,7 @@ impl<'a> Plan<'a> {
             changed,
             variant_base,
             search_keys,
+            rule,
         })
     }
 
@@ -813,8 +818,9 @@ impl<'a> Plan<'a> {
     }
 
     /// Runs variant `i` quietly, reusing the tooth-count search of an earlier variant of this
-    /// worker when the search's inputs (its sections' varied values and the sun torque) agree.
-    fn run_variant(&self, i: usize, memos: &mut Memos) -> Outcome {
+    /// worker when the search's inputs (its sections' varied values and the sun torque) agree;
+    /// audited by what it computed (`audit`).
+    fn run_variant(&self, i: usize, memos: &mut Memos, known: &mut audit::Known) -> Outcome {
         let (picks, shown, d) = crate::with_quiet(|| self.design(i));
         let d = match d {
             Ok(d) => d,
@@ -824,14 +830,20 @@ impl<'a> Plan<'a> {
             }
         };
         let search: Vec<usize> = self.search_keys.iter().map(|k| picks[*k]).collect();
+        let mut used = None;
         // The outcome is taken where the analysis was made (an analysis is several kB: it is
         // not moved out of the closure); `outcome` writes its reason with `format!`, the same
         // text quiet or not.
         crate::with_quiet(|| {
             let a = crate::analyse_staged(d, |d, couplings| {
                 let key = (search, crate::sun_load(couplings).torque_nm.to_bits());
+                used = Some(key.clone());
                 crate::select_teeth_memo(d, couplings, memos.get(key, d))
             });
+            let sets = used.and_then(|key| memos.verdicts(&key));
+            if audit::first_walk(&self.rule, known, &a, sets) {
+                return outcome(i, shown, &a);
+            }
             match crate::audit_finite(self.path, &a) {
                 Ok(()) => outcome(i, shown, &a),
                 Err(e) => Outcome::failed(i, shown, format!("invalid results: {e}")),
@@ -858,6 +870,7 @@ impl<'a> Plan<'a> {
                         crate::rating::reuse::within(|| {
                             let mut acc = Acc::default();
                             let mut memos = Memos::default();
+                            let mut known = audit::Known::default();
                             loop {
                                 let j = next.fetch_add(1, Ordering::Relaxed);
                                 if j >= count {
@@ -871,7 +884,7 @@ impl<'a> Plan<'a> {
                                     if tests::PANIC_AT.load(Ordering::Relaxed) == i + 1 {
                                         panic!("injected by the test");
                                     }
-                                    self.run_variant(i, &mut memos)
+                                    self.run_variant(i, &mut memos, &mut known)
                                 }));
                                 match run {
                                     Ok(o) => acc.add(o, self.objective, self.keep),
@@ -879,6 +892,7 @@ impl<'a> Plan<'a> {
                                         acc.panics.push((i, panic_text(payload.as_ref())));
                                         // The memo may hold a half-made search.
                                         memos = Memos::default();
+                                        known = audit::Known::default();
                                         crate::rating::reuse::clear();
                                         crate::duty::stage::clear_reuse();
                                         crate::clutch::clear_reuse();
@@ -956,28 +970,37 @@ impl<'a> Plan<'a> {
 }
 
 /// A worker's reusable tooth-count searches, keyed by the values of the varied keys the search
-/// reads and the sun torque's bits; the few most recent are kept, so memory stays flat.
+/// reads and the sun torque's bits; the few most recent are kept, so memory stays flat. Each
+/// keeps the audit's verdicts of the sets it gave (`audit::SetVerdicts`).
 #[derive(Default)]
 struct Memos {
-    entries: std::collections::VecDeque<((Vec<usize>, u64), crate::gears::teeth::Memo)>,
+    entries: std::collections::VecDeque<(MemoKey, crate::gears::teeth::Memo, audit::SetVerdicts)>,
 }
+
+/// A search memo's key: the varied keys' values the search reads, the sun torque's bits.
+type MemoKey = (Vec<usize>, u64);
 
 impl Memos {
     /// How many searches a worker keeps.
     const KEPT: usize = 4;
 
-    fn get(&mut self, key: (Vec<usize>, u64), d: &Design) -> &mut crate::gears::teeth::Memo {
-        match self.entries.iter().position(|(k, _)| *k == key) {
+    fn get(&mut self, key: MemoKey, d: &Design) -> &mut crate::gears::teeth::Memo {
+        match self.entries.iter().position(|(k, _, _)| *k == key) {
             Some(at) => &mut self.entries[at].1,
             None => {
                 if self.entries.len() >= Self::KEPT {
                     self.entries.pop_front();
                 }
-                self.entries.push_back((key, crate::gears::teeth::Memo::new(d)));
+                self.entries.push_back((key, crate::gears::teeth::Memo::new(d), audit::SetVerdicts::default()));
                 let last = self.entries.len() - 1;
                 &mut self.entries[last].1
             }
         }
+    }
+
+    /// The set verdicts of the memo of `key`.
+    fn verdicts(&mut self, key: &MemoKey) -> Option<&mut audit::SetVerdicts> {
+        self.entries.iter_mut().find(|(k, _, _)| k == key).map(|(_, _, v)| v)
     }
 }
 

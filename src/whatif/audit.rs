@@ -1,0 +1,341 @@
+//! The finiteness audit of a sweep's variant (issue 14): the guarantee of
+//! [`crate::audit_finite`] (no NaN or infinity in any result; a non-finite one makes the
+//! variant invalid, naming the field), at the cost of what the variant computed rather than of
+//! the whole analysis. Its first walk takes each part of the [`Analysis`] the cheapest sure way:
+//!
+//! - the design: the base design is walked once, and a variant's only in the sections it
+//!   re-reads (`design::partial::reread_is_finite`), the others being the base's;
+//! - the load cases, R0, the couplings and the device torques, when the sweep re-reads none of
+//!   the sections they are computed from ([`crate::CASES_READ`]): every variant's are the base
+//!   design's, so the verdict of a worker's first variant stands for the rest;
+//! - the chosen set of a searched gear stage: its sizing and gear set come from the worker's
+//!   search memo, the same for every variant that reuses it, and carry the verdict they had when
+//!   first seen ([`SetVerdicts`]); the rest of the candidate (its rating margins, score) is
+//!   checked each time;
+//! - results that carry their own verdict (reused scuffing results, device results) or check
+//!   themselves without serde ([`crate::finite::Finite`]: the stage's rating rows, the duty, the
+//!   efficiency, the scuffing summary), and the rest by the serde walk.
+//!
+//! When the first walk finds something not finite, the whole analysis is audited as outside a
+//! sweep ([`crate::audit_finite`]), which names the field.
+
+use crate::Analysis;
+use crate::design::{self, Design};
+use crate::finite::{Finite, walk_is_finite};
+use crate::gears::stage::GearSet;
+use crate::gears::teeth::{Candidate, GearStage};
+
+/// What identifies a set within one search memo: its tooth counts, planets, module, helix angle,
+/// centre distance and profile shifts.
+pub(super) type SetKey = (design::Teeth, u32, f64, f64, f64, [f64; 3]);
+
+/// The set's key (see [`SetKey`]).
+pub(super) fn set_key(g: &GearSet) -> SetKey {
+    let x = [g.sun.profile_shift, g.planet.profile_shift, g.ring.profile_shift];
+    (g.teeth, g.planets, g.normal_module_mm, g.helix_angle_deg, g.center_distance_mm, x)
+}
+
+/// The verdicts of the chosen sets a search memo gave (sizing and gear set), by [`SetKey`]: the
+/// memo's sets are made once, from the memo's inputs, and every variant that reuses the memo
+/// gets the same set. The few most recent are kept.
+#[derive(Default)]
+pub(super) struct SetVerdicts {
+    kept: Vec<(SetKey, bool)>,
+}
+
+impl SetVerdicts {
+    /// How many sets' verdicts a memo keeps.
+    const KEPT: usize = 8;
+
+    /// Whether the chosen candidate's sizing and gear set are finite: the verdict of the first
+    /// time this memo gave the set, else walked.
+    fn of(&mut self, c: &Candidate) -> bool {
+        let walk = || walk_is_finite(&(&c.sizing, &c.gear_set));
+        let Some(key) = c.gear_set.as_ref().map(set_key) else { return walk() };
+        if let Some((_, v)) = self.kept.iter().find(|(k, _)| *k == key) {
+            return *v;
+        }
+        let v = walk();
+        if self.kept.len() >= Self::KEPT {
+            self.kept.remove(0);
+        }
+        self.kept.push((key, v));
+        v
+    }
+}
+
+/// What a sweep knows before its variants run, for their audit.
+pub(super) struct Rule {
+    /// The sections each variant re-reads.
+    pub reread: design::partial::Reread,
+    /// Whether every number of the base design is finite.
+    pub base_finite: bool,
+    /// Whether the load cases, R0, couplings and device torques are the base design's in every
+    /// variant (no section of [`crate::CASES_READ`] re-read, load cases from the file).
+    pub cases_constant: bool,
+}
+
+impl Rule {
+    /// The rule of a sweep of `base` whose variants re-read `reread`.
+    pub fn new(base: &Design, reread: design::partial::Reread) -> Rule {
+        let from_file = base.load_cases_from == design::LoadCasesFrom::File;
+        let cases_constant = from_file && !reread.any(crate::CASES_READ);
+        Rule { base_finite: from_file && walk_is_finite(base), cases_constant, reread }
+    }
+}
+
+/// A worker's verdicts of what its variants share.
+#[derive(Default)]
+pub(super) struct Known {
+    /// The verdict of the first variant's load cases, R0, couplings and device torques, when
+    /// [`Rule::cases_constant`].
+    cases: Option<bool>,
+}
+
+/// The audit's first walk over variant `a` (see the module's text): true when every number is
+/// finite. `sets` is the memo's set verdicts when the stage came from a search memo.
+pub(super) fn first_walk(rule: &Rule, known: &mut Known, a: &Analysis, sets: Option<&mut SetVerdicts>) -> bool {
+    let Analysis {
+        design,
+        r0_m,
+        load_cases,
+        couplings,
+        devices,
+        gear_stage,
+        rating,
+        device_results,
+        life,
+        drawings,
+        scuffing,
+        efficiency,
+        checks,
+        notes,
+        simulation_sizing,
+    } = a;
+    if design.load_cases_from != design::LoadCasesFrom::File {
+        // The simulation adds load cases to the design: walked whole.
+        return walk_is_finite(a);
+    }
+    let design_ok = rule.base_finite && design::partial::reread_is_finite(design, &rule.reread);
+    let cases =
+        || r0_m.is_finite() && walk_is_finite(load_cases) && walk_is_finite(couplings) && walk_is_finite(devices);
+    let cases_ok = match (rule.cases_constant, known.cases) {
+        (true, Some(v)) => v,
+        (true, None) => *known.cases.insert(cases()),
+        (false, _) => cases(),
+    };
+    design_ok
+        && cases_ok
+        && stage_is_finite(gear_stage, sets.filter(|_| design.planetary.teeth.is_none()))
+        && walk_is_finite(rating)
+        && walk_is_finite(device_results)
+        && walk_is_finite(life)
+        && walk_is_finite(drawings)
+        && scuffing.is_finite()
+        && efficiency.is_finite()
+        && checks.is_finite()
+        && notes.is_finite()
+        && walk_is_finite(simulation_sizing)
+}
+
+/// A gear stage: every number of its fields, the chosen set's sizing and gear set by the memo's
+/// verdict when `sets` is given (the stage came from a search memo).
+fn stage_is_finite(g: &GearStage, sets: Option<&mut SetVerdicts>) -> bool {
+    let GearStage {
+        sun_load,
+        candidates,
+        candidates_total: _,
+        feasible_total: _,
+        chosen,
+        alternatives,
+        choice: _,
+        objective: _,
+        first_failures: _,
+        sole_failures: _,
+        advice: _,
+    } = g;
+    let crate::gears::teeth::SunLoad { torque_nm, load_case: _, reason: _ } = sun_load;
+    torque_nm.is_finite()
+        && walk_is_finite(candidates)
+        && walk_is_finite(alternatives)
+        && chosen.as_ref().is_none_or(|c| match sets {
+            Some(sets) => candidate_is_finite(c, sets),
+            None => walk_is_finite(c),
+        })
+}
+
+/// A candidate from a search memo: its own numbers, its sizing and gear set by the memo's
+/// verdict.
+fn candidate_is_finite(c: &Candidate, sets: &mut SetVerdicts) -> bool {
+    let Candidate {
+        teeth: _,
+        planets: _,
+        ratio,
+        ratio_error_pct,
+        sizing: _,
+        gear_set: _,
+        feasible: _,
+        reason: _,
+        score,
+        strength,
+        rated: _,
+    } = c;
+    ratio.is_finite()
+        && ratio_error_pct.is_finite()
+        && walk_is_finite(score)
+        && strength.as_ref().is_none_or(|m| m.contact.is_finite() && m.bending.is_finite())
+        && sets.of(c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::partial::Reread;
+
+    fn read(name: &str) -> (toml::Table, Design, std::path::PathBuf) {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs");
+        let text = std::fs::read_to_string(dir.join(name)).unwrap();
+        let table: toml::Table = text.parse().unwrap();
+        let d = design::from_table(name, &table, &dir).unwrap();
+        (table, d, dir)
+    }
+
+    /// What the sweep's audit takes once for a sweep that re-reads none of CASES_READ.
+    fn cases_json(a: &Analysis) -> String {
+        serde_json::to_string(&(&a.r0_m, &a.load_cases, &a.couplings, &a.devices)).unwrap()
+    }
+
+    #[test]
+    fn the_load_cases_and_couplings_read_only_the_sections_named() {
+        // A key of every top-level section changed: where the change re-reads no section of
+        // CASES_READ, the load cases, R0, couplings and device torques are the base design's
+        // to the byte; where it does, the change is seen (so the comparison can fail).
+        let (table, base, dir) = read("ngw-study.toml");
+        let before = cases_json(&crate::analyse(base));
+        let edits: &[(&str, &str, toml::Value)] = &[
+            ("design", "name", toml::Value::String("renamed".into())),
+            ("vehicle", "mass_kg", toml::Value::Float(2300.0)),
+            ("propulsion_motor", "max_torque_nm", toml::Value::Float(160.0)),
+            ("steering_motor", "max_torque_nm", toml::Value::Float(250.0)),
+            ("coupling", "gear_pair_1_ratio", toml::Value::Float(3.0)),
+            ("model", "steering_resistance_b", toml::Value::Float(0.2)),
+            ("load_cases", "", toml::Value::Float(0.0)),
+            ("planetary", "target_ratio", toml::Value::Float(6.0)),
+            ("basic_rack", "root_radius_coefficient", toml::Value::Float(0.3)),
+            ("module_sizing", "k_m", toml::Value::Float(12.5)),
+            ("materials", "quality", toml::Value::String("ME".into())),
+            ("rating", "life_h", toml::Value::Float(4000.0)),
+            ("clutch_1", "service_factor", toml::Value::Float(1.2)),
+            ("clutch_2", "service_factor", toml::Value::Float(1.3)),
+            ("brake_1", "service_factor", toml::Value::Float(1.4)),
+            ("manufacturing", "center_distance_tolerance", toml::Value::String("js7".into())),
+            ("scuffing", "fzg_load_stage", toml::Value::Integer(13)),
+            ("efficiency", "friction_coefficient", toml::Value::Float(0.06)),
+        ];
+        let mut seen = std::collections::BTreeSet::new();
+        for (section, key, value) in edits {
+            let mut t = table.clone();
+            if *section == "load_cases" {
+                let cases = t.get_mut("load_cases").and_then(toml::Value::as_array_mut).unwrap();
+                let first = cases[0].as_table_mut().unwrap();
+                let yaw = first["yaw_rate_rad_s"].as_float().unwrap();
+                first.insert("yaw_rate_rad_s".into(), toml::Value::Float(yaw * 1.1));
+            } else {
+                let s = t.entry(section.to_string()).or_insert_with(|| toml::Value::Table(Default::default()));
+                s.as_table_mut().unwrap().insert(key.to_string(), value.clone());
+            }
+            let d = design::from_table("ngw-study.toml", &t, &dir).unwrap_or_else(|e| panic!("{section}.{key}: {e}"));
+            let after = cases_json(&crate::analyse(d));
+            if Reread::of(&[section]).any(crate::CASES_READ) {
+                assert!(after != before, "{section}: the edit changes nothing the test can see");
+            } else {
+                assert!(after == before, "{section}.{key} changes the load cases or couplings");
+            }
+            seen.insert(*section);
+        }
+        for s in design::partial::TOP_SECTIONS {
+            // The study has no time-domain set-up and no [duty] (its duty is its load cases' life
+            // shares over rating.life_h: the rating's edit re-reads it).
+            let absent = ["simulation", "terrain", "control", "manoeuvres", "duty"].contains(s);
+            assert!(seen.contains(s) || absent, "{s} is not edited");
+        }
+    }
+
+    /// The path the full audit names.
+    fn named(a: &Analysis) -> Option<String> {
+        crate::audit_finite("x.toml", a).err().map(|e| match e {
+            crate::error::AnalysisError::NonFinite { field, .. } => field,
+            e => panic!("{e}"),
+        })
+    }
+
+    #[test]
+    fn a_variant_s_audit_finds_what_it_computed_and_takes_the_verdicts_of_what_it_shares() {
+        let (_, base, _) = read("ngw-study.toml");
+        let rule = Rule::new(&base, Reread::of(&["rating"]));
+        assert!(rule.base_finite && rule.cases_constant);
+        let a = crate::analyse(base.clone());
+        let walk = |a: &Analysis| first_walk(&rule, &mut Known::default(), a, None);
+        assert!(walk(&a));
+        // What every variant computes is walked, and the full audit names it.
+        type Spoil = fn(&mut Analysis);
+        let computed: [(&str, Spoil); 9] = [
+            ("design.rating.life_h", |a| a.design.rating.life_h = f64::NAN),
+            ("rating.rows[4].s_h", |a| a.rating.as_mut().unwrap().rows[4].s_h = f64::NAN),
+            ("life.gears[0].flank.damage_sum", |a| a.life.as_mut().unwrap().gears[0].flank.damage_sum = f64::INFINITY),
+            ("efficiency[3].efficiency.meshes[1].power_loss_kw", |a| {
+                a.efficiency[3].efficiency.meshes[1].power_loss_kw = f64::NAN
+            }),
+            ("efficiency[0].sun_torque_nm", |a| a.efficiency[0].sun_torque_nm = f64::NEG_INFINITY),
+            ("scuffing.governing[1].s_int", |a| a.scuffing.as_mut().unwrap().governing[1].s_int = f64::NAN),
+            ("scuffing.cases[2].result.flash.s_b", |a| {
+                a.scuffing.as_mut().unwrap().cases[2].result.flash.s_b = f64::NAN
+            }),
+            ("gear_stage.chosen.strength.bending", |a| {
+                a.gear_stage.chosen.as_mut().unwrap().strength.as_mut().unwrap().bending = f64::NAN
+            }),
+            ("drawings.gears[1].span.nominal_mm", |a| {
+                a.drawings.as_mut().unwrap().gears[1].span.as_mut().unwrap().nominal_mm = f64::NAN
+            }),
+        ];
+        for (path, spoil) in computed {
+            let mut b = a.clone();
+            spoil(&mut b);
+            assert!(!walk(&b), "{path}");
+            assert_eq!(named(&b).as_deref(), Some(path));
+        }
+        // The load cases and couplings: walked in a worker's first variant, then its verdict.
+        let mut b = a.clone();
+        b.couplings[1].outer.sun_torque_nm = f64::NAN;
+        assert_eq!(named(&b).as_deref(), Some("couplings[1].outer.sun_torque_nm"));
+        assert!(!first_walk(&rule, &mut Known::default(), &b, None));
+        let mut known = Known::default();
+        assert!(first_walk(&rule, &mut known, &a, None));
+        assert!(first_walk(&rule, &mut known, &b, None), "the first variant's verdict stands in");
+        // ... only when the sweep re-reads none of the sections they are computed from.
+        let vehicle = Rule::new(&base, Reread::of(&["vehicle"]));
+        assert!(!vehicle.cases_constant);
+        let mut known = Known::default();
+        assert!(first_walk(&vehicle, &mut known, &a, None));
+        assert!(!first_walk(&vehicle, &mut known, &b, None));
+        // A section the variant took from the base: the base's verdict.
+        let mut b = a.clone();
+        b.design.vehicle.mass_kg = f64::NAN;
+        assert!(walk(&b));
+        assert!(!first_walk(&vehicle, &mut Known::default(), &b, None));
+        // The chosen set's sizing and gear set: the memo's verdict of the first time it gave it.
+        let mut sets = SetVerdicts::default();
+        assert!(first_walk(&rule, &mut Known::default(), &a, Some(&mut sets)));
+        let mut b = a.clone();
+        let set = b.gear_stage.chosen.as_mut().unwrap().gear_set.as_mut().unwrap();
+        set.ring.reference_diameter_mm = f64::NAN;
+        assert!(first_walk(&rule, &mut Known::default(), &b, Some(&mut sets)), "the memo's verdict stands in");
+        assert!(!first_walk(&rule, &mut Known::default(), &b, Some(&mut SetVerdicts::default())));
+        assert!(!first_walk(&rule, &mut Known::default(), &b, None));
+        assert_eq!(named(&b).as_deref(), Some("gear_stage.chosen.gear_set.ring.reference_diameter_mm"));
+        // A base design that is not finite sends every variant's design to the full audit.
+        let mut bad = base.clone();
+        bad.vehicle.mass_kg = f64::INFINITY;
+        assert!(!Rule::new(&bad, Reread::of(&["rating"])).base_finite);
+    }
+}
