@@ -187,6 +187,92 @@ fn candidate_is_finite(c: &Candidate, sets: &mut SetVerdicts) -> bool {
         && sets.of(c)
 }
 
+// The finiteness audit's first walk over the efficiency and the scuffing summary
+// (`crate::finite::Finite`, kept here as `finite` sits below `rating`): every field named, so
+// that a field added fails to compile here until it is checked.
+
+/// A mesh's power loss: every number named (its mesh and method are names).
+impl Finite for crate::rating::efficiency::MeshLoss {
+    fn is_finite(&self) -> bool {
+        let crate::rating::efficiency::MeshLoss {
+            mesh: _,
+            rolling_power_kw,
+            addendum_contact_ratios,
+            loss_factor_h_v,
+            friction_coefficient,
+            friction_method: _,
+            niemann_friction_coefficient,
+            power_loss_kw,
+            efficiency,
+        } = self;
+        rolling_power_kw.is_finite()
+            && addendum_contact_ratios.is_finite()
+            && loss_factor_h_v.is_finite()
+            && friction_coefficient.is_finite()
+            && niemann_friction_coefficient.is_finite()
+            && power_loss_kw.is_finite()
+            && efficiency.is_finite()
+    }
+}
+
+/// A stage's or a pair's efficiency: its meshes and totals (scope and notes are text).
+impl Finite for crate::rating::efficiency::Efficiency {
+    fn is_finite(&self) -> bool {
+        let crate::rating::efficiency::Efficiency {
+            meshes,
+            input_power_kw,
+            power_loss_kw,
+            efficiency,
+            scope: _,
+            notes: _,
+        } = self;
+        meshes.is_finite() && input_power_kw.is_finite() && power_loss_kw.is_finite() && efficiency.is_finite()
+    }
+}
+
+/// One load case's and side's efficiency.
+impl Finite for crate::rating::efficiency::CaseEfficiency {
+    fn is_finite(&self) -> bool {
+        let crate::rating::efficiency::CaseEfficiency { load_case: _, side: _, sun_torque_nm, efficiency } = self;
+        sun_torque_nm.is_finite() && efficiency.is_finite()
+    }
+}
+
+/// A mesh's governing scuffing safeties (the mesh and the cases are names).
+impl Finite for crate::rating::scuffing::GoverningScuffing {
+    fn is_finite(&self) -> bool {
+        let crate::rating::scuffing::GoverningScuffing {
+            mesh: _,
+            s_b,
+            s_b_case: _,
+            theta_b_max_c,
+            theta_s_c,
+            s_b_min,
+            s_int,
+            s_int_case: _,
+            theta_int_c,
+            theta_int_s_c,
+            s_int_min,
+        } = self;
+        [s_b, theta_b_max_c, theta_s_c, s_b_min, s_int, theta_int_c, theta_int_s_c, s_int_min]
+            .iter()
+            .all(|v| v.is_finite())
+    }
+}
+
+/// The scuffing of a stage or a pair: each case's result (with its verdict when a sweep reused
+/// it) and the governing safeties; the edition and the notes hold no number.
+impl Finite for crate::rating::scuffing::ScuffingSummary {
+    fn is_finite(&self) -> bool {
+        let crate::rating::scuffing::ScuffingSummary { edition: _, cases, governing, notes } = self;
+        cases.iter().all(|c| {
+            let crate::rating::scuffing::CaseScuffing { load_case: _, side: _, result } = c;
+            result.is_finite()
+        }) && governing.is_finite()
+            && notes.is_finite()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
