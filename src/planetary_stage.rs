@@ -412,23 +412,97 @@ pub(crate) fn stage_scuffing(
     rz_um: f64,
 ) -> crate::rating::scuffing::ScuffingSummary {
     use crate::rating::scuffing;
-    let (settings, mut notes) = spec.settings(nu40_mm2_s);
     let e = |m: &crate::rating::materials::Material| (m.young_modulus_mpa, m.poisson_ratio);
     let fl = |a, b| scuffing::flanks_of([a, b], spec, ra_um, rz_um);
     let flanks = [fl(e(&materials.sun), e(&materials.planet)), fl(e(&materials.planet), e(&materials.ring))];
-    let (cases, mut skipped) = scuffing::stage_cases(g, rows, &settings, flanks);
-    notes.append(&mut skipped);
-    let mut s = scuffing::summarise(settings.edition, cases);
-    notes.push(crate::check::Note::info("scuffing: the sun is taken to drive the planets and the planets the ring in the carrier's frame (X_Q); X_mp counts the sun's planets"));
-    notes.append(&mut s.notes);
-    s.notes = notes;
-    s
+    let inputs = scuffing::stage_inputs(g, rows, flanks);
+    // In a sweep, the whole summary of an earlier variant whose inputs these are.
+    crate::rating::reuse::stage_scuffing(spec, nu40_mm2_s, &inputs, || {
+        let (settings, mut notes) = spec.settings(nu40_mm2_s);
+        let (cases, mut skipped) = scuffing::stage_cases(&inputs, &settings);
+        notes.append(&mut skipped);
+        let mut s = scuffing::summarise(settings.edition, cases);
+        notes.push(crate::check::Note::info("scuffing: the sun is taken to drive the planets and the planets the ring in the carrier's frame (X_Q); X_mp counts the sun's planets"));
+        notes.append(&mut s.notes);
+        s.notes = notes;
+        s
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn a_sweep_reuses_a_stage_scuffing_summary_only_for_the_same_inputs() {
+        // designs/ngw-study.toml's stage, its scuffing over its rating rows (R_a, R_z, ν40 as
+        // the drivetrain passes them). In a sweep the second call with the same inputs takes
+        // the kept summary; a call with any input changed (ν40, a [scuffing] key, a material's
+        // E, R_a, one factor of one row, a load case's name) is what it is computed afresh, to
+        // the byte (serde: every number's shortest round-trip form), and differs from the
+        // first: a key that missed one of them would return the first summary.
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw-study.toml");
+        let a = crate::analyse(
+            crate::design::parse("designs/ngw-study.toml", &std::fs::read_to_string(path).unwrap()).unwrap(),
+        );
+        let g = a.gear_stage.chosen.as_ref().unwrap().gear_set.as_ref().unwrap();
+        let rows = &a.rating.as_ref().unwrap().rows;
+        let d = &a.design;
+        type Inputs = (crate::rating::scuffing::Spec, crate::design::MaterialChoice, Vec<RatingRow>, f64, f64);
+        let run = |(spec, mats, rows, nu40, ra): &Inputs| {
+            serde_json::to_string(&stage_scuffing(spec, mats, g, rows, *nu40, *ra, d.rating.flank_roughness_rz_um))
+                .unwrap()
+        };
+        let base: Inputs =
+            (d.scuffing.clone(), d.materials.clone(), rows.clone(), d.rating.lubricant_viscosity_40c_mm2_s, 0.5);
+        let mut others: Vec<(&str, Inputs)> = Vec::new();
+        let mut x = base.clone();
+        x.3 *= 1.2;
+        others.push(("ν40", x));
+        let mut x = base.clone();
+        x.0.oil_temperature_c = Some(95.0);
+        others.push(("oil temperature", x));
+        let mut x = base.clone();
+        x.0.min_safety_flash += 0.5;
+        others.push(("S_Bmin", x));
+        let mut x = base.clone();
+        x.1.ring.young_modulus_mpa *= 0.9;
+        others.push(("the ring's E", x));
+        let mut x = base.clone();
+        x.4 = 0.8;
+        others.push(("R_a", x));
+        let mut x = base.clone();
+        let kv = x.2[0].factors.value(crate::rating::Symbol::KV).unwrap();
+        x.2[0].factors.insert(crate::rating::Symbol::KV, kv * 1.05);
+        others.push(("K_v of the first row", x));
+        let mut x = base.clone();
+        for r in x.2.iter_mut().filter(|r| r.load_case == rows[0].load_case) {
+            r.load_case.push_str(" renamed");
+        }
+        others.push(("a load case's name", x));
+        let fresh_base = run(&base);
+        let fresh: Vec<String> = others.iter().map(|(_, x)| run(x)).collect();
+        let kept = crate::rating::reuse::stage_scuffing_entries;
+        crate::rating::reuse::within(|| {
+            crate::rating::reuse::clear();
+            // Kept when its inputs come a second time, taken the third.
+            assert!(run(&base) == fresh_base);
+            assert_eq!(kept(), 0);
+            assert!(run(&base) == fresh_base);
+            assert_eq!(kept(), 1);
+            assert!(run(&base) == fresh_base, "taken from the store");
+            for ((what, x), want) in others.iter().zip(&fresh) {
+                assert!(*want != fresh_base, "{what} changes the summary");
+                assert!(run(x) == *want, "{what}");
+                assert!(run(x) == *want, "{what}, kept");
+                assert!(run(&base) == fresh_base, "{what}: the first again");
+                assert!(run(x) == *want, "{what}, taken");
+            }
+            assert_eq!(kept(), 4, "the last four kept");
+            crate::rating::reuse::clear();
+        });
+    }
 
     #[test]
     fn willis_speeds_and_torques_by_hand() {

@@ -150,6 +150,37 @@ struct BinsKey {
     min_safety: (f64, f64),
 }
 
+impl BinsKey {
+    /// Whether `points` and the rest are this key (every field compared, as `==` on a key
+    /// built from them would, without building one).
+    fn matches(
+        &self,
+        points: &[Point],
+        classes: &[[crate::rating::materials::IsoClass; 2]; 2],
+        s: &DutySettings,
+        min_safety: (f64, f64),
+    ) -> bool {
+        let BinsKey { points: kept, classes: c, sn_curve, beyond, pitting, min_safety: m } = self;
+        *m == min_safety
+            && c == classes
+            && *sn_curve == s.sn_curve
+            && *beyond == s.beyond_endurance
+            && *pitting == s.pitting
+            && kept.len() == points.len()
+            && kept.iter().zip(points).all(|((label, t, n, loads), p)| {
+                *t == p.spec.torque_nm
+                    && *n == p.spec.speed_rpm
+                    && *loads == p.inputs.map(without_cycles)
+                    && *label == p.spec.label
+            })
+    }
+}
+
+/// A load without its cycles (what the bins' ratings read of it).
+fn without_cycles(l: PairLoad) -> PairLoad {
+    PairLoad { load_cycles: [0.0, 0.0], ..l }
+}
+
 /// Per mesh and gear, the flank and root loads of every point, and the static checks.
 type RatedBins = ([[Vec<BinLoad>; 2]; 4], Vec<StaticCheck>);
 
@@ -175,8 +206,7 @@ fn rated_bins(ctx: StageContext, inputs: &[PairInput; 2], points: &[Point], s: &
     let mats = ctx.materials;
     let classes = [[mats.sun.iso_class, mats.planet.iso_class], [mats.planet.iso_class, mats.ring.iso_class]];
     let min_safety = (r.min_safety_contact, r.min_safety_bending);
-    let without_cycles = |l: PairLoad| PairLoad { load_cycles: [0.0, 0.0], ..l };
-    let key = BinsKey {
+    let key = || BinsKey {
         points: points
             .iter()
             .map(|p| (p.spec.label.clone(), p.spec.torque_nm, p.spec.speed_rpm, p.inputs.map(without_cycles)))
@@ -206,8 +236,12 @@ fn rated_bins(ctx: StageContext, inputs: &[PairInput; 2], points: &[Point], s: &
     };
     let (mut loads, statics) = Recent::get_or_by(
         &BINS,
-        |(k, rest)| *rest == key && k[0].matches(method, &inputs[0]) && k[1].matches(method, &inputs[1]),
-        || ([PairKey::of(method, &inputs[0]), PairKey::of(method, &inputs[1])], key.clone()),
+        |(k, rest)| {
+            rest.matches(points, &classes, s, min_safety)
+                && k[0].matches(method, &inputs[0])
+                && k[1].matches(method, &inputs[1])
+        },
+        || ([PairKey::of(method, &inputs[0]), PairKey::of(method, &inputs[1])], key()),
         compute,
     );
     // Every point has both meshes' bins, pushed in point order (`rate_points`).

@@ -301,6 +301,10 @@ fn rate_with(
     let mut checked = false;
     let mut prepared: Option<[PreparedMesh; 2]> = None;
     let mut prepared_keys: Option<[crate::rating::reuse::PairKey; 2]> = None;
+    // In a sweep, the number the meshes' load points are kept under (rating::reuse).
+    let mut stage_id: Option<u64> = None;
+    // A quiet run reads the stage's numbers only: its notes are not collected.
+    let quiet = crate::quiet();
     let mut point = 0usize;
     let mut resonance: [Option<MeshResonance>; 2] = [None, None];
     let mut rows: Vec<RatingRow> = Vec::with_capacity(8 * couplings.len());
@@ -354,6 +358,7 @@ fn rate_with(
                         prepared_keys =
                             Some(ins.each_ref().map(|p| crate::rating::reuse::PairKey::of(Method::default(), p)));
                     }
+                    stage_id = crate::rating::reuse::stage_meshes(&ins, r.planetary_k_v);
                     let [sp_in, pr_in] = ins;
                     [Method::default().prepare(&sp_in), Method::default().prepare(&pr_in)]
                 }),
@@ -366,20 +371,28 @@ fn rate_with(
                 let sun_planet = meshes[0].rate_at_cycles(&pr[0], loads[0].load_cycles)?;
                 Some([sun_planet, meshes[1].rate_at_cycles(&pr[1], loads[1].load_cycles)?])
             });
-            let rated = match again {
+            // Each rated point read where it is (in a sweep, perhaps in the point store).
+            let mut read = |rated: &[PairRating; 2]| {
+                for (k, (mesh, pr)) in MeshId::BOTH.into_iter().zip(rated).enumerate() {
+                    MeshResonance::update(&mut resonance[k], mesh, &case.name, Some(side), pr.resonance);
+                    push_rows(&mut rows, (!quiet).then_some(&mut notes), mesh, &case.name, Some(side), pr);
+                }
+                if let Some(m) = keep.as_deref_mut() {
+                    m.points.push((loads, rated.clone()));
+                }
+            };
+            match again {
                 Some(rated) => {
                     #[cfg(test)]
                     AGAIN.with(|n| n.set(n.get() + 1));
-                    rated
+                    read(&rated)
                 }
-                None => rate_prepared(meshes, &loads, r.planetary_k_v),
-            };
-            for (k, (mesh, pr)) in MeshId::BOTH.into_iter().zip(&rated).enumerate() {
-                MeshResonance::update(&mut resonance[k], mesh, &case.name, Some(side), pr.resonance);
-                push_rows(&mut rows, &mut notes, mesh, &case.name, Some(side), pr);
-            }
-            if let Some(m) = keep.as_deref_mut() {
-                m.points.push((loads, rated));
+                None => crate::rating::reuse::stage_point(
+                    stage_id,
+                    &loads,
+                    || rate_prepared(meshes, &loads, r.planetary_k_v),
+                    read,
+                ),
             }
         }
     }
@@ -389,7 +402,9 @@ fn rate_with(
     }
     let governing = governing(&rows);
     let mut notes = within_mesh(notes);
-    notes.push(k_v_note(r.planetary_k_v).into());
+    if !quiet {
+        notes.push(k_v_note(r.planetary_k_v).into());
+    }
     StageRating {
         rows,
         governing,
@@ -582,7 +597,7 @@ pub(crate) fn rate_point(
     let mut resonance = [None, None];
     for (k, (mesh, pr)) in MeshId::BOTH.into_iter().zip(&rated).enumerate() {
         MeshResonance::update(&mut resonance[k], mesh, case, side, pr.resonance);
-        push_rows(&mut rows, &mut notes, mesh, case, side, pr);
+        push_rows(&mut rows, Some(&mut notes), mesh, case, side, pr);
     }
     let mut notes = within_mesh(notes);
     notes.push(k_v_note(c.rating.planetary_k_v).into());
@@ -667,17 +682,21 @@ fn within_mesh(notes: Vec<(MeshId, Note)>) -> Vec<Note> {
     notes.into_iter().map(|(mesh, n)| Note { text: format!("{mesh}: {}", n.text).into(), ..n }).collect()
 }
 
+/// Each gear's row of a pair rating, and its notes that are not yet in `notes` (None: not
+/// collected, in a quiet run).
 fn push_rows(
     rows: &mut Vec<RatingRow>,
-    notes: &mut Vec<(MeshId, Note)>,
+    notes: Option<&mut Vec<(MeshId, Note)>>,
     mesh: MeshId,
     case: &str,
     side: Option<Side>,
     pr: &PairRating,
 ) {
-    for n in &pr.notes {
-        if !notes.iter().any(|(m, x)| *m == mesh && x == n) {
-            notes.push((mesh, n.clone()));
+    if let Some(notes) = notes {
+        for n in &pr.notes {
+            if !notes.iter().any(|(m, x)| *m == mesh && x == n) {
+                notes.push((mesh, n.clone()));
+            }
         }
     }
     for (gear, gr) in mesh.gears().into_iter().zip(&pr.gears) {
@@ -697,8 +716,11 @@ fn push_rows(
     }
 }
 
+/// The governing rows; in a quiet run without the texts of their cases (only the numbers are
+/// read).
 fn governing(rows: &[RatingRow]) -> Vec<Governing> {
-    let mut out: Vec<Governing> = Vec::new();
+    let quiet = crate::quiet();
+    let mut out: Vec<Governing> = Vec::with_capacity(4);
     for (mesh, gear) in MeshId::BOTH.into_iter().flat_map(|m| m.gears().map(|g| (m, g))) {
         let mine = || rows.iter().filter(|r| r.mesh == mesh && r.gear == gear);
         let Some(h) = mine().min_by(|a, b| a.s_h.total_cmp(&b.s_h)) else { continue };
@@ -707,12 +729,13 @@ fn governing(rows: &[RatingRow]) -> Vec<Governing> {
             mesh,
             gear,
             s_h: h.s_h,
-            s_h_case: format!("{} ({})", h.load_case, crate::ids::side_text(h.side)),
-            s_h_at: (h.load_case.clone(), h.side),
+            s_h_case: crate::detail!("{} ({})", h.load_case, crate::ids::side_text(h.side)),
+            // Read by the reports only (never quiet).
+            s_h_at: (if quiet { String::new() } else { h.load_case.clone() }, h.side),
             sigma_h_mpa: h.sigma_h_mpa,
             sigma_hp_mpa: h.sigma_hp_mpa,
             s_f: f.s_f,
-            s_f_case: format!("{} ({})", f.load_case, crate::ids::side_text(f.side)),
+            s_f_case: crate::detail!("{} ({})", f.load_case, crate::ids::side_text(f.side)),
             sigma_f_mpa: f.sigma_f_mpa,
             sigma_fp_mpa: f.sigma_fp_mpa,
         });
@@ -851,6 +874,76 @@ mod tests {
             same.rating.life_h = 4500.0;
             assert!(want != format!("{:?}", rate(&same, g, c)), "{what} changes the rating");
         }
+    }
+
+    #[test]
+    fn a_sweep_takes_a_load_point_rated_before_only_for_the_same_meshes_rule_and_loads() {
+        // The bundled designs/ngw.toml stage. In a sweep a stage rated a second time keeps its
+        // load points' pair ratings and the third takes every one of them; a design that moves
+        // the cycles (the life), the loads (K_A, one load case's torque), a mesh (a material,
+        // an accuracy grade, the lubricant) or the K_v rule is rated, bit for bit, as afresh
+        // (every row's factors, the governing cases, the notes, the resonance), and differs
+        // from the first: a key that missed any of them would give the first design's rating.
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
+        let a =
+            crate::analyse(crate::design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap());
+        let g = a.gear_stage.chosen.as_ref().unwrap().gear_set.as_ref().unwrap();
+        let base = (a.design.clone(), a.couplings.clone());
+        // Each with whether some of its points are those of the first.
+        type Variant = (Design, Vec<CaseCoupling>);
+        let mut others: Vec<(&str, Variant, bool)> = Vec::new();
+        let mut x = base.clone();
+        x.0.rating.life_h *= 1.5;
+        others.push(("the life", x, false));
+        let mut x = base.clone();
+        x.0.rating.application_factor += 0.1;
+        others.push(("K_A", x, false));
+        let mut x = base.clone();
+        x.0.materials.ring.sigma_flim_mpa[1] *= 0.9;
+        others.push(("the ring's σ_Flim", x, false));
+        let mut x = base.clone();
+        x.0.rating.accuracy_grades[0] += 1;
+        others.push(("the sun's accuracy grade", x, false));
+        let mut x = base.clone();
+        x.0.rating.lubricant_viscosity_40c_mm2_s *= 1.5;
+        others.push(("ν40", x, false));
+        let mut x = base.clone();
+        x.0.rating.planetary_k_v = match x.0.rating.planetary_k_v {
+            PlanetaryKv::PerMesh => PlanetaryKv::LargerOfMeshes,
+            PlanetaryKv::LargerOfMeshes => PlanetaryKv::PerMesh,
+        };
+        others.push(("the K_v rule", x, false));
+        // One load case's outer sun torque: that point only is rated again.
+        let mut x = base.clone();
+        let k = x.1.iter().position(|c| c.outer.sun_torque_nm.abs() > 0.0).unwrap();
+        x.1[k].outer.sun_torque_nm *= 1.1;
+        others.push(("one load case's sun torque", x, true));
+        let rate_of = |(d, c): &Variant| format!("{:?}", rate(d, g, c));
+        let fresh_base = rate_of(&base);
+        let fresh: Vec<String> = others.iter().map(|(_, x, _)| rate_of(x)).collect();
+        let hits = || crate::rating::reuse::POINT_HITS.with(|n| n.get());
+        crate::rating::reuse::within(|| {
+            crate::rating::reuse::clear();
+            assert!(rate_of(&base) == fresh_base);
+            assert!(rate_of(&base) == fresh_base);
+            let h0 = hits();
+            assert!(rate_of(&base) == fresh_base, "taken");
+            // Every rated load point taken (as many as a memo keeps).
+            let points = hits() - h0;
+            assert_eq!(points, rate_kept(&base.0, g, &base.1).1.points.len());
+            assert!(points >= 12, "{points} load points taken");
+            for ((what, x, some), want) in others.iter().zip(&fresh) {
+                assert!(*want != fresh_base, "{what} changes the rating");
+                let h = hits();
+                assert!(rate_of(x) == *want, "{what}");
+                // Not every point is taken (the life leaves the peaks' zero cycles alone, so
+                // those points are; a load case's torque moves its own point only).
+                let (taken, rated) = (hits() - h, rate_kept(&x.0, g, &x.1).1.points.len());
+                assert!(taken < rated && (!*some || taken > 0), "{what}: {taken} of {rated} points taken");
+                assert!(rate_of(&base) == fresh_base, "{what}: the first again");
+            }
+            crate::rating::reuse::clear();
+        });
     }
 
     #[test]

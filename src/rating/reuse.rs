@@ -161,6 +161,113 @@ impl crate::finite::Finite for super::scuffing::ScuffingResult {
     }
 }
 
+/// A stage's scuffing summary's key: the quiet switch, the `[scuffing]` section and ν40 (the
+/// settings and their notes), and each load point's mesh input with its load case and side
+/// (`scuffing::stage_inputs`: all that the summary reads of the gear set, the rating rows, the
+/// materials and the roughness).
+type StageScuffingKey = (
+    bool,
+    crate::design::scuffing::Spec,
+    u64,
+    Vec<(crate::ids::MeshId, String, Option<crate::ids::Side>, Option<super::scuffing::ScuffingMesh>)>,
+);
+
+thread_local! {
+    static STAGE_SCUFFING: RefCell<Recent<StageScuffingKey, super::scuffing::ScuffingSummary>> =
+        const { RefCell::new(Recent::new(4)) };
+}
+
+thread_local! {
+    /// Fingerprints of the stage scuffing inputs seen once and not kept (see [`stage_scuffing`]).
+    static STAGE_SCUFFING_SEEN: RefCell<VecDeque<u64>> = const { RefCell::new(VecDeque::new()) };
+}
+
+/// A fingerprint of a stage's scuffing inputs: equal inputs have equal fingerprints. It only
+/// decides whether a summary is kept, never whether one is taken.
+fn stage_fingerprint(inputs: &[super::scuffing::StageInput]) -> u64 {
+    inputs.iter().fold(inputs.len() as u64, |h, i| {
+        let x = i.input.as_ref().map_or(0, fingerprint) ^ (i.load_case.len() as u64) ^ ((i.mesh as u64) << 7);
+        h.rotate_left(5) ^ x
+    })
+}
+
+/// A stage's scuffing summary (`compute`), reused whole in a sweep when the quiet switch, the
+/// `[scuffing]` section, ν40 and every load point's input are those of an earlier variant (a
+/// sweep of the life, the devices or anything that moves no force, speed or factor of the
+/// stage): the per-case lookups of [`scuffing`], the notes and the governing cases are not
+/// made again. Its cases keep the audit verdicts they were made with. A summary is kept only
+/// when its inputs come a second time (their fingerprint seen before): in a sweep whose every
+/// variant moves a load (a ratio sweep moves the ring speed of the cases the steering motor
+/// serves) nothing is cloned into the store.
+pub(crate) fn stage_scuffing(
+    spec: &crate::design::scuffing::Spec,
+    nu40_mm2_s: f64,
+    inputs: &[super::scuffing::StageInput],
+    compute: impl FnOnce() -> super::scuffing::ScuffingSummary,
+) -> super::scuffing::ScuffingSummary {
+    let quiet = crate::quiet();
+    let nu = nu40_mm2_s.to_bits();
+    let matches = |(q, sp, n, points): &StageScuffingKey| {
+        *q == quiet
+            && *n == nu
+            && points.len() == inputs.len()
+            && points.iter().zip(inputs).all(|((m, c, side, x), i)| {
+                *m == i.mesh && *side == i.side && *x == i.input && c.as_str() == i.load_case
+            })
+            && sp == spec
+    };
+    if !on() {
+        return compute();
+    }
+    let hit = STAGE_SCUFFING.with_borrow_mut(|s| {
+        let n = s.entries.len();
+        (0..n).map(|k| (s.next + k) % n).find(|&i| matches(&s.entries[i].0)).map(|i| {
+            s.next = i + 1;
+            s.entries[i].1.clone()
+        })
+    });
+    if let Some(v) = hit {
+        return v;
+    }
+    let print = stage_fingerprint(inputs);
+    let seen = STAGE_SCUFFING_SEEN.with_borrow_mut(|s| match s.iter().position(|p| *p == print) {
+        Some(at) => {
+            s.remove(at);
+            true
+        }
+        None => {
+            if s.len() >= 8 {
+                s.pop_front();
+            }
+            s.push_back(print);
+            false
+        }
+    });
+    let v = compute();
+    if seen {
+        let key = (
+            quiet,
+            spec.clone(),
+            nu,
+            inputs.iter().map(|i| (i.mesh, i.load_case.to_string(), i.side, i.input)).collect(),
+        );
+        STAGE_SCUFFING.with_borrow_mut(|s| {
+            if s.entries.len() >= s.capacity {
+                s.entries.pop_front();
+            }
+            s.entries.push_back((key, v.clone()));
+            s.next = s.entries.len();
+        });
+    }
+    v
+}
+
+/// How many stage scuffing summaries are kept on this thread (for tests).
+#[cfg(test)]
+pub(crate) fn stage_scuffing_entries() -> usize {
+    STAGE_SCUFFING.with_borrow(|s| s.entries_len())
+}
+
 /// What a mesh's preparation reads of one gear's input: [`super::GearInput`] without its
 /// load cycles, owned.
 #[derive(Debug, Clone, PartialEq)]
@@ -324,6 +431,126 @@ pub fn prepared(
     Recent::get_or_by(&PREPARED, |k| k.matches(method, p), || PairKey::of(method, p), compute)
 }
 
+/// A load point's loads as bits (equal bits, equal loads; +0 and −0 merely miss).
+type LoadBits = [[u64; 5]; 2];
+
+fn load_bits(loads: &[super::PairLoad; 2]) -> LoadBits {
+    loads.map(|l| {
+        [l.f_t_n.to_bits(), l.n1_rpm.to_bits(), l.k_a.to_bits(), l.load_cycles[0].to_bits(), l.load_cycles[1].to_bits()]
+    })
+}
+
+/// A hasher for keys of a few exact bits (FxHash's multiply and rotate): the point store's
+/// lookups are a few instructions, not a scan of its entries.
+#[derive(Default)]
+struct BitsHasher(u64);
+
+impl std::hash::Hasher for BitsHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.write_u64(u64::from(*b));
+        }
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+}
+
+type BitsMap<K, V> = std::collections::HashMap<K, V, std::hash::BuildHasherDefault<BitsHasher>>;
+
+/// How many load points a thread keeps (and remembers as seen) before it forgets them all.
+const POINTS_KEPT: usize = 256;
+
+thread_local! {
+    /// The stages' two meshes, by their inputs less the load and the K_v rule, each with the
+    /// number its load points are kept under (never given twice on a thread).
+    static STAGE_MESHES: RefCell<Recent<([PairKey; 2], crate::design::PlanetaryKv), u64>> =
+        const { RefCell::new(Recent::new(8)) };
+    static NEXT_STAGE: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+    /// The pair ratings of recent load points, by their stage's number and their loads' bits.
+    static POINTS: RefCell<BitsMap<(u64, LoadBits), [super::PairRating; 2]>> = RefCell::new(BitsMap::default());
+    /// Load points rated once and not kept.
+    static POINTS_SEEN: RefCell<BitsMap<(u64, LoadBits), ()>> = RefCell::new(BitsMap::default());
+}
+
+/// The number under which a stage's load points are kept in a sweep: the same for every stage
+/// rating whose two meshes' inputs less the load ([`PairKey`]) and K_v rule are the same (None
+/// outside a sweep). A stage rating asks once, at its first load point.
+pub(crate) fn stage_meshes(inputs: &[super::PairInput; 2], k_v: crate::design::PlanetaryKv) -> Option<u64> {
+    if !on() {
+        return None;
+    }
+    let method = super::Method::default();
+    Some(Recent::get_or_by(
+        &STAGE_MESHES,
+        |(k, rule)| *rule == k_v && k[0].matches(method, &inputs[0]) && k[1].matches(method, &inputs[1]),
+        || ([PairKey::of(method, &inputs[0]), PairKey::of(method, &inputs[1])], k_v),
+        || {
+            NEXT_STAGE.with(|n| {
+                let id = n.get();
+                n.set(id + 1);
+                id
+            })
+        },
+    ))
+}
+
+/// A stage's load point rated (`compute`: both meshes at `loads` by the stage's K_v rule) and
+/// read in place by `read`; in a sweep taken from an earlier rating of the same point: the
+/// same stage number ([`stage_meshes`]: the same meshes and K_v rule) and the same loads,
+/// cycles included. A point is kept when it comes a second time: in a sweep of the life every
+/// point's cycles change and nothing is kept; in a ratio sweep the load points a neighbouring
+/// ratio did not move are taken.
+pub(crate) fn stage_point<R>(
+    stage: Option<u64>,
+    loads: &[super::PairLoad; 2],
+    compute: impl FnOnce() -> [super::PairRating; 2],
+    read: impl FnOnce(&[super::PairRating; 2]) -> R,
+) -> R {
+    let Some(id) = stage.filter(|_| on()) else { return read(&compute()) };
+    let key = (id, load_bits(loads));
+    let mut read = Some(read);
+    let kept = POINTS.with_borrow(|s| s.get(&key).and_then(|v| read.take().map(|f| f(v))));
+    if let Some(r) = kept {
+        #[cfg(test)]
+        POINT_HITS.with(|n| n.set(n.get() + 1));
+        return r;
+    }
+    let Some(read) = read else { unreachable!("`read` is taken only on a hit") };
+    let seen = POINTS_SEEN.with_borrow_mut(|s| {
+        if s.remove(&key).is_some() {
+            return true;
+        }
+        if s.len() >= POINTS_KEPT {
+            s.clear();
+        }
+        s.insert(key, ());
+        false
+    });
+    let v = compute();
+    if !seen {
+        return read(&v);
+    }
+    POINTS.with_borrow_mut(|s| {
+        if s.len() >= POINTS_KEPT {
+            s.clear();
+        }
+        read(s.entry(key).or_insert(v))
+    })
+}
+
+#[cfg(test)]
+thread_local! {
+    /// How many load points were taken from the store (for tests).
+    pub(crate) static POINT_HITS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
 /// The inputs of a scuffing result kept on this thread (for tests that need a real mesh).
 #[cfg(test)]
 pub(crate) fn a_scuffing_key() -> Option<(super::scuffing::ScuffingMesh, super::scuffing::Settings)> {
@@ -333,7 +560,12 @@ pub(crate) fn a_scuffing_key() -> Option<(super::scuffing::ScuffingMesh, super::
 /// Forgets every stage's entries on this thread.
 pub fn clear() {
     Recent::clear(&SCUFFING);
+    Recent::clear(&STAGE_SCUFFING);
+    STAGE_SCUFFING_SEEN.with_borrow_mut(|s| s.clear());
     Recent::clear(&PREPARED);
+    Recent::clear(&STAGE_MESHES);
+    POINTS.with_borrow_mut(|s| s.clear());
+    POINTS_SEEN.with_borrow_mut(|s| s.clear());
 }
 
 #[cfg(test)]

@@ -619,25 +619,36 @@ pub fn checks(s: &ScuffingSummary) -> Vec<(String, bool, String)> {
     out
 }
 
-/// Both meshes of a planetary stage at every rated load case: `rows` are the rating's rows (two
-/// per mesh and case; the first of each carries the mesh factors), `flanks` the sun–planet and
-/// planet–ring materials and roughness. The sun is taken to drive the planets and the planets
-/// the ring in the carrier's frame (only X_Q depends on it, and only when the approach path is
-/// more than 1.5 times the recess path).
-pub(crate) fn stage_cases(
+/// One mesh at one load point of a stage, as the scuffing check reads it from the stage's
+/// rating rows: the load case, its side and the mesh's input ([`mesh_input`]; None when a
+/// factor it needs is not finite, and the point is not checked).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct StageInput<'a> {
+    /// The mesh.
+    pub mesh: crate::ids::MeshId,
+    /// The load case.
+    pub load_case: &'a str,
+    /// Its side.
+    pub side: Option<crate::ids::Side>,
+    /// The mesh's input there.
+    pub input: Option<ScuffingMesh>,
+}
+
+/// Each mesh's input at each load point of a stage's rating `rows` (the first row of each mesh,
+/// load case and side: both gears of a mesh carry its factors), in the rows' order: all that
+/// [`stage_cases`] reads of the gear set, the rows and the flanks. The sun is taken to drive
+/// the planets and the planets the ring in the carrier's frame (only X_Q depends on it, and
+/// only when the approach path is more than 1.5 times the recess path).
+pub(crate) fn stage_inputs<'a>(
     g: &crate::gears::stage::GearSet,
-    rows: &[crate::rating::planetary::RatingRow],
-    settings: &Settings,
+    rows: &'a [crate::rating::planetary::RatingRow],
     flanks: [Flanks; 2],
-) -> (Vec<CaseScuffing>, Vec<Note>) {
-    let mut out = Vec::new();
-    let mut notes = Vec::new();
-    let mut seen: Vec<(crate::ids::MeshId, &str, Option<crate::ids::Side>)> = Vec::new();
+) -> Vec<StageInput<'a>> {
+    let mut out: Vec<StageInput<'a>> = Vec::with_capacity(rows.len() / 2);
     for r in rows {
-        if seen.iter().any(|(m, c, s)| *m == r.mesh && *c == r.load_case.as_str() && *s == r.side) {
+        if out.iter().any(|i| i.mesh == r.mesh && i.side == r.side && i.load_case == r.load_case.as_str()) {
             continue;
         }
-        seen.push((r.mesh, r.load_case.as_str(), r.side));
         let input = if r.mesh == crate::ids::MeshId::SunPlanet {
             mesh_input(
                 crate::ids::MeshId::SunPlanet.into(),
@@ -659,13 +670,24 @@ pub(crate) fn stage_cases(
                 1,
             )
         };
-        match input {
+        out.push(StageInput { mesh: r.mesh, load_case: r.load_case.as_str(), side: r.side, input });
+    }
+    out
+}
+
+/// Both methods at each of a stage's load points ([`stage_inputs`]), with a note for each
+/// point whose mesh does not roll.
+pub(crate) fn stage_cases(inputs: &[StageInput], settings: &Settings) -> (Vec<CaseScuffing>, Vec<Note>) {
+    let mut out = Vec::new();
+    let mut notes = Vec::new();
+    for i in inputs {
+        match i.input {
             // No rolling, no flash temperature: the methods divide by the sum velocity.
             Some(m) if m.v_m_s < MIN_SPEED_M_S => notes.push(Note::info(format!(
                 "scuffing ({}): not computed at {} ({}): the mesh does not roll relative to the carrier (v = {:.3} m/s)",
-                m.mesh, r.load_case, crate::ids::side_text(r.side), m.v_m_s
+                m.mesh, i.load_case, crate::ids::side_text(i.side), m.v_m_s
             ))),
-            Some(m) => out.push(CaseScuffing { load_case: r.load_case.clone(), side: r.side, result: crate::rating::reuse::scuffing(&m, settings) }),
+            Some(m) => out.push(CaseScuffing { load_case: i.load_case.to_string(), side: i.side, result: crate::rating::reuse::scuffing(&m, settings) }),
             None => {}
         }
     }
