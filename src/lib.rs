@@ -142,7 +142,9 @@ fn select_teeth(design: &Design, couplings: &[CaseCoupling]) -> GearStage {
 
 /// [`select_teeth`] for a sweep: the best set only, from the search `memo` (see
 /// [`teeth::Memo`]), the one [`select_teeth`] chooses; with the strength gate's rating of the
-/// chosen set, which in a quiet run is the rating stage's own (so it is not run twice).
+/// chosen set, which in a quiet run is the rating stage's own (so it is not run twice). A set
+/// that surely ranks after the best found so far is not rated whole ([`gears::ranking::Gate`]):
+/// the rating of one load point bounds its margin ([`strength_bound`]).
 pub fn select_teeth_memo(
     design: &Design,
     couplings: &[CaseCoupling],
@@ -158,10 +160,13 @@ pub fn select_teeth_memo(
     let rate = |g: &gears::stage::GearSet| {
         let r = with_quiet(|| rating::planetary::rate(design, g, couplings));
         let m = strength_margin(&r);
+        let point = tightest_point(couplings, &r);
         rated.borrow_mut().push((key(g), r));
-        m
+        (m, point)
     };
-    let stage = teeth::select_memo(design, sun_load(couplings), Some(&rate), memo);
+    let bound = |g: &gears::stage::GearSet, point: usize| with_quiet(|| strength_bound(design, couplings, g, point));
+    let gate = gears::ranking::Gate { rate: &rate, bound: &bound };
+    let stage = teeth::select_memo(design, sun_load(couplings), Some(&gate), memo);
     let chosen = stage.chosen.as_ref().and_then(|c| c.gear_set.as_ref());
     let rating = chosen.filter(|_| quiet()).and_then(|g| {
         let mut all = rated.borrow_mut();
@@ -169,6 +174,64 @@ pub fn select_teeth_memo(
         Some(all.swap_remove(at).1)
     });
     (stage, rating)
+}
+
+/// The load point of a stage rating `r` over `couplings` (numbered as [`strength_bound`] takes it)
+/// whose rows give the smallest min(S_H/S_Hmin, S_F/S_Fmin); None without rows.
+pub fn tightest_point(couplings: &[CaseCoupling], r: &rating::planetary::StageRating) -> Option<usize> {
+    let (s_h_min, s_f_min) = r.min_safety;
+    let margin = |row: &rating::planetary::RatingRow| (row.s_h / s_h_min).min(row.s_f / s_f_min);
+    let row = r.rows.iter().min_by(|a, b| margin(a).total_cmp(&margin(b)))?;
+    let case = couplings.iter().position(|c| c.name == row.load_case)?;
+    Some(2 * case + usize::from(row.side == Some(ids::Side::Inner)))
+}
+
+/// min(S_H/S_Hmin, S_F/S_Fmin) over the four rows (both meshes, both gears) that
+/// [`rating::planetary::rate`] gives set `g` at load point `point` (2 × the load case's index
+/// in `couplings`, + 1 for its inner side), rated alone by the same code: never below the
+/// least over every row, [`strength_margin`]'s min(contact, bending). A symmetric case's inner
+/// side is its outer side's rows (the stage rating copies them). None when the point is not
+/// rated (no such case, no sun torque) or its margin is not finite.
+pub fn strength_bound(
+    design: &Design,
+    couplings: &[CaseCoupling],
+    g: &gears::stage::GearSet,
+    point: usize,
+) -> Option<f64> {
+    let (case, spec) = (couplings.get(point / 2)?, design.load_cases.get(point / 2)?);
+    let outer = &case.outer;
+    let inner = &case.inner;
+    // The inner side of a symmetric case (a pivot turn) is rated as its outer side, whose rows
+    // `rating::planetary::rate` copies when it rated them (the same test).
+    let symmetric = (inner.sun_torque_nm.abs() - outer.sun_torque_nm.abs()).abs() < 1e-12
+        && inner.propulsion.speed_rpm == outer.propulsion.speed_rpm
+        && inner.ring_speed_rpm == outer.ring_speed_rpm
+        && outer.sun_torque_nm.abs() > 0.0;
+    let s = if point % 2 == 1 && !symmetric { inner } else { outer };
+    let t_sun = s.sun_torque_nm.abs();
+    if t_sun <= 0.0 {
+        return None;
+    }
+    // The point's loads and cycles as the stage rating finds them.
+    let r = &design.rating;
+    let hours = r.life_h * spec.life_share_pct / 100.0 / 2.0;
+    let sp = gears::kinematics::speeds(g.teeth, s.propulsion.speed_rpm, s.ring_speed_rpm);
+    let n_p = f64::from(g.planets);
+    let cycles = [
+        units::load_cycles(sp.sun_relative_rpm.abs(), hours) * n_p,
+        units::load_cycles(sp.planet_relative_rpm.abs(), hours),
+        units::load_cycles(sp.ring_relative_rpm.abs(), hours) * n_p,
+    ];
+    let f_t = units::N_PER_NM_PER_MM_DIAMETER * t_sun / (g.sun.reference_diameter_mm * n_p);
+    let none = rating::Overrides::new();
+    let [sp_in, pr_in] = rating::planetary::pair_inputs(design, g, cycles, f_t, &sp, &none);
+    let rated = rating::planetary::rate_meshes(&sp_in, &pr_in, r.planetary_k_v);
+    let m = rated
+        .iter()
+        .flat_map(|pr| &pr.gears)
+        .map(|gr| (gr.s_h / r.min_safety_contact).min(gr.s_f / r.min_safety_bending))
+        .fold(f64::INFINITY, f64::min);
+    m.is_finite().then_some(m)
 }
 
 /// A warning when the vehicle's drive ratio i_g and the planetary stage's ratio disagree by more

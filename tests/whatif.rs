@@ -294,6 +294,117 @@ fn the_sweeps_best_only_search_chooses_what_the_full_ranking_chooses() {
 }
 
 #[test]
+fn a_load_points_bound_is_that_points_rows_of_the_whole_stage_rating() {
+    // The sweep's search skips a set when the rating of one load point alone
+    // (coupler_design::strength_bound) shows it ranks after the best so far; that is sound only
+    // if the point's margin is exactly that of its rows in the whole stage rating, so never
+    // below the least over every row. Every point of every feasible set of three searches
+    // (the study, with K_v of the larger mesh and other hours, and designs/ngw.toml, whose
+    // pivot turns are symmetric cases: their inner rows are copies of the outer's), to the bit.
+    use coupler_design::ids::Side;
+    use coupler_design::vehicle::{coupling, steering};
+    let read = |f: &str| {
+        let text = std::fs::read_to_string(root().join(f)).unwrap();
+        coupler_design::design::parse(f, &text).unwrap()
+    };
+    let study = read("designs/ngw-study.toml");
+    let mut larger = study.clone();
+    larger.rating.planetary_k_v = coupler_design::design::PlanetaryKv::LargerOfMeshes;
+    larger.rating.life_h = 20_000.0;
+    larger.planetary.target_ratio = 5.5;
+    let mut ngw = read("designs/ngw.toml");
+    ngw.planetary.teeth = None;
+    let (mut points, mut tightest, mut symmetric) = (0, 0, 0);
+    for d in [study, larger, ngw] {
+        let couplings = coupling::couple(&d, &steering::load_cases(&d));
+        let stage = coupler_design::teeth_search(&d);
+        let sets: Vec<_> = stage.candidates.iter().filter(|c| c.feasible).filter_map(|c| c.gear_set.clone()).collect();
+        assert!(sets.len() >= 2, "{}", d.name);
+        for g in &sets {
+            let r = coupler_design::with_quiet(|| coupler_design::rating::planetary::rate(&d, g, &couplings));
+            let (s_h_min, s_f_min) = r.min_safety;
+            let margin =
+                |row: &coupler_design::rating::planetary::RatingRow| (row.s_h / s_h_min).min(row.s_f / s_f_min);
+            for p in 0..2 * couplings.len() {
+                let (case, side) = (&couplings[p / 2], if p % 2 == 1 { Side::Inner } else { Side::Outer });
+                let rows: Vec<f64> =
+                    r.rows.iter().filter(|x| x.load_case == case.name && x.side == Some(side)).map(margin).collect();
+                let own = (!rows.is_empty()).then(|| rows.iter().copied().fold(f64::INFINITY, f64::min));
+                let bound = coupler_design::with_quiet(|| coupler_design::strength_bound(&d, &couplings, g, p));
+                assert_eq!(bound.map(f64::to_bits), own.map(f64::to_bits), "{} {:?} point {p}", d.name, g.teeth);
+                points += usize::from(bound.is_some());
+                symmetric += usize::from(side == Side::Inner && case.inner.sun_torque_nm == case.outer.sun_torque_nm);
+            }
+            // The tightest point's bound is the least margin of all rows, min(contact, bending).
+            let least = r.rows.iter().map(margin).fold(f64::INFINITY, f64::min);
+            let at = coupler_design::tightest_point(&couplings, &r).expect("rows");
+            let bound = coupler_design::with_quiet(|| coupler_design::strength_bound(&d, &couplings, g, at));
+            assert_eq!(bound.map(f64::to_bits), Some(least.to_bits()), "{:?}", g.teeth);
+            tightest += 1;
+        }
+    }
+    assert!(points > 200 && tightest >= 6 && symmetric > 0, "{points} {tightest} {symmetric}");
+}
+
+#[test]
+fn a_sweeps_search_with_kept_sets_and_bounds_chooses_and_rates_as_afresh() {
+    // Within a sweep's reuse the search keeps evaluated sets across ratios, rates the set
+    // chosen last first, and skips sets whose one-point bound ranks them after the best; with a
+    // memo kept across other hours and minimum safeties, as a sweep of those keys keeps it.
+    // Each search chooses the full ranking's set, with the rating a fresh stage rating gives.
+    use coupler_design::gears::teeth::Memo;
+    use coupler_design::vehicle::{coupling, steering};
+    let text = std::fs::read_to_string(root().join("designs/ngw-study.toml")).unwrap();
+    let base = coupler_design::design::parse("designs/ngw-study.toml", &text).unwrap();
+    let variants: Vec<(coupler_design::design::Design, Vec<coupling::CaseCoupling>)> = (0..12)
+        .flat_map(|step| {
+            [(3000.0, 1.0), (30_000.0, 1.0), (300.0, 1.2), (3000.0, 1.0)].map(|(life_h, s_h_min)| {
+                let mut d = base.clone();
+                d.planetary.target_ratio = 5.0 + 0.15 * f64::from(step);
+                (d.rating.life_h, d.rating.min_safety_contact) = (life_h, s_h_min);
+                let couplings = coupling::couple(&d, &steering::load_cases(&d));
+                (d, couplings)
+            })
+        })
+        .collect();
+    let show = |c: &Option<coupler_design::gears::teeth::Candidate>| {
+        c.as_ref().map(|c| {
+            let g = c.gear_set.as_ref().unwrap();
+            let m = c.strength.map(|m| (m.contact.to_bits(), m.bending.to_bits()));
+            (c.teeth, c.planets, g.normal_module_mm.to_bits(), m)
+        })
+    };
+    // Afresh, outside any reuse: the full ranking's choice and the stage rating of it.
+    let fresh: Vec<_> = variants
+        .iter()
+        .map(|(d, couplings)| {
+            let full = coupler_design::teeth_search(d);
+            let rating = full.chosen.as_ref().and_then(|c| c.gear_set.as_ref()).map(|g| {
+                let r = coupler_design::with_quiet(|| coupler_design::rating::planetary::rate(d, g, couplings));
+                serde_json::to_string(&r).unwrap()
+            });
+            (show(&full.chosen), rating)
+        })
+        .collect();
+    let mut compared = 0;
+    coupler_design::quiet::with_reuse(|| {
+        // One memo per ratio (the search's inputs), kept over the other keys' values.
+        for (chunk, expected) in variants.chunks(4).zip(fresh.chunks(4)) {
+            let mut memo = Memo::new(&chunk[0].0);
+            for ((d, couplings), (chosen, rating)) in chunk.iter().zip(expected) {
+                let (best, own) =
+                    coupler_design::with_quiet(|| coupler_design::select_teeth_memo(d, couplings, &mut memo));
+                let (i, life_h) = (d.planetary.target_ratio, d.rating.life_h);
+                assert_eq!(&show(&best.chosen), chosen, "i = {i}, {life_h} h");
+                assert_eq!(own.map(|r| serde_json::to_string(&r).unwrap()), *rating, "i = {i}, {life_h} h");
+                compared += usize::from(rating.is_some());
+            }
+        }
+    });
+    assert!(compared >= 40, "{compared}");
+}
+
+#[test]
 fn issue15_an_integer_range_sweeps_an_integer_key() {
     // planetary.planets=3..5:1 once made the floats 3.0, 4.0, 5.0, and every variant failed
     // with "found a float". Whole-number ends and step give whole values.

@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use crate::design::{Design, MAX_SEARCH_CANDIDATES, RingDiameterKind, SearchObjective, Teeth};
 use crate::error::SizingError;
-use crate::gears::ranking::{self, Rater, Score, StrengthMargin};
+use crate::gears::ranking::{self, Gate, Rater, Score, StrengthMargin};
 use crate::gears::sizing::{self, Sizing, SizingInputs};
 use crate::gears::stage::{self, ConditionKind, FaceWidths, GearSet};
 
@@ -420,12 +420,19 @@ pub struct Memo {
     /// The sets ranked so far: enumeration index and group (score, |ratio error|), in ranking
     /// order; all of them, in enumeration order, when the objective is not known before the build.
     order: Vec<(usize, (f64, f64))>,
-    /// Whether `order` is the ranking order (objectives scored before the build).
-    ordered: bool,
     /// What is known of each set, by enumeration index.
     evaluated: Vec<Eval>,
     /// The smallest module any set can get (for the concentricity pre-check), 0 when unknown.
     smallest_module_mm: f64,
+    /// The set chosen by this memo's last search, rated first by the next (see [`Memo::best`]).
+    last: Option<SetId>,
+}
+
+/// A tooth-count set's identity: z_sun, z_planet, z_ring, planets.
+type SetId = (u32, u32, u32, u32);
+
+fn set_id(s: &Slot) -> SetId {
+    (s.teeth.sun, s.teeth.planet, s.teeth.ring, s.planets)
 }
 
 /// A set's place in the ranking order as far as its tooth counts decide it: its score and
@@ -535,7 +542,7 @@ impl Memo {
             (None, Some(_)) => 0.0,
             (None, None) => sizing::series(p.module_series).first().map_or(0.0, |s| s.0),
         };
-        Memo { slots, pending, order, ordered, evaluated: vec![Eval::Unknown; n], smallest_module_mm }
+        Memo { slots, pending, order, evaluated: vec![Eval::Unknown; n], smallest_module_mm, last: None }
     }
 
     /// How many sets the search holds.
@@ -558,46 +565,111 @@ impl Memo {
         Some(self.order[k])
     }
 
-    /// The best set of the search, rated with `rater` for the strength gate, evaluating sets in
+    /// The best set of the search, rated with `gate` for the strength gate, evaluating sets in
     /// ranking order and stopping after the first group (equal score and ratio error) that
     /// holds a feasible set whose rating passes (without one, every set is looked at, and the
     /// best that misses its rating is the choice); the same set a full ranking puts first. None
     /// when no set is feasible. The second value counts the sets built for this call (sets
     /// built for an earlier variant, or skipped by [`surely_infeasible`], are not counted).
-    pub fn best(&mut self, d: &Design, sun: &SunLoad, rater: Option<Rater>) -> (Option<Candidate>, usize) {
-        let mut best: Option<(RankKey, Candidate)> = None;
-        let mut group: Option<(f64, f64)> = None;
+    ///
+    /// The best is the least of a total order (its [`RankKey`] ends in the enumeration index),
+    /// so the order in which a group's sets are rated does not change it: the set that was best
+    /// in this thread's last search is rated first. A later set is rated whole only when it may
+    /// rank before the best so far: its key with the gate's bound in place of its margin
+    /// ([`Gate::bound`], one load point's rating, at the point that gave the best its smallest
+    /// margin) ranks at or below the best's own, or it may rank before it by a key its margin
+    /// does not enter (every objective's but `strength`, whose score is the margin).
+    pub fn best(&mut self, d: &Design, sun: &SunLoad, gate: Option<&Gate>) -> (Option<Candidate>, usize) {
+        // The best so far, with the load point of its smallest margin.
+        let mut best: Option<(RankKey, Candidate, Option<usize>)> = None;
         let mut used = 0;
         let mut key: Option<Vec<u64>> = None;
         let mut k = 0;
-        while let Some((seq, g)) = self.ranked(k) {
-            k += 1;
-            let slot = self.slots[seq];
-            if self.ordered {
-                // A set whose rating passes ends the search at the end of its group; one that
-                // misses it ranks after every set that passes, so the search goes on.
-                if group.is_some_and(|h| h != g) && best.as_ref().is_some_and(|(b, _)| !b.weak) {
+        let bounded = d.planetary.search_objective != SearchObjective::Strength;
+        let last = self.last.or_else(|| kept_best(d, sun, &mut key));
+        let mut members: Vec<usize> = Vec::new();
+        while let Some((_, group)) = self.ranked(k) {
+            // The group's feasible sets, each evaluated when first needed. Without an objective
+            // scored before the build every set is in one group.
+            members.clear();
+            while let Some((seq, g)) = self.ranked(k) {
+                if g != group {
                     break;
                 }
-                group = Some(g);
+                k += 1;
+                if matches!(self.evaluated[seq], Eval::Unknown) {
+                    let (e, built) = evaluation(d, self.slots[seq], sun, self.smallest_module_mm, &mut key);
+                    used += usize::from(built);
+                    self.evaluated[seq] = e;
+                }
+                if matches!(&self.evaluated[seq], Eval::Done(c) if c.feasible) {
+                    members.push(seq);
+                }
             }
-            if matches!(self.evaluated[seq], Eval::Unknown) {
-                let (e, built) = evaluation(d, slot, sun, self.smallest_module_mm, &mut key);
-                used += usize::from(built);
-                self.evaluated[seq] = e;
+            if let Some(at) = members.iter().position(|s| Some(set_id(&self.slots[*s])) == last) {
+                members[..=at].rotate_right(1);
             }
-            let Eval::Done(base) = &self.evaluated[seq] else { continue };
-            if !base.feasible {
-                continue;
+            for &seq in &members {
+                let Eval::Done(base) = &self.evaluated[seq] else { continue };
+                let (Some(gate), Some(g)) = (gate, base.gear_set.as_ref()) else {
+                    // Nothing to rate it by: its key is known.
+                    let key = RankKey::of(base, seq);
+                    if best.as_ref().is_none_or(|(b, ..)| key.cmp(b).is_lt()) {
+                        best = Some((key, (**base).clone(), None));
+                    }
+                    continue;
+                };
+                if let Some((b, _, Some(point))) = &best
+                    && bounded
+                    && !b.weak
+                    && let Some(m) = (gate.bound)(g, *point)
+                    && surely_after(RankKey::of(base, seq), m, b)
+                {
+                    continue;
+                }
+                let (strength, point) = (gate.rate)(g);
+                let mut c = (**base).clone();
+                c.strength = strength;
+                c.rated = true;
+                if d.planetary.search_objective == SearchObjective::Strength {
+                    c.score = ranking::score(SearchObjective::Strength, d.planetary.phasing_preference, g, c.strength);
+                }
+                let key = RankKey::of(&c, seq);
+                if best.as_ref().is_none_or(|(b, ..)| key.cmp(b).is_lt()) {
+                    best = Some((key, c, point));
+                }
             }
-            let c = rate_candidate(d, (**base).clone(), rater);
-            let key = RankKey::of(&c, seq);
-            if best.as_ref().is_none_or(|(b, _)| key.cmp(b).is_lt()) {
-                best = Some((key, c));
+            // A set whose rating passes ends the search at the end of its group; one that
+            // misses it ranks after every set that passes, so the search goes on.
+            if best.as_ref().is_some_and(|(b, ..)| !b.weak) {
+                break;
             }
         }
-        (best.map(|(_, c)| c), used)
+        let best = best.map(|(_, c, _)| c);
+        if let Some(c) = &best {
+            let id = (c.teeth.sun, c.teeth.planet, c.teeth.ring, c.planets);
+            self.last = Some(id);
+            keep_best(id, key.as_deref());
+        }
+        (best, used)
     }
+}
+
+/// Whether a feasible set whose key before rating is `unrated`, with min(S_H/S_Hmin,
+/// S_F/S_Fmin) of its rating at most `bound`, surely ranks after `best`, a set whose rating
+/// passes. Its rated key differs from `unrated` only in `weak` and `strength` (the objective is
+/// not `strength`): a margin at most `bound` < 1 makes it weak; otherwise it is weak (after
+/// `best`) or its strength key q(−margin) is at least q(−bound) (q is monotone on the bound's
+/// range [0, 1e11]), so it ranks at or after the key with the bound in place of its margin.
+/// (The bound is one load point's rows of the whole rating, so the margin, the least over every
+/// row, is at most the bound unless a row's safety is NaN, which the finiteness audit refuses
+/// in every output.)
+fn surely_after(unrated: RankKey, bound: f64, best: &RankKey) -> bool {
+    if !(0.0..=1e11).contains(&bound) {
+        return false;
+    }
+    let at_bound = RankKey { weak: bound < 1.0, strength: q(-bound), ..unrated };
+    at_bound.cmp(best).is_gt()
 }
 
 /// How many evaluated sets a thread keeps in its [`Evaluations`]; beyond, they are dropped
@@ -612,7 +684,9 @@ const EVALUATIONS_KEPT: usize = 256;
 #[derive(Default)]
 struct Evaluations {
     key: Vec<u64>,
-    sets: std::collections::HashMap<(u32, u32, u32, u32), Eval>,
+    sets: std::collections::HashMap<SetId, Eval>,
+    /// The set chosen by this thread's last search of these inputs.
+    best: Option<SetId>,
 }
 
 thread_local! {
@@ -731,11 +805,12 @@ fn evaluation(
         return evaluate_fresh(d, slot, sun, smallest_module_mm);
     }
     let key = key.get_or_insert_with(|| evaluation_key(d, sun));
-    let id = (slot.teeth.sun, slot.teeth.planet, slot.teeth.ring, slot.planets);
+    let id = set_id(&slot);
     let kept = EVALUATIONS.with_borrow_mut(|ev| {
         if ev.key != *key {
             ev.key.clone_from(key);
             ev.sets.clear();
+            ev.best = None;
         }
         match ev.sets.get(&id) {
             Some(Eval::Done(c)) => Some(Eval::Done(Box::new(retargeted(d, c)))),
@@ -756,6 +831,30 @@ fn evaluation(
     (e, built)
 }
 
+/// The set chosen by this thread's last search whose inputs less the ratio are those of `d`
+/// and `sun` (within a sweep's reuse only); `key` is the evaluation key, made when first needed.
+fn kept_best(d: &Design, sun: &SunLoad, key: &mut Option<Vec<u64>>) -> Option<SetId> {
+    if !crate::quiet::reuse_on() {
+        return None;
+    }
+    let key = key.get_or_insert_with(|| evaluation_key(d, sun));
+    EVALUATIONS.with_borrow(|ev| if ev.key == *key { ev.best } else { None })
+}
+
+/// Keeps `id` as the set this thread's searches of `key` chose last (when the key was made for
+/// this search and the store holds its sets).
+fn keep_best(id: SetId, key: Option<&[u64]>) {
+    if let Some(key) = key
+        && crate::quiet::reuse_on()
+    {
+        EVALUATIONS.with_borrow_mut(|ev| {
+            if ev.key == key {
+                ev.best = Some(id);
+            }
+        });
+    }
+}
+
 /// The evaluation of `slot` for `d`, made now; the second value says whether the set was built.
 fn evaluate_fresh(d: &Design, slot: Slot, sun: &SunLoad, smallest_module_mm: f64) -> (Eval, bool) {
     if surely_infeasible(&d.planetary, slot.teeth, slot.planets, smallest_module_mm) {
@@ -771,6 +870,7 @@ pub fn clear_reuse() {
     EVALUATIONS.with_borrow_mut(|e| {
         e.key.clear();
         e.sets.clear();
+        e.best = None;
     });
 }
 
@@ -1042,14 +1142,17 @@ fn nothing_feasible(d: &Design, sun: &SunLoad, total: usize, advice: &str) -> (V
 
 /// [`select_rated`] for a sweep that keeps only the chosen set: the search of `memo` (built for
 /// this design's search inputs, see [`Memo`]) evaluated in ranking order up to the best set,
-/// which is the one [`select_rated`] would choose. The stage lists no candidates; when no set
-/// is feasible, the full search runs for its advice and alternatives, except in a quiet run.
-pub(crate) fn select_memo(d: &Design, sun: SunLoad, rater: Option<Rater>, memo: &mut Memo) -> GearStage {
+/// which is the one [`select_rated`] would choose, with `gate` for the strength gate. The
+/// stage lists no candidates; when no set is feasible, the full search runs for its advice and
+/// alternatives, except in a quiet run.
+pub(crate) fn select_memo(d: &Design, sun: SunLoad, gate: Option<&Gate>, memo: &mut Memo) -> GearStage {
     let p = &d.planetary;
+    let whole = |g: &GearSet| gate.and_then(|r| (r.rate)(g).0);
+    let rater: Option<Rater> = if gate.is_some() { Some(&whole) } else { None };
     if p.teeth.is_some() {
         return select_rated(d, sun, rater);
     }
-    let (best, used) = memo.best(d, &sun, rater);
+    let (best, used) = memo.best(d, &sun, gate);
     let Some(best) = best else {
         if !crate::quiet() {
             return select_rated(d, sun, rater);
@@ -1063,7 +1166,7 @@ pub(crate) fn select_memo(d: &Design, sun: SunLoad, rater: Option<Rater>, memo: 
         memo.len(),
         ranking::describe(p.search_objective),
         p.search_objective.as_str(),
-        if rater.is_some() { " and the rating's minimum safeties" } else { "" }
+        if gate.is_some() { " and the rating's minimum safeties" } else { "" }
     );
     GearStage::unlisted(sun, memo.len(), Some(best), choice, p.search_objective)
 }
@@ -1166,6 +1269,48 @@ mod tests {
         let other = SunLoad { torque_nm: f64::from_bits(sun.torque_nm.to_bits() + 1), ..sun.clone() };
         assert_ne!(key(&d, &other), k0, "sun torque");
         assert_ne!(crate::with_quiet(|| key(&d, &sun)), k0, "quiet");
+    }
+
+    #[test]
+    fn a_set_skipped_by_its_bound_is_one_the_whole_rating_ranks_after_the_best() {
+        // A gate whose margins are made up from the tooth counts (some sets pass, some miss),
+        // and whose bound is either exact or none (every feasible set of a group rated whole):
+        // both choose the same set, to its margins, and the exact bound rates fewer sets whole.
+        // A bound below the margin (which `Gate::bound` must never be) chooses another set.
+        use std::cell::Cell;
+        let margin = |g: &GearSet| {
+            let m = f64::from((g.teeth.sun * 7 + g.teeth.planet * 3 + g.planets) % 13) / 6.0;
+            StrengthMargin { contact: m, bending: 1.05 * m }
+        };
+        let base = study();
+        let sun = sun();
+        let (mut whole_exact, mut whole_none, mut differs) = (0, 0, 0);
+        for objective in [SearchObjective::RatioError, SearchObjective::HuntingTooth, SearchObjective::Size] {
+            for step in 0..25 {
+                let mut d = base.clone();
+                d.planetary.search_objective = objective;
+                d.planetary.target_ratio = 5.0 + 0.08 * f64::from(step);
+                d.planetary.planets_max = 4;
+                let run = |bound: &dyn Fn(f64) -> Option<f64>, whole: &Cell<usize>| {
+                    let rate = |g: &GearSet| {
+                        whole.set(whole.get() + 1);
+                        (Some(margin(g)), Some(0))
+                    };
+                    let bound = |g: &GearSet, _: usize| bound(margin(g).contact);
+                    let gate = Gate { rate: &rate, bound: &bound };
+                    let (c, _) = Memo::new(&d).best(&d, &sun, Some(&gate));
+                    c.map(|c| (c.teeth, c.planets, c.strength.map(|m| m.contact.to_bits())))
+                };
+                let (exact, none, low) = (Cell::new(0), Cell::new(0), Cell::new(0));
+                let chosen = run(&Some, &exact);
+                assert_eq!(chosen, run(&|_| None, &none), "{objective:?} i = {}", d.planetary.target_ratio);
+                differs += usize::from(chosen != run(&|m| Some(m - 0.2), &low));
+                whole_exact += exact.get();
+                whole_none += none.get();
+            }
+        }
+        assert!(whole_exact < whole_none, "{whole_exact} rated whole with the bound, {whole_none} without");
+        assert!(differs > 0);
     }
 
     #[test]
