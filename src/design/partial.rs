@@ -48,6 +48,8 @@ pub const TOP_SECTIONS: &[&str] = &[
     "control",
     "manoeuvres",
     "manufacturing",
+    "scuffing",
+    "efficiency",
     "duty",
 ];
 
@@ -232,6 +234,12 @@ fn reread(root: &Section, again: &Reread, d: &mut Design) -> bool {
     if has("manufacturing") {
         d.manufacturing = manufacturing::read(&root.table("manufacturing"), &["sun", "planet", "ring"]);
     }
+    if has("scuffing") {
+        d.scuffing = super::scuffing::read(&root.table("scuffing"));
+    }
+    if has("efficiency") {
+        d.efficiency = super::efficiency::read(&root.table("efficiency"));
+    }
     if has("duty") {
         take(read_duty(root, &d.load_cases, &d.rating, d.simulation.as_ref()).map(|x| d.duty = x));
     }
@@ -242,6 +250,65 @@ fn reread(root: &Section, again: &Reread, d: &mut Design) -> bool {
             .collect();
     }
     ok
+}
+
+/// Whether every number of the sections `again` re-reads is finite in `d`, a design that
+/// [`from_table_partial`] made from a base (issue 14: the sweep's audit walks the base once and,
+/// for each variant, only what the variant re-read). Each section names the fields [`reread`]
+/// writes; every field of [`Design`] is named here, so that a field added fails to compile
+/// until it is placed. A name outside [`TOP_SECTIONS`] re-reads nothing.
+pub fn reread_is_finite(d: &Design, again: &Reread) -> bool {
+    use crate::finite::walk_is_finite as walk;
+    let Design {
+        name: _,
+        description: _,
+        vehicle,
+        propulsion_motor,
+        steering_motor,
+        coupling,
+        model,
+        load_cases,
+        planetary,
+        basic_rack,
+        module_sizing,
+        materials,
+        rating,
+        clutch_1,
+        clutch_2,
+        brake_1,
+        simulation,
+        load_cases_from: _,
+        duty,
+        manufacturing,
+        scuffing,
+        efficiency,
+        defaulted: _,
+        notes: _,
+    } = d;
+    again.sections().all(|s| match s {
+        "design" => true,
+        "vehicle" => walk(vehicle),
+        "propulsion_motor" => walk(propulsion_motor),
+        "steering_motor" => walk(steering_motor),
+        "coupling" => walk(coupling),
+        "model" => walk(model),
+        "load_cases" => walk(load_cases),
+        "planetary" => walk(planetary),
+        "basic_rack" => walk(basic_rack),
+        "module_sizing" => walk(module_sizing),
+        "materials" => walk(materials),
+        "rating" => walk(rating),
+        "clutch_1" => walk(clutch_1),
+        "clutch_2" => walk(clutch_2),
+        "brake_1" => walk(brake_1),
+        "simulation" | "terrain" | "control" | "manoeuvres" => walk(simulation),
+        "manufacturing" => walk(manufacturing),
+        "scuffing" => walk(scuffing),
+        "efficiency" => walk(efficiency),
+        "duty" => walk(duty),
+        // A section added to TOP_SECTIONS and not placed here is walked whole.
+        _ => walk(d),
+    })
 }
 
 #[cfg(test)]
@@ -274,6 +341,33 @@ mod tests {
         assert_eq!(names(&Reread::of(&["duty"])), ["duty"]);
         let r = Reread::of(&["vehicle"]);
         assert!(r.key("load_cases[3].radius_m") && r.key("duty.life_h = 3000") && !r.key("rating.life_h"));
+    }
+
+    #[test]
+    fn a_re_read_section_is_audited_and_the_others_are_the_base_s() {
+        // A NaN in a re-read section is found; one in a section the variant takes from the
+        // base is not looked for (the base was walked whole once).
+        let (_, base, _) = ngw();
+        let again = Reread::of(&["rating"]);
+        assert_eq!(names(&again), ["rating", "duty"]);
+        assert!(reread_is_finite(&base, &again));
+        let mut d = base.clone();
+        d.rating.life_h = f64::NAN;
+        assert!(!reread_is_finite(&d, &again));
+        let mut d = base.clone();
+        d.duty.unloaded_h = f64::INFINITY;
+        assert!(!reread_is_finite(&d, &again));
+        let mut d = base.clone();
+        d.vehicle.mass_kg = f64::NAN;
+        assert!(reread_is_finite(&d, &again), "the vehicle is the base's");
+        assert!(!reread_is_finite(&d, &Reread::of(&["vehicle"])));
+        let mut d = base.clone();
+        d.load_cases[2].yaw_rate_rad_s = f64::NAN;
+        assert!(!reread_is_finite(&d, &Reread::of(&["vehicle"])), "load_cases is read against the vehicle");
+        assert!(reread_is_finite(&d, &Reread::of(&["load_cases_from"])), "a root key re-reads no section");
+        let mut d = base.clone();
+        d.scuffing.oil_temperature_c = Some(f64::NAN);
+        assert!(!reread_is_finite(&d, &Reread::of(&["scuffing"])));
     }
 
     fn ngw() -> (toml::Table, Design, std::path::PathBuf) {
@@ -309,6 +403,9 @@ mod tests {
             ("terrain", "friction_coefficient", toml::Value::Float(0.8)),
             ("control", "slip_desired", toml::Value::Float(0.2)),
             ("manufacturing", "center_distance_tolerance", toml::Value::String("js7".into())),
+            // Not re-read before (a sweep of either kept the base's value).
+            ("scuffing", "fzg_load_stage", toml::Value::Integer(13)),
+            ("efficiency", "friction_coefficient", toml::Value::Float(0.06)),
         ];
         for (section, key, value) in edits {
             let mut whole_table = base_table.clone();
