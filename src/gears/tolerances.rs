@@ -186,16 +186,42 @@ pub(crate) struct RatingTolerances {
 
 /// [`iso1328_1995`]'s f_pb, f_fα and F_β alone, with cos α_t already found: the rating's, by
 /// the same formulas (the same bits), without the six values it does not take.
+#[cfg(test)]
 pub(crate) fn iso1328_1995_rating(d_mm: f64, m_n_mm: f64, b_mm: f64, cos_alpha_t: f64, grade: u32) -> RatingTolerances {
     let (d, _) = range_mean(d_mm, &D_RANGES_MM);
     let (m, _) = range_mean(m_n_mm, &M_RANGES_MM);
     let (b, _) = range_mean(b_mm, &B_RANGES_MM);
-    let q = grade_step(grade);
+    rating_at(d, m, b, cos_alpha_t, grade_step(grade))
+}
+
+/// f_pb, f_fα and F_β of ISO 1328-1:1995 at the range means d, m, b and grade step q.
+fn rating_at(d: f64, m: f64, b: f64, cos_alpha_t: f64, q: f64) -> RatingTolerances {
     RatingTolerances {
         f_pb_um: f_pt_1995(d, m, q) * cos_alpha_t, // ISO/TR 10064-1:1992: f_pb = f_pt cos α_t
-        profile_form_f_f_alpha_um: f_f_alpha_1995(d, m, q),
-        total_helix_f_beta_um: f_beta_1995(d, b, q),
+        profile_form_f_f_alpha_um: f_f_alpha_1995(d, m, q), // ISO 1328-1:1995 Eq. (5)
+        total_helix_f_beta_um: f_beta_1995(d, b, q), // ISO 1328-1:1995 Eq. (7)
     }
+}
+
+/// [`iso1328_1995_rating`] of both gears of a mesh (reference diameters `d_mm`, grades
+/// `grades`, the mesh's m_n and b), the same bits, with the range means of m_n and b (and the
+/// grade step of equal grades) found once; and whether any of d, m_n, b lies outside the
+/// ranges of ISO 1328-1:1995, where [`iso1328_1995_range_notes`] has a note (a mesh inside
+/// them, the usual case, builds no note text).
+pub(crate) fn iso1328_1995_rating_pair(
+    d_mm: [f64; 2],
+    m_n_mm: f64,
+    b_mm: f64,
+    cos_alpha_t: f64,
+    grades: [u32; 2],
+) -> ([RatingTolerances; 2], bool) {
+    let (m, m_out) = range_mean(m_n_mm, &M_RANGES_MM);
+    let (b, b_out) = range_mean(b_mm, &B_RANGES_MM);
+    let (d1, d1_out) = range_mean(d_mm[0], &D_RANGES_MM);
+    let (d2, d2_out) = range_mean(d_mm[1], &D_RANGES_MM);
+    let q1 = grade_step(grades[0]);
+    let q2 = if grades[1] == grades[0] { q1 } else { grade_step(grades[1]) };
+    ([rating_at(d1, m, b, cos_alpha_t, q1), rating_at(d2, m, b, cos_alpha_t, q2)], m_out || b_out || d1_out || d2_out)
 }
 
 /// f_pt at the range means and grade step q (ISO 1328-1:1995 Eq. (1)).
@@ -299,6 +325,38 @@ mod tests {
                         assert_eq!(lean.f_pb_um.to_bits(), whole.f_pb_um.to_bits(), "f_pb at {d} {m} {b} Q{grade}");
                         assert_eq!(lean.profile_form_f_f_alpha_um.to_bits(), whole.profile_form_f_f_alpha_um.to_bits());
                         assert_eq!(lean.total_helix_f_beta_um.to_bits(), whole.total_helix_f_beta_um.to_bits());
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_meshs_tolerances_are_each_gears_bit_for_bit() {
+        // iso1328_1995_rating_pair finds the range means of m_n and b once for both gears: each
+        // gear's three values are iso1328_1995_rating's to the bit (over sizes inside and outside
+        // the ranges, equal and different grades), and it says "outside" exactly when one of the
+        // gears has a range note (a pair taking a gear's d for the other's, or missing a range,
+        // fails).
+        let sizes = [3.0, 5.0, 20.0, 36.0, 74.0, 400.0, 12000.0];
+        for d1 in sizes {
+            for d2 in sizes {
+                for m in [0.3, 0.5, 2.0, 6.0, 80.0] {
+                    for b in [2.0, 4.0, 20.0, 1200.0] {
+                        for grades in [[6, 6], [5, 8], [12, 1]] {
+                            let ca = 20.6f64.to_radians().cos();
+                            let (pair, outside) = iso1328_1995_rating_pair([d1, d2], m, b, ca, grades);
+                            for (t, (d, g)) in pair.iter().zip([(d1, grades[0]), (d2, grades[1])]) {
+                                let one = iso1328_1995_rating(d, m, b, ca, g);
+                                let bits = |r: &RatingTolerances| {
+                                    [r.f_pb_um, r.profile_form_f_f_alpha_um, r.total_helix_f_beta_um].map(f64::to_bits)
+                                };
+                                assert_eq!(bits(t), bits(&one), "{d} {m} {b} Q{g}");
+                            }
+                            let noted = !iso1328_1995_range_notes(d1, m, b).is_empty()
+                                || !iso1328_1995_range_notes(d2, m, b).is_empty();
+                            assert_eq!(outside, noted, "{d1} {d2} {m} {b}");
+                        }
                     }
                 }
             }

@@ -6,7 +6,13 @@ use crate::rating::materials::IsoClass;
 
 /// Z_H = √(2 cos β_b cos α_wt / (cos² α_t sin α_wt)) (Eq. (9)).
 pub fn z_h(beta_b: f64, alpha_t: f64, alpha_wt: f64) -> f64 {
-    (2.0 * beta_b.cos() * alpha_wt.cos() / (alpha_t.cos().powi(2) * alpha_wt.sin())).sqrt() // Eq. (9)
+    z_h_with(beta_b.cos(), alpha_t.cos(), alpha_wt.sin_cos())
+}
+
+/// [`z_h`] from cos β_b, cos α_t and (sin α_wt, cos α_wt) already found (the same bits): a
+/// prepared mesh has them from its geometry.
+pub(crate) fn z_h_with(cos_beta_b: f64, cos_alpha_t: f64, (sin_wt, cos_wt): (f64, f64)) -> f64 {
+    (2.0 * cos_beta_b * cos_wt / (cos_alpha_t.powi(2) * sin_wt)).sqrt() // Eq. (9)
 }
 
 /// Z_E = √(1 / (π ((1 − ν1²)/E1 + (1 − ν2²)/E2))) (Eq. (23)).
@@ -26,19 +32,25 @@ pub fn z_eps(eps_alpha: f64, eps_beta: f64) -> f64 {
 
 /// Z_β = 1/√cos β (2006 edition, Eq. (27)).
 pub fn z_beta(beta: f64) -> f64 {
-    1.0 / beta.cos().sqrt() // Eq. (27)
+    z_beta_with(beta.cos())
+}
+
+/// [`z_beta`] from cos β already found (the same bits).
+pub(crate) fn z_beta_with(cos_beta: f64) -> f64 {
+    1.0 / cos_beta.sqrt() // Eq. (27)
 }
 
 /// M_1 and M_2 of ISO 6336-2:2006 Eqs. (14) and (15): the ratio of the radii of curvature at
 /// the pitch point to those at the inner point of single pair contact B of the pinion (M_1) and
 /// D of the wheel (M_2). `tip_ratio` is √((d_a/d_b)² − 1) of each gear as a magnitude; an
 /// internal wheel enters with z2 < 0 (ISO 21771 signs), which turns −2π/z2 into the ring's
-/// +p_bt: its radius of curvature grows from its tip towards its root.
-pub(crate) fn m1_m2(alpha_wt: f64, eps_alpha: f64, z1: f64, z2: f64, tip_ratio: [f64; 2]) -> (f64, f64) {
+/// +p_bt: its radius of curvature grows from its tip towards its root. `tan_alpha_wt` is
+/// tan α_wt (found once per mesh).
+pub(crate) fn m1_m2(tan_alpha_wt: f64, eps_alpha: f64, z1: f64, z2: f64, tip_ratio: [f64; 2]) -> (f64, f64) {
     let tau = 2.0 * std::f64::consts::PI;
     let (t1, t2) = (tip_ratio[0], tip_ratio[1]);
-    let m1 = alpha_wt.tan() / ((t1 - tau / z1) * (t2 - (eps_alpha - 1.0) * tau / z2)).sqrt(); // Eq. (14)
-    let m2 = alpha_wt.tan() / ((t2 - tau / z2) * (t1 - (eps_alpha - 1.0) * tau / z1)).sqrt(); // Eq. (15)
+    let m1 = tan_alpha_wt / ((t1 - tau / z1) * (t2 - (eps_alpha - 1.0) * tau / z2)).sqrt(); // Eq. (14)
+    let m2 = tan_alpha_wt / ((t2 - tau / z2) * (t1 - (eps_alpha - 1.0) * tau / z1)).sqrt(); // Eq. (15)
     (m1, m2)
 }
 
@@ -109,6 +121,24 @@ mod tests {
     }
 
     #[test]
+    fn zone_and_helix_factors_from_kept_cosines_are_the_fresh_ones() {
+        // A prepared mesh gives z_h_with the sine and cosine of α_wt found together (sin_cos) and
+        // z_beta_with the cos β of its geometry: over angles across every range a mesh may have,
+        // both are z_h and z_beta bit for bit (a sincos that differed from sin and cos in a last
+        // bit fails).
+        for i in 0..2000 {
+            let t = f64::from(i) / 2000.0;
+            let (beta_b, alpha_t, alpha_wt) = (0.7 * t, 0.3 + 0.2 * t, 0.25 + 0.35 * (1.0 - t));
+            let kept = z_h_with(beta_b.cos(), alpha_t.cos(), alpha_wt.sin_cos());
+            assert_eq!(kept.to_bits(), z_h(beta_b, alpha_t, alpha_wt).to_bits(), "{beta_b} {alpha_t} {alpha_wt}");
+            let wt = std::hint::black_box(alpha_wt);
+            assert_eq!(wt.sin_cos().0.to_bits(), wt.sin().to_bits());
+            assert_eq!(wt.sin_cos().1.to_bits(), wt.cos().to_bits());
+            assert_eq!(z_beta_with((0.7 * t).cos()).to_bits(), z_beta(0.7 * t).to_bits());
+        }
+    }
+
+    #[test]
     fn contact_ratio_and_helix_factors_by_hand() {
         // ε_β >= 1: Z_ε = √(1/1.549) = 0.8035; spur ε_α = 1.6: √(2.4/3) = 0.8944.
         assert_relative_eq!(z_eps(1.549, 1.08), (1.0f64 / 1.549).sqrt(), epsilon = 1e-12);
@@ -138,7 +168,7 @@ mod tests {
         let tan_a = 20f64.to_radians().tan();
         let eps = (18.0 * (t1 - tan_a) + 37.0 * (t2 - tan_a)) / (2.0 * std::f64::consts::PI);
         assert_relative_eq!(eps, 1.613899, epsilon = 2e-6);
-        let (m1, m2) = m1_m2(20f64.to_radians(), eps, 18.0, 37.0, [t1, t2]);
+        let (m1, m2) = m1_m2(20f64.to_radians().tan(), eps, 18.0, 37.0, [t1, t2]);
         assert_relative_eq!(m1, 1.078659, epsilon = 5e-6);
         assert_relative_eq!(m2, 0.969387, epsilon = 5e-6);
         assert_relative_eq!(z_bd(m1, 0.0), 1.078659, epsilon = 5e-6);
@@ -170,7 +200,7 @@ mod tests {
         let rho_b1 = rb1 * t1 - p_bt;
         let by_radii = ((rb1 * tan_a) * (rb2 * tan_a) / (rho_b1 * (rho_b1 + line))).sqrt();
         assert_relative_eq!(by_radii, 1.181554, epsilon = 2e-6);
-        let (m1, _) = m1_m2(20f64.to_radians(), eps, 18.0, -54.0, [t1, t2]);
+        let (m1, _) = m1_m2(20f64.to_radians().tan(), eps, 18.0, -54.0, [t1, t2]);
         assert_relative_eq!(m1, by_radii, epsilon = 1e-12);
     }
 

@@ -81,6 +81,11 @@ pub struct ExternalInput {
     pub rho_fp: f64,
 }
 
+/// sin and cos of the start π/6 of the iteration of Eq. (14), found once per process (the same
+/// bits as computing them for each gear: they are of one constant).
+static SIN_COS_START: std::sync::LazyLock<(f64, f64)> =
+    std::sync::LazyLock::new(|| std::hint::black_box(std::f64::consts::PI / 6.0).sin_cos());
+
 /// Y_F and Y_S of an external gear, load at the outer point of single tooth contact
 /// (ISO 6336-3:2006 Eqs. (3)–(17)).
 pub(crate) fn external(i: &ExternalInput) -> RootForm {
@@ -98,7 +103,7 @@ pub(crate) fn external(i: &ExternalInput) -> RootForm {
     // and cos ϑ across that last step to second order instead of evaluating them again.
     let mut th = std::f64::consts::PI / 6.0;
     let c = 2.0 * g / i.z_n;
-    let (mut st, mut ct) = th.sin_cos();
+    let (mut st, mut ct) = *SIN_COS_START;
     for _ in 0..50 {
         let f = th - c * st / ct + h;
         let df = 1.0 - c / (ct * ct);
@@ -522,6 +527,14 @@ pub fn y_x(class: IsoClass, m_n: f64) -> f64 {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn the_iteration_starts_from_the_sine_and_cosine_of_its_start() {
+        // The kept sin and cos of π/6 are those computed, bit for bit (a kept value from
+        // another angle, or rounded, fails).
+        let (s, c) = std::hint::black_box(std::f64::consts::PI / 6.0).sin_cos();
+        assert_eq!((SIN_COS_START.0.to_bits(), SIN_COS_START.1.to_bits()), (s.to_bits(), c.to_bits()));
+    }
 
     #[test]
     fn rack_tooth_form_by_hand() {

@@ -28,8 +28,17 @@ pub(crate) struct Prepared {
 }
 
 impl Prepared {
-    /// Gear `x`'s bending factors from its tooth form `form`.
-    pub fn new(p: &PairInput, x: &GearInput, form: RootForm, g: &Geometry, over: &super::Given, which: &str) -> Self {
+    /// Gear `x`'s bending factors from its tooth form `form` and its reference Y_RrelT `y_r_ref`
+    /// ([`y_r_rel_t_ref`]).
+    pub fn new(
+        p: &PairInput,
+        x: &GearInput,
+        form: RootForm,
+        y_r_ref: f64,
+        g: &Geometry,
+        over: &super::Given,
+        which: &str,
+    ) -> Self {
         let class = x.material.iso_class;
         let y_s = resolved(over, Symbol::YS, form.y_s);
         let rho_p = iso6336_3::slip_layer_mm(class, x.material.yield_strength_mpa);
@@ -44,7 +53,7 @@ impl Prepared {
             sigma_flim: x.sigma_flim_mpa,
             y_delta_ref: iso6336_3::y_delta_rel_t(rho_p, form.q_s),
             y_delta_static: iso6336_3::y_delta_rel_t_static(class, y_s, x.material.yield_strength_mpa),
-            y_r_ref: iso6336_3::y_r_rel_t(class, x.root_rz_um),
+            y_r_ref,
             y_x_ref: iso6336_3::y_x(class, g.m_n),
             y_m: if x.alternating_bending { p.alternating_factor } else { 1.0 },
         }
@@ -105,6 +114,15 @@ impl Prepared {
         c.set(Symbol::SigmaFgMpa, limit);
         (y_f, y_s, limit)
     }
+}
+
+/// The reference Y_RrelT (ISO 6336-3:2006 Eqs. (44)–(49), by material class and root roughness)
+/// of pinion and wheel: found once when both gears have the same class and roughness, as most
+/// pairs have (the same bits: the same function of the same values).
+pub(crate) fn y_r_rel_t_ref(p: &PairInput) -> [f64; 2] {
+    let of = |x: &GearInput| (x.material.iso_class, x.root_rz_um);
+    let first = iso6336_3::y_r_rel_t(of(&p.g1).0, of(&p.g1).1);
+    if of(&p.g2) == of(&p.g1) { [first, first] } else { [first, iso6336_3::y_r_rel_t(of(&p.g2).0, of(&p.g2).1)] }
 }
 
 /// The note that says how an internal gear's tooth form was found (none for an external gear).
@@ -276,6 +294,33 @@ mod tests {
             // ~1.1e-6 relative, so 2e-6.
             let fp = 500.0 * 2.0 * 0.932157 * y_d * 1.001651 / 1.4;
             assert_relative_eq!(g.sigma_fp_mpa, fp, max_relative = 2e-6);
+        }
+    }
+
+    #[test]
+    fn the_reference_roughness_factors_found_once_are_each_gears() {
+        // y_r_rel_t_ref finds Y_RrelT once when both gears have the same class and roughness:
+        // each of the two is, bit for bit, its own gear's (same and different roughness, the
+        // smooth range, a nitrided wheel whose formula differs; a wheel taking the pinion's value
+        // where they differ fails).
+        use super::y_r_rel_t_ref;
+        use crate::rating::iso6336_3::y_r_rel_t;
+        use crate::rating::materials::catalogue;
+        let nitrided: &'static crate::rating::materials::Material =
+            Box::leak(Box::new(catalogue(&[]).into_iter().find(|m| m.name == "42CrMo nitrided").unwrap()));
+        for (rz1, rz2) in [(10.0, 10.0), (10.0, 3.0), (0.5, 0.5), (0.5, 20.0), (60.0, 40.0)] {
+            for wheel_nitrided in [false, true] {
+                let mut p = spur_18_37(&[]);
+                (p.g1.root_rz_um, p.g2.root_rz_um) = (rz1, rz2);
+                if wheel_nitrided {
+                    p.g2.material = nitrided;
+                }
+                let want = [
+                    y_r_rel_t(p.g1.material.iso_class, rz1).to_bits(),
+                    y_r_rel_t(p.g2.material.iso_class, rz2).to_bits(),
+                ];
+                assert_eq!(y_r_rel_t_ref(&p).map(f64::to_bits), want, "{rz1} {rz2} {wheel_nitrided}");
+            }
         }
     }
 

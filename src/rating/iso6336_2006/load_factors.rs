@@ -99,12 +99,17 @@ impl Prepared {
         });
         // ISO 1328-1:1995 of both gears at their grades; F_β of the pinion is the mesh's F_βx
         // when neither a misalignment nor a helix deviation is given.
-        let iso = [
-            iso1328(g, g.d1, p.g1.accuracy_grade),
-            iso1328(g, p.g2.gear.involute.reference_diameter_mm, p.g2.accuracy_grade),
-        ];
+        let d2 = p.g2.gear.involute.reference_diameter_mm;
+        let (iso, outside) = tolerances::iso1328_1995_rating_pair(
+            [g.d1, d2],
+            g.m_n,
+            g.b,
+            g.cos_alpha_t,
+            [p.g1.accuracy_grade, p.g2.accuracy_grade],
+        );
+        // The notes' text only when a size lies outside the ranges.
         let mut iso_range_notes: Vec<Cow<'static, str>> = Vec::new();
-        for d in [g.d1, p.g2.gear.involute.reference_diameter_mm] {
+        for d in [g.d1, d2].into_iter().filter(|_| outside) {
             for n in tolerances::iso1328_1995_range_notes(d, g.m_n, g.b) {
                 if !iso_range_notes.iter().any(|x| *x == n) {
                     iso_range_notes.push(n.into());
@@ -140,7 +145,9 @@ impl Prepared {
     }
 
     /// The load factors of one load case, in the order of ISO 6336-1:2006; `k_v_forced`
-    /// replaces the computed K_v without a note.
+    /// replaces the computed K_v without a note. Inlined into the mesh's one caller: out of line
+    /// it cost ~110 instructions a load case more (its factors written through a pointer).
+    #[inline(always)]
     pub fn rate(&self, g: &Geometry, load: &PairLoad, k_v_forced: Option<f64>, c: &mut Rec) -> LoadFactors {
         let f_t = load.f_t_n;
         let v = crate::units::circumferential_speed_m_s(g.pi_d1, load.n1_rpm.abs()); // pitch line velocity, m/s
@@ -183,6 +190,7 @@ impl Prepared {
     }
 
     /// c', c_γα, c_γβ at the line load F_t K_A K_γ / b (ISO 6336-1:2006 Eqs. (63), (65), (66)).
+    #[inline(always)]
     fn stiffness(&self, line: f64, c: &mut Rec) -> (f64, f64, f64) {
         let mut c_prime = self.c_prime_full_load;
         if line < 100.0 {
@@ -216,6 +224,7 @@ impl Prepared {
     /// and the reduced mass, the ratio N of Eq. (9), N_S of Eqs. (11), (12), B_p, B_f, B_k of
     /// Eqs. (15)–(17), and K_v in N's range.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn dynamic(
         &self,
         load: &PairLoad,
@@ -262,6 +271,7 @@ impl Prepared {
 
     /// K_Hβ by Eqs. (41), (42) from F_βy = F_βx − y_β (Eqs. (44)–(46)) at the load F_m/b, and
     /// K_Fβ = K_Hβ^N_F (Eq. (57), b/h at least 3, ISO 6336-1:2006 7.8).
+    #[inline(always)]
     fn face(&self, f_m_b: f64, c_gb: f64, v: f64, c: &mut Rec) -> (f64, f64) {
         let f_bx = self.f_bx;
         let y_b = 0.5
@@ -279,6 +289,7 @@ impl Prepared {
     }
 
     /// K_Hα, K_Fα (ISO 6336-1:2006 8.3) at F_tH = F_t K_A K_γ K_v K_Hβ, with their limits.
+    #[inline(always)]
     fn transverse(&self, g: &Geometry, f_th: f64, c_ga: f64, y_a: f64, c: &mut Rec) -> (f64, f64) {
         // Eqs. (75), (76): f_pb, replaced by f_fα where that is the larger (ISO 6336-1:2006 8.3.4),
         // less the running-in allowance y_α of the base pitch deviation (Table 8).
@@ -323,12 +334,6 @@ fn tolerances(p: &PairInput, g: &Geometry, iso: &[RatingTolerances; 2]) -> Toler
         "tolerances given: f_pb = {f_pb:.2} µm, f_fα = {f_fa:.2} µm (ISO 1328-1:1995 at the grades: {pb:.2}, {fa:.2} µm)"
     );
     Tolerances { f_pb, f_fa, iso: Some([pb, fa, iso[0].total_helix_f_beta_um]), note: Some(note.into()) }
-}
-
-/// The ISO 1328-1:1995 tolerances of a gear of the mesh with reference diameter `d` at `grade`
-/// (`gears::tolerances`, which the drawing data show too).
-fn iso1328(g: &Geometry, d: f64, grade: u32) -> RatingTolerances {
-    tolerances::iso1328_1995_rating(d, g.m_n, g.b, g.cos_alpha_t, grade)
 }
 
 /// The reduced mass of K_v (ISO 6336-1:2006 6.5.9), kg/mm: a planetary sun shares its mass

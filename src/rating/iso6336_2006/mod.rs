@@ -24,10 +24,7 @@ pub(crate) struct Geometry {
     pub internal: bool,
     pub m_n: f64,
     pub alpha_n: f64,
-    pub alpha_t: f64,
     pub beta: f64,
-    pub beta_b: f64,
-    pub alpha_wt: f64,
     pub z1: f64,
     pub z2: f64,
     /// u = z2/z1, negative for an internal wheel (ISO 6336-2: (u + 1)/u).
@@ -53,6 +50,9 @@ pub(crate) struct Geometry {
     pub cos_beta: f64,
     pub cos_beta_b: f64,
     pub sin_cos_alpha_n: (f64, f64),
+    /// (sin α_wt, cos α_wt) and tan α_wt, once for Z_H, M_1, M_2 and ρ_red.
+    pub sin_cos_alpha_wt: (f64, f64),
+    pub tan_alpha_wt: f64,
 }
 
 impl Geometry {
@@ -67,14 +67,12 @@ impl Geometry {
         let beta_b = i1.base_helix_angle_deg / DEG_PER_RAD;
         let alpha_n = i1.spec.normal_pressure_angle_deg / DEG_PER_RAD;
         let (cos_beta, cos_beta_b) = (beta.cos(), beta_b.cos());
+        let alpha_wt = p.mesh.working_pressure_angle_deg / DEG_PER_RAD;
         Geometry {
             internal: i2.spec.teeth < 0,
             m_n,
             alpha_n,
-            alpha_t,
             beta,
-            beta_b,
-            alpha_wt: p.mesh.working_pressure_angle_deg / DEG_PER_RAD,
             z1,
             z2,
             u: z2 / z1,
@@ -88,12 +86,32 @@ impl Geometry {
             pi_d1: std::f64::consts::PI * d1,
             d1_b: d1 * b,
             b_m_n: b * m_n,
-            z_n: [i1.virtual_teeth_with(cos_beta_b, cos_beta), i2.virtual_teeth()],
+            z_n: [i1.virtual_teeth_with(cos_beta_b, cos_beta), wheel_virtual_teeth(i1, i2, cos_beta_b, cos_beta)],
             cos_alpha_t: alpha_t.cos(),
             cos_beta,
             cos_beta_b,
             sin_cos_alpha_n: alpha_n.sin_cos(),
+            sin_cos_alpha_wt: alpha_wt.sin_cos(),
+            tan_alpha_wt: alpha_wt.tan(),
         }
+    }
+}
+
+/// The wheel's virtual number of teeth (ISO 6336-3:2006 Eq. (7)), with the pinion's cos β_b and
+/// cos β where the wheel's helix and base helix angles are the pinion's up to their sign, as in
+/// every mesh (cos is even, so the bits are those of [`Involute::virtual_teeth`]); else its own.
+///
+/// [`Involute::virtual_teeth`]: crate::gears::involute::Involute::virtual_teeth
+fn wheel_virtual_teeth(
+    i1: &crate::gears::involute::Involute,
+    i2: &crate::gears::involute::Involute,
+    cos_beta_b: f64,
+    cos_beta: f64,
+) -> f64 {
+    if i2.base_helix_angle_deg.abs() == i1.base_helix_angle_deg.abs() && i2.beta() == i1.beta() {
+        i2.virtual_teeth_with(cos_beta_b, cos_beta)
+    } else {
+        i2.virtual_teeth()
     }
 }
 
@@ -110,12 +128,10 @@ pub(crate) struct Given {
 impl Given {
     /// The overrides `o` of one scope.
     fn of(o: &Overrides) -> Self {
-        let mut f = Factors::new();
-        for (s, v) in o {
-            f.insert(*s, *v);
-        }
-        let mask = f.entries().fold(0u128, |m, (s, _)| m | 1u128 << s.index());
-        Given { mask, values: f.entries().map(|(_, v)| v).collect() }
+        // The map holds each symbol once and visits them in their order (`Symbol`'s `Ord` is its
+        // declaration order, which is its index), the order of the slots.
+        let mask = o.keys().fold(0u128, |m, s| m | 1u128 << s.index());
+        Given { mask, values: o.values().copied().collect() }
     }
 
     /// The value given for `s`, if any: its slot is the number of given symbols before it.
@@ -271,6 +287,7 @@ impl Mesh {
             Some(f) => f,
             None => [bending::form(p, &geo, 0), bending::form(p, &geo, 1)],
         };
+        let y_r = bending::y_r_rel_t_ref(p);
         let gear = |i: usize| {
             let (g, mate) = if i == 0 { (&p.g1, &p.g2) } else { (&p.g2, &p.g1) };
             let which = if i == 0 { "pinion" } else { "wheel" };
@@ -279,7 +296,7 @@ impl Mesh {
                 which,
                 pitting: pitting::GearPrepared::new(g, mate, &geo, o),
                 life: life_factors::Prepared::new(g.material.iso_class, p.beyond),
-                bending: bending::Prepared::new(p, g, forms[i], &geo, o, which),
+                bending: bending::Prepared::new(p, g, forms[i], y_r[i], &geo, o, which),
             }
         };
         let gears = [gear(0), gear(1)];
@@ -548,6 +565,57 @@ mod tests {
         [1e9, 3e11],
         [1e8, 1e8],
     ];
+
+    #[test]
+    fn the_wheels_virtual_teeth_are_its_own_bit_for_bit() {
+        // Geometry::of takes the pinion's cos β_b and cos β for the wheel's z_n when the wheel's
+        // angles are the pinion's up to their sign: z_n of both gears is, bit for bit, what each
+        // gear's own Involute::virtual_teeth gives, for helical external and internal wheels of
+        // either hand, and for a wheel of another helix angle, which takes its own (a wheel
+        // taking the pinion's cosines there fails).
+        use crate::gears::involute::{GearSpec, Involute};
+        let inv = |z: i32, beta: f64| {
+            Involute::new(GearSpec {
+                teeth: z,
+                normal_module_mm: 2.0,
+                normal_pressure_angle_deg: 20.0,
+                helix_angle_deg: beta,
+                profile_shift: 0.0,
+            })
+        };
+        let mut compared = 0;
+        for beta in [0.0, 8.0, 15.8, 23.1, 31.0] {
+            for z2 in [37, -54] {
+                for beta2 in [-beta, beta, beta + 1.5] {
+                    let mut p = spur_18_37(&[]);
+                    (p.g1.gear.involute, p.g2.gear.involute) = (inv(18, beta), inv(z2, beta2));
+                    let g = super::Geometry::of(&p);
+                    let own = [p.g1.gear.involute.virtual_teeth(), p.g2.gear.involute.virtual_teeth()];
+                    assert_eq!(g.z_n.map(f64::to_bits), own.map(f64::to_bits), "{beta} {z2} {beta2}");
+                    compared += 1;
+                }
+            }
+        }
+        assert_eq!(compared, 30);
+    }
+
+    #[test]
+    fn resolved_overrides_take_each_given_value_by_its_symbol() {
+        // Given::of keeps the values in the order of the map, which must be the order of the
+        // symbols' slots: each given symbol reads back its own value, and a symbol not given
+        // reads nothing (values in another order, or a wrong mask, fail).
+        use super::Given;
+        let given =
+            [(Symbol::YX, 0.91), (Symbol::KA, 1.25), (Symbol::ZNT, 0.97), (Symbol::KHBeta, 1.16), (Symbol::YM, 0.7)];
+        let o: crate::rating::Overrides = given.iter().copied().collect();
+        let g = Given::of(&o);
+        for s in Symbol::ALL {
+            let want = given.iter().find(|(x, _)| *x == s).map(|(_, v)| *v);
+            assert_eq!(g.value(s), want, "{s:?}");
+        }
+        assert_eq!(g.entries().collect::<Vec<_>>(), o.iter().map(|(s, v)| (*s, *v)).collect::<Vec<_>>());
+        assert_eq!(Given::of(&crate::rating::Overrides::new()), Given::default());
+    }
 
     #[test]
     fn a_rating_not_as_the_mesh_made_it_is_not_rated_again() {

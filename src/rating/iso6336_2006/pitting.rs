@@ -51,18 +51,18 @@ impl Prepared {
         let i1 = &p.g1.gear.involute;
         let i2 = &p.g2.gear.involute;
         let (m1, m2) = (p.g1.material, p.g2.material);
-        let z_h = iso6336_2::z_h(g.beta_b, g.alpha_t, g.alpha_wt);
+        let z_h = iso6336_2::z_h_with(g.cos_beta_b, g.cos_alpha_t, g.sin_cos_alpha_wt); // Eq. (9)
         let z_e = iso6336_2::z_e(m1.young_modulus_mpa, m1.poisson_ratio, m2.young_modulus_mpa, m2.poisson_ratio);
         let z_eps = iso6336_2::z_eps(g.eps_a, g.eps_b);
-        let z_beta = iso6336_2::z_beta(g.beta);
+        let z_beta = iso6336_2::z_beta_with(g.cos_beta); // Eq. (27)
         // Radii of curvature at the pitch point C (Z_R's ρ_red) and the ratios M_1, M_2 at the
         // inner points of single pair contact, B of the pinion and D of the wheel (Eqs. (14), (15)).
         let (rb1, rb2) = (0.5 * i1.base_diameter_mm, 0.5 * i2.base_diameter_mm.abs());
         let (ra1, ra2) = (0.5 * p.g1.gear.tip_diameter_mm, 0.5 * p.g2.gear.tip_diameter_mm.abs());
-        let tan_wt = g.alpha_wt.tan();
+        let tan_wt = g.tan_alpha_wt;
         let (rho1c, rho2c) = (rb1 * tan_wt, rb2 * tan_wt);
         let tip_ratio = |ra: f64, rb: f64| ((ra / rb).powi(2) - 1.0).max(0.0).sqrt();
-        let (m_1, m_2) = iso6336_2::m1_m2(g.alpha_wt, g.eps_a, g.z1, g.z2, [tip_ratio(ra1, rb1), tip_ratio(ra2, rb2)]);
+        let (m_1, m_2) = iso6336_2::m1_m2(tan_wt, g.eps_a, g.z1, g.z2, [tip_ratio(ra1, rb1), tip_ratio(ra2, rb2)]);
         let sigma_hlim_low = p.g1.sigma_hlim_mpa.min(p.g2.sigma_hlim_mpa);
         let (c_zl, zl_limited) = iso6336_2::c_zl(sigma_hlim_low);
         let rho_red = if g.internal { rho1c * rho2c / (rho2c - rho1c) } else { rho1c * rho2c / (rho1c + rho2c) };
