@@ -14,6 +14,7 @@ use crate::design::{self, Design};
 use crate::error::{DesignError, KeyError, ProblemKind, UsageError};
 use crate::{Analysis, analyse};
 
+mod audit;
 pub mod device;
 pub mod kinds;
 
@@ -736,6 +737,8 @@ struct Plan<'a> {
     variant_base: toml::Table,
     /// The variations in the sections the tooth-count search reads (`gears::teeth::READS`).
     search_keys: Vec<usize>,
+    /// What the audit of a variant may take from the base design (`audit::Rule`).
+    rule: audit::Rule,
 }
 
 impl<'a> Plan<'a> {
@@ -768,6 +771,7 @@ impl<'a> Plan<'a> {
             .filter(|k| design::partial::Reread::of(&[section(&variations[*k])]).any(crate::gears::teeth::READS))
             .collect();
         let variant_base = variant_table(&base, &changed);
+        let rule = audit::Rule::new(&base_design, design::partial::Reread::of(&changed));
         Ok(Plan {
             path,
             dir,
@@ -781,6 +785,7 @@ impl<'a> Plan<'a> {
             changed,
             variant_base,
             search_keys,
+            rule,
         })
     }
 
@@ -813,8 +818,9 @@ impl<'a> Plan<'a> {
     }
 
     /// Runs variant `i` quietly, reusing the tooth-count search of an earlier variant of this
-    /// worker when the search's inputs (its sections' varied values and the sun torque) agree.
-    fn run_variant(&self, i: usize, memos: &mut Memos) -> Outcome {
+    /// worker when the search's inputs (its sections' varied values and the sun torque) agree;
+    /// audited by what it computed (`audit`).
+    fn run_variant(&self, i: usize, memos: &mut Memos, known: &mut audit::Known) -> Outcome {
         let (picks, shown, d) = crate::with_quiet(|| self.design(i));
         let d = match d {
             Ok(d) => d,
@@ -824,14 +830,20 @@ impl<'a> Plan<'a> {
             }
         };
         let search: Vec<usize> = self.search_keys.iter().map(|k| picks[*k]).collect();
+        let mut used = None;
         // The outcome is taken where the analysis was made (an analysis is several kB: it is
         // not moved out of the closure); `outcome` writes its reason with `format!`, the same
         // text quiet or not.
         crate::with_quiet(|| {
             let a = crate::analyse_staged(d, |d, couplings| {
                 let key = (search, crate::sun_load(couplings).torque_nm.to_bits());
+                used = Some(key.clone());
                 crate::select_teeth_memo(d, couplings, memos.get(key, d))
             });
+            let sets = used.and_then(|key| memos.verdicts(&key));
+            if audit::first_walk(&self.rule, known, &a, sets) {
+                return outcome(i, shown, &a);
+            }
             match crate::audit_finite(self.path, &a) {
                 Ok(()) => outcome(i, shown, &a),
                 Err(e) => Outcome::failed(i, shown, format!("invalid results: {e}")),
@@ -858,6 +870,7 @@ impl<'a> Plan<'a> {
                         crate::rating::reuse::within(|| {
                             let mut acc = Acc::default();
                             let mut memos = Memos::default();
+                            let mut known = audit::Known::default();
                             loop {
                                 let j = next.fetch_add(1, Ordering::Relaxed);
                                 if j >= count {
@@ -871,7 +884,7 @@ impl<'a> Plan<'a> {
                                     if tests::PANIC_AT.load(Ordering::Relaxed) == i + 1 {
                                         panic!("injected by the test");
                                     }
-                                    self.run_variant(i, &mut memos)
+                                    self.run_variant(i, &mut memos, &mut known)
                                 }));
                                 match run {
                                     Ok(o) => acc.add(o, self.objective, self.keep),
@@ -879,6 +892,7 @@ impl<'a> Plan<'a> {
                                         acc.panics.push((i, panic_text(payload.as_ref())));
                                         // The memo may hold a half-made search.
                                         memos = Memos::default();
+                                        known = audit::Known::default();
                                         crate::rating::reuse::clear();
                                         crate::duty::stage::clear_reuse();
                                         crate::clutch::clear_reuse();
@@ -956,28 +970,37 @@ impl<'a> Plan<'a> {
 }
 
 /// A worker's reusable tooth-count searches, keyed by the values of the varied keys the search
-/// reads and the sun torque's bits; the few most recent are kept, so memory stays flat.
+/// reads and the sun torque's bits; the few most recent are kept, so memory stays flat. Each
+/// keeps the audit's verdicts of the sets it gave (`audit::SetVerdicts`).
 #[derive(Default)]
 struct Memos {
-    entries: std::collections::VecDeque<((Vec<usize>, u64), crate::gears::teeth::Memo)>,
+    entries: std::collections::VecDeque<(MemoKey, crate::gears::teeth::Memo, audit::SetVerdicts)>,
 }
+
+/// A search memo's key: the varied keys' values the search reads, the sun torque's bits.
+type MemoKey = (Vec<usize>, u64);
 
 impl Memos {
     /// How many searches a worker keeps.
     const KEPT: usize = 4;
 
-    fn get(&mut self, key: (Vec<usize>, u64), d: &Design) -> &mut crate::gears::teeth::Memo {
-        match self.entries.iter().position(|(k, _)| *k == key) {
+    fn get(&mut self, key: MemoKey, d: &Design) -> &mut crate::gears::teeth::Memo {
+        match self.entries.iter().position(|(k, _, _)| *k == key) {
             Some(at) => &mut self.entries[at].1,
             None => {
                 if self.entries.len() >= Self::KEPT {
                     self.entries.pop_front();
                 }
-                self.entries.push_back((key, crate::gears::teeth::Memo::new(d)));
+                self.entries.push_back((key, crate::gears::teeth::Memo::new(d), audit::SetVerdicts::default()));
                 let last = self.entries.len() - 1;
                 &mut self.entries[last].1
             }
         }
+    }
+
+    /// The set verdicts of the memo of `key`.
+    fn verdicts(&mut self, key: &MemoKey) -> Option<&mut audit::SetVerdicts> {
+        self.entries.iter_mut().find(|(k, _, _)| k == key).map(|(_, _, v)| v)
     }
 }
 
@@ -1220,6 +1243,45 @@ mod tests {
         let through_value = serde_json::to_string_pretty(&serde_json::to_value(&sweep).unwrap()).unwrap() + "\n";
         assert_eq!(String::from_utf8(streamed).unwrap(), through_value);
         assert!(through_value.contains("\"values\": [\n        1000.5,\n        1500.5,\n        2000.5\n      ]"));
+    }
+
+    #[test]
+    fn a_swept_scuffing_or_efficiency_key_is_read_in_each_variant() {
+        // [scuffing] and [efficiency] were not among the sections a variant re-reads: every
+        // variant took the base file's value, so a sweep of the oil's FZG load stage passed
+        // every variant. Each variant's pass and reason equal those of the design read whole
+        // with its value.
+        let _one = SWEEPS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let dir = root.join("designs");
+        let text = std::fs::read_to_string(dir.join("ngw-study.toml")).unwrap();
+        let base = design::parse_toml("ngw-study.toml", &text).unwrap();
+        for vary in ["scuffing.fzg_load_stage=12,13,14", "efficiency.friction_coefficient=0.03,0.3"] {
+            let variation = parse_variation(vary).unwrap();
+            let sweep = run(SweepSpec {
+                path: "ngw-study.toml",
+                base: &base,
+                dir: &dir,
+                variations: vec![variation.clone()],
+                objective: Objective::MinMass,
+                keep: 5,
+                max_variants: 100,
+                progress: false,
+                shard: None,
+            })
+            .unwrap();
+            let mut fresh_passed = 0;
+            for (i, value) in variation.values.iter().enumerate() {
+                let mut t = base.clone();
+                set_key(&mut t, &variation.key, value.to_toml()).unwrap();
+                let a = analyse(design::from_table("ngw-study.toml", &t, &dir).unwrap());
+                let got = sweep.top.iter().chain(&sweep.failures).find(|o| o.index == i).unwrap();
+                assert_eq!(got.pass, a.pass(), "{vary}: variant {i}");
+                assert_eq!(got.reason, outcome(i, Vec::new(), &a).reason, "{vary}: variant {i}");
+                fresh_passed += usize::from(a.pass());
+            }
+            assert_eq!(sweep.passed, fresh_passed, "{vary}");
+        }
     }
 
     #[test]
