@@ -494,6 +494,8 @@ mod tests {
             assert!(run(&base) == fresh_base, "taken from the store");
             for ((what, x), want) in others.iter().zip(&fresh) {
                 assert!(*want != fresh_base, "{what} changes the summary");
+                // The first summary kept (again, when the store of four let it go).
+                assert!(run(&base) == fresh_base && run(&base) == fresh_base);
                 assert!(run(x) == *want, "{what}");
                 assert!(run(x) == *want, "{what}, kept");
                 assert!(run(&base) == fresh_base, "{what}: the first again");

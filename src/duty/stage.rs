@@ -100,8 +100,23 @@ pub(crate) fn points_life(ctx: StageContext, g: &GearSet, stage_points: &[StageP
     }
     let none = Overrides::new();
     let (spectrum, points, inputs) = load_points(ctx, g, stage_points, s, &none);
-    let (loads, statics) = match &inputs {
-        Some(inputs) => rated_bins(ctx, inputs, &points, s),
+    // In a sweep, the whole life of an earlier variant whose duty this is.
+    reused_life(ctx, spectrum, &points, inputs.as_ref(), s, |spectrum| {
+        gears_life(ctx, spectrum, &points, inputs.as_ref(), s, notes)
+    })
+}
+
+/// The gears' life over the rated points (the rest of [`points_life`]).
+fn gears_life(
+    ctx: StageContext,
+    spectrum: Spectrum,
+    points: &[Point],
+    inputs: Option<&[PairInput; 2]>,
+    s: &DutySettings,
+    mut notes: Vec<String>,
+) -> DutyResult {
+    let (loads, statics) = match inputs {
+        Some(inputs) => rated_bins(ctx, inputs, points, s),
         None => Default::default(),
     };
     let r = ctx.rating;
@@ -132,6 +147,159 @@ pub(crate) fn points_life(ctx: StageContext, g: &GearSet, stage_points: &[StageP
         first_to_fail = Some(crate::duty::FirstToFail { part: "planet root (both meshes)".into(), life_h: h });
     }
     DutyResult::of_gears(s, spectrum, gears, planet_root, first_to_fail, notes)
+}
+
+/// What a stage's life reads besides its meshes' inputs ([`PairKey`]), as bits: the duty's
+/// settings (life, K_A, curve, beyond the knee, pitting), the minimum safeties and the gears'
+/// classes, every spectrum bin (label, torque, speed, hours) and every point with load (label,
+/// torque, speed, hours, cycles of sun, planet and ring, both meshes' loads).
+#[derive(Clone, PartialEq)]
+struct LifeKey {
+    meshes: Option<[PairKey; 2]>,
+    settings:
+        ([u64; 4], crate::design::duty::SnCurve, crate::rating::life::BeyondEndurance, crate::design::duty::Pitting),
+    classes: [[crate::rating::materials::IsoClass; 2]; 2],
+    spectrum: Vec<(String, [u64; 3])>,
+    points: Vec<(String, [u64; 6], [[u64; 5]; 2])>,
+}
+
+impl LifeKey {
+    fn settings(
+        ctx: StageContext,
+        s: &DutySettings,
+    ) -> ([u64; 4], crate::design::duty::SnCurve, crate::rating::life::BeyondEndurance, crate::design::duty::Pitting)
+    {
+        let r = ctx.rating;
+        let bits = [s.life_h, s.application_factor, r.min_safety_contact, r.min_safety_bending].map(f64::to_bits);
+        (bits, s.sn_curve, s.beyond_endurance, s.pitting)
+    }
+
+    fn classes(ctx: StageContext) -> [[crate::rating::materials::IsoClass; 2]; 2] {
+        let m = ctx.materials;
+        [[m.sun.iso_class, m.planet.iso_class], [m.planet.iso_class, m.ring.iso_class]]
+    }
+
+    fn bin(b: &SpectrumBin) -> [u64; 3] {
+        [b.torque_nm, b.speed_rpm, b.hours].map(f64::to_bits)
+    }
+
+    fn point(p: &Point) -> ([u64; 6], [[u64; 5]; 2]) {
+        let q = &p.spec;
+        let nums = [q.torque_nm, q.speed_rpm, q.hours, p.cycles[0], p.cycles[1], p.cycles[2]].map(f64::to_bits);
+        (nums, p.inputs.map(|l| [l.f_t_n, l.n1_rpm, l.k_a, l.load_cycles[0], l.load_cycles[1]].map(f64::to_bits)))
+    }
+
+    /// Whether this key is that of the given duty (every field compared, without building a
+    /// key).
+    fn matches(
+        &self,
+        ctx: StageContext,
+        spectrum: &Spectrum,
+        points: &[Point],
+        inputs: Option<&[PairInput; 2]>,
+        s: &DutySettings,
+    ) -> bool {
+        let LifeKey { meshes, settings, classes, spectrum: bins, points: kept } = self;
+        let method = Method::default();
+        *settings == LifeKey::settings(ctx, s)
+            && *classes == LifeKey::classes(ctx)
+            && bins.len() == spectrum.bins.len()
+            && kept.len() == points.len()
+            && bins.iter().zip(&spectrum.bins).all(|((label, x), b)| *x == LifeKey::bin(b) && *label == b.label)
+            && kept
+                .iter()
+                .zip(points)
+                .all(|((label, nums, loads), p)| (*nums, *loads) == LifeKey::point(p) && *label == p.spec.label)
+            && match (meshes, inputs) {
+                (None, None) => true,
+                (Some(k), Some(i)) => k[0].matches(method, &i[0]) && k[1].matches(method, &i[1]),
+                _ => false,
+            }
+    }
+
+    fn of(
+        ctx: StageContext,
+        spectrum: &Spectrum,
+        points: &[Point],
+        inputs: Option<&[PairInput; 2]>,
+        s: &DutySettings,
+    ) -> LifeKey {
+        let method = Method::default();
+        LifeKey {
+            meshes: inputs.map(|i| [PairKey::of(method, &i[0]), PairKey::of(method, &i[1])]),
+            settings: LifeKey::settings(ctx, s),
+            classes: LifeKey::classes(ctx),
+            spectrum: spectrum.bins.iter().map(|b| (b.label.clone(), LifeKey::bin(b))).collect(),
+            points: points
+                .iter()
+                .map(|p| {
+                    let (nums, loads) = LifeKey::point(p);
+                    (p.spec.label.clone(), nums, loads)
+                })
+                .collect(),
+        }
+    }
+
+    /// A fingerprint of the duty's numbers (equal duties, equal fingerprints): it decides only
+    /// whether a life is kept, never whether one is taken.
+    fn fingerprint(spectrum: &Spectrum, points: &[Point]) -> u64 {
+        let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+        let h = spectrum.bins.iter().flat_map(LifeKey::bin).fold(points.len() as u64, mix);
+        points.iter().fold(h, |h, p| {
+            let (nums, loads) = LifeKey::point(p);
+            nums.into_iter().chain(loads.into_iter().flatten()).fold(h, mix)
+        })
+    }
+}
+
+thread_local! {
+    /// The lives of a sweep's recent duties (issue 14: a sweep of the devices changes nothing
+    /// of the stage's duty), and the fingerprints of duties seen once and not kept.
+    static LIVES: std::cell::RefCell<Recent<LifeKey, DutyResult>> = const { std::cell::RefCell::new(Recent::new(4)) };
+    static LIVES_SEEN: std::cell::RefCell<std::collections::VecDeque<u64>> =
+        const { std::cell::RefCell::new(std::collections::VecDeque::new()) };
+}
+
+/// The stage's life (`compute`), in a sweep taken from an earlier variant whose duty is this
+/// one ([`LifeKey`]: the meshes, the settings, the spectrum and every rated point, bit for bit).
+/// A life is kept when its duty comes a second time: in a sweep of the life or of the load
+/// cases every variant's duty is new and nothing is cloned into the store.
+fn reused_life(
+    ctx: StageContext,
+    spectrum: Spectrum,
+    points: &[Point],
+    inputs: Option<&[PairInput; 2]>,
+    s: &DutySettings,
+    compute: impl FnOnce(Spectrum) -> DutyResult,
+) -> DutyResult {
+    if !crate::rating::reuse::on() {
+        return compute(spectrum);
+    }
+    let hit = LIVES.with_borrow_mut(|store| store.find_by(|k| k.matches(ctx, &spectrum, points, inputs, s)));
+    if let Some(v) = hit {
+        return v;
+    }
+    let print = LifeKey::fingerprint(&spectrum, points);
+    let seen = LIVES_SEEN.with_borrow_mut(|q| match q.iter().position(|p| *p == print) {
+        Some(at) => {
+            q.remove(at);
+            true
+        }
+        None => {
+            if q.len() >= 8 {
+                q.pop_front();
+            }
+            q.push_back(print);
+            false
+        }
+    });
+    // The key from the spectrum as given (a copy, only for a life that is kept).
+    let key = seen.then(|| LifeKey::of(ctx, &spectrum, points, inputs, s));
+    let v = compute(spectrum);
+    if let Some(key) = key {
+        LIVES.with_borrow_mut(|store| store.keep(key, v.clone()));
+    }
+    v
 }
 
 /// What the duty's bin ratings and static checks read besides the two meshes' preparation
@@ -195,6 +363,8 @@ thread_local! {
 /// Forgets the duty's reused bin ratings on this thread (after a panic in a sweep's worker).
 pub(crate) fn clear_reuse() {
     Recent::clear(&BINS);
+    Recent::clear(&LIVES);
+    LIVES_SEEN.with_borrow_mut(|q| q.clear());
 }
 
 /// Both meshes prepared from `inputs`, every point's bins rated on them and the static check
@@ -424,6 +594,84 @@ mod tests {
 
     fn json(a: &crate::Analysis) -> String {
         serde_json::to_string(a.life.as_ref().unwrap()).unwrap()
+    }
+
+    /// designs/ngw-study.toml with each `(from, to)` replaced once, analysed.
+    /// (A comment `#K_A` or `#curve` after `[scuffing]` sets the duty's K_A to 1.25 or its
+    /// curve to the interpolated one, which the file's keys cannot: it has no `[duty]`.)
+    fn study_with(edits: &[(&str, &str)]) -> crate::Analysis {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw-study.toml");
+        let mut text = std::fs::read_to_string(path).unwrap();
+        for (from, to) in edits {
+            assert!(text.contains(from), "{from}");
+            text = text.replacen(from, to, 1);
+        }
+        let mut d = crate::design::parse("designs/ngw-study.toml", &text).unwrap();
+        if text.contains("[scuffing] #K_A") {
+            d.duty.settings.application_factor = 1.25;
+        }
+        if text.contains("[scuffing] #curve") {
+            d.duty.settings.sn_curve = crate::design::duty::SnCurve::Interpolated;
+        }
+        crate::analyse(d)
+    }
+
+    #[test]
+    fn a_sweep_takes_a_whole_life_only_for_the_same_duty() {
+        // In a sweep a stage's life seen a second time is kept and the third time taken, to
+        // the byte the life computed afresh. A device's service factor leaves the duty as it
+        // is (taken); the life, one load case's share, another's radius, the ring's material, the
+        // ring's accuracy grade, S_Fmin, the duty's K_A and its S–N curve each change it, and each
+        // is what it is afresh: a key
+        // that missed one of them would give the first design's life.
+        let base: Vec<(&str, &str)> = Vec::new();
+        let same = vec![("service_factor = 1.5", "service_factor = 1.8")];
+        let others: Vec<(&str, Vec<(&str, &str)>)> = vec![
+            ("the life", vec![("life_h = 3000.0", "life_h = 4500.0")]),
+            ("a load case's share", vec![("life_share_pct = 10.0", "life_share_pct = 12.0")]),
+            (
+                "a load case's radius (its torques and speeds)",
+                vec![(
+                    "radius_in_treads = 2.0\nyaw_rate_rad_s = 1.309\nlife_share_pct = 10.0",
+                    "radius_in_treads = 2.5\nyaw_rate_rad_s = 1.309\nlife_share_pct = 10.0",
+                )],
+            ),
+            ("the ring's material", vec![("ring = \"42CrMo\"", "ring = \"34CrNiMo6\"")]),
+            ("the ring's accuracy grade", vec![("accuracy_grade_ring = 7", "accuracy_grade_ring = 8")]),
+            ("S_Fmin", vec![("min_safety_bending = 1.4 ", "min_safety_bending = 1.5 ")]),
+            ("the duty's K_A", vec![("[scuffing]", "[scuffing] #K_A")]),
+            ("the duty's curve", vec![("[scuffing]", "[scuffing] #curve")]),
+        ];
+        // The gears' part of a life (the devices' wear, and so the first part to fail, follow
+        // the devices).
+        let gears = |a: &crate::Analysis| {
+            let mut l = a.life.clone().unwrap();
+            (l.devices, l.first_to_fail) = (Vec::new(), None);
+            serde_json::to_string(&l).unwrap()
+        };
+        let fresh_base = json(&study_with(&base));
+        let fresh_same = json(&study_with(&same));
+        assert!(fresh_same != fresh_base && gears(&study_with(&same)) == gears(&study_with(&base)));
+        let fresh: Vec<String> = others.iter().map(|(_, e)| json(&study_with(e))).collect();
+        let kept = || LIVES.with_borrow(|s| s.entries_len());
+        crate::rating::reuse::within(|| {
+            clear_reuse();
+            assert!(json(&study_with(&base)) == fresh_base);
+            assert_eq!(kept(), 0);
+            assert!(json(&study_with(&base)) == fresh_base);
+            assert_eq!(kept(), 1);
+            assert!(json(&study_with(&same)) == fresh_same, "a device's service factor");
+            assert_eq!(kept(), 1, "taken");
+            for ((what, edits), want) in others.iter().zip(&fresh) {
+                assert!(*want != fresh_base, "{what} changes the life");
+                // The first design's life kept (again, when the store of four let it go).
+                assert!(json(&study_with(&base)) == fresh_base && json(&study_with(&base)) == fresh_base);
+                assert!(json(&study_with(edits)) == *want, "{what}");
+                assert!(json(&study_with(edits)) == *want, "{what}, kept");
+                assert!(json(&study_with(edits)) == *want, "{what}, taken");
+            }
+            clear_reuse();
+        });
     }
 
     #[test]

@@ -103,6 +103,23 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
         v
     }
 
+    /// A clone of the first entry whose key `matches`, looked up as [`Recent::get_or_by`] does.
+    pub(crate) fn find_by(&mut self, matches: impl Fn(&K) -> bool) -> Option<V> {
+        let n = self.entries.len();
+        let i = (0..n).map(|k| (self.next + k) % n).find(|&i| matches(&self.entries[i].0))?;
+        self.next = i + 1;
+        Some(self.entries[i].1.clone())
+    }
+
+    /// Keeps `value` under `key`, the oldest entry dropped when full.
+    pub(crate) fn keep(&mut self, key: K, value: V) {
+        if self.entries.len() >= self.capacity {
+            self.entries.pop_front();
+        }
+        self.entries.push_back((key, value));
+        self.next = self.entries.len();
+    }
+
     /// How many entries are kept (for tests).
     #[cfg(test)]
     pub(crate) fn entries_len(&self) -> usize {
@@ -450,7 +467,12 @@ impl std::hash::Hasher for BitsHasher {
         self.0
     }
     fn write(&mut self, bytes: &[u8]) {
-        for b in bytes {
+        // A slice of u64 (the loads' bits) is written as its bytes: eight at a time.
+        let mut chunks = bytes.chunks_exact(8);
+        for c in &mut chunks {
+            self.write_u64(u64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]));
+        }
+        for b in chunks.remainder() {
             self.write_u64(u64::from(*b));
         }
     }
