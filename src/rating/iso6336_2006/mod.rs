@@ -128,6 +128,11 @@ pub(crate) struct Given {
 impl Given {
     /// The overrides `o` of one scope.
     fn of(o: &Overrides) -> Self {
+        // Most scopes give nothing: no walk and no collecting of an empty map (~145
+        // instructions a scope).
+        if o.is_empty() {
+            return Given::default();
+        }
         // The map holds each symbol once and visits them in their order (`Symbol`'s `Ord` is its
         // declaration order, which is its index), the order of the slots.
         let mask = o.keys().fold(0u128, |m, s| m | 1u128 << s.index());
@@ -169,6 +174,9 @@ pub(crate) struct Rec<'a> {
 /// The head of the note of each factor `over` gives, `{which}: {s} = {o} given (computed `, made
 /// once per mesh: a load case only appends the computed value.
 fn given_heads(over: &Given, which: Option<&'static str>) -> Vec<(Symbol, String)> {
+    if over.mask == 0 {
+        return Vec::new();
+    }
     over.entries().map(|(s, o)| (s, given_head(s, o, which))).collect()
 }
 
