@@ -155,10 +155,25 @@ pub fn from_table_partial(
     base: &Design,
     changed: &[String],
 ) -> Result<Design, DesignError> {
+    reread_into(path, table, base_dir, base, changed, base.clone())
+}
+
+/// [`from_table_partial`] into `d`, a design that equals `base` in every section `changed`
+/// does not re-read: an earlier result of it, which a sweep's worker keeps from one variant to
+/// the next instead of cloning the base for each (issue 14). Every re-read section is read
+/// whole into `d`, so nothing of the earlier variant's is left in a design returned; on an
+/// error `d` is dropped.
+pub fn reread_into(
+    path: &str,
+    table: &toml::Table,
+    base_dir: &Path,
+    base: &Design,
+    changed: &[String],
+    mut d: Design,
+) -> Result<Design, DesignError> {
     let again = Reread::of(changed);
     let reader = Reader::with_base(base_dir);
     let root = reader.section("", Some(table));
-    let mut d = base.clone();
     let ok = reread(&root, &again, &mut d);
     let (problems, defaulted) = reader.into_parts();
     // The re-read sections' defaults replace theirs in the base's list, in file order.

@@ -801,18 +801,28 @@ impl<'a> Plan<'a> {
 
     /// Variant `i`'s values and its design, re-read from the base where it varies.
     fn design(&self, i: usize) -> (Vec<usize>, Vec<VaryValue>, Result<Design, DesignError>) {
-        let mut t = self.variant_base.clone();
+        self.design_in(i, &mut Scratch::default())
+    }
+
+    /// [`Plan::design`] in a worker's `scratch`: the variant's table is the scratch's (the
+    /// base's re-read part with the last variant's values, each of which this variant sets
+    /// again), and its design the last variant's, whose sections not re-read are the base's.
+    fn design_in(&self, i: usize, scratch: &mut Scratch) -> (Vec<usize>, Vec<VaryValue>, Result<Design, DesignError>) {
+        let t = scratch.table.get_or_insert_with(|| self.variant_base.clone());
         let picks = picks(&self.variations, i);
         let mut set_err = None;
         let shown: Vec<VaryValue> = self.variations.iter().zip(&picks).map(|(v, p)| v.values.get(*p)).collect();
         for (v, val) in self.variations.iter().zip(&shown) {
-            if let Err(e) = set_key(&mut t, &v.key, val.to_toml()) {
+            if let Err(e) = set_key(t, &v.key, val.to_toml()) {
                 set_err = Some(e);
             }
         }
         let d = match set_err {
             Some(e) => Err(DesignError::Syntax { path: self.path.to_string(), message: e.to_string() }),
-            None => design::from_table_partial(self.path, &t, self.dir, &self.base_design, &self.changed),
+            None => {
+                let into = scratch.design.take().unwrap_or_else(|| self.base_design.clone());
+                design::partial::reread_into(self.path, t, self.dir, &self.base_design, &self.changed, into)
+            }
         };
         (picks, shown, d)
     }
@@ -820,8 +830,8 @@ impl<'a> Plan<'a> {
     /// Runs variant `i` quietly, reusing the tooth-count search of an earlier variant of this
     /// worker when the search's inputs (its sections' varied values and the sun torque) agree;
     /// audited by what it computed (`audit`).
-    fn run_variant(&self, i: usize, memos: &mut Memos, known: &mut audit::Known) -> Outcome {
-        let (picks, shown, d) = crate::with_quiet(|| self.design(i));
+    fn run_variant(&self, i: usize, memos: &mut Memos, known: &mut audit::Known, scratch: &mut Scratch) -> Outcome {
+        let (picks, shown, d) = crate::with_quiet(|| self.design_in(i, scratch));
         let d = match d {
             Ok(d) => d,
             Err(e) => {
@@ -841,13 +851,20 @@ impl<'a> Plan<'a> {
                 crate::select_teeth_memo(d, couplings, memos.get(key, d))
             });
             let sets = used.and_then(|key| memos.verdicts(&key));
-            if audit::first_walk(&self.rule, known, &a, sets) {
-                return outcome(i, shown, &a);
+            let o = if audit::first_walk(&self.rule, known, &a, sets) {
+                outcome(i, shown, &a)
+            } else {
+                match crate::audit_finite(self.path, &a) {
+                    Ok(()) => outcome(i, shown, &a),
+                    Err(e) => Outcome::failed(i, shown, format!("invalid results: {e}")),
+                }
+            };
+            // The design is kept for the next variant: no stage changes a design whose load
+            // cases come from the file (the simulation's add load cases to it).
+            if a.design.load_cases_from == design::LoadCasesFrom::File {
+                scratch.design = Some(a.design);
             }
-            match crate::audit_finite(self.path, &a) {
-                Ok(()) => outcome(i, shown, &a),
-                Err(e) => Outcome::failed(i, shown, format!("invalid results: {e}")),
-            }
+            o
         })
     }
 
@@ -871,6 +888,7 @@ impl<'a> Plan<'a> {
                             let mut acc = Acc::default();
                             let mut memos = Memos::default();
                             let mut known = audit::Known::default();
+                            let mut scratch = Scratch::default();
                             loop {
                                 let j = next.fetch_add(1, Ordering::Relaxed);
                                 if j >= count {
@@ -884,7 +902,7 @@ impl<'a> Plan<'a> {
                                     if tests::PANIC_AT.load(Ordering::Relaxed) == i + 1 {
                                         panic!("injected by the test");
                                     }
-                                    self.run_variant(i, &mut memos, &mut known)
+                                    self.run_variant(i, &mut memos, &mut known, &mut scratch)
                                 }));
                                 match run {
                                     Ok(o) => acc.add(o, self.objective, self.keep),
@@ -893,6 +911,7 @@ impl<'a> Plan<'a> {
                                         // The memo may hold a half-made search.
                                         memos = Memos::default();
                                         known = audit::Known::default();
+                                        scratch = Scratch::default();
                                         crate::rating::reuse::clear();
                                         crate::duty::stage::clear_reuse();
                                         crate::clutch::clear_reuse();
@@ -967,6 +986,15 @@ impl<'a> Plan<'a> {
             device_sweep: false,
         }
     }
+}
+
+/// What a worker keeps of its last variant's inputs (issue 14: a variant cloned the base's
+/// table and the whole base design): the variant table with the last values set, and the last
+/// variant's design, whose sections a variant does not re-read are the base design's.
+#[derive(Default)]
+struct Scratch {
+    table: Option<toml::Table>,
+    design: Option<Design>,
 }
 
 /// A worker's reusable tooth-count searches, keyed by the values of the varied keys the search
@@ -1282,6 +1310,52 @@ mod tests {
             }
             assert_eq!(sweep.passed, fresh_passed, "{vary}");
         }
+    }
+
+    #[test]
+    fn a_worker_s_kept_table_and_design_give_each_variant_s_fresh_design() {
+        // Each variant read into the last one's table and design equals the variant read from
+        // a fresh clone of the base, field by field (Debug prints every number exactly); the
+        // analysis leaves its design as read, so a kept design is still the variant's.
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let dir = root.join("designs");
+        let text = std::fs::read_to_string(dir.join("ngw-study.toml")).unwrap();
+        let base = design::parse_toml("ngw-study.toml", &text).unwrap();
+        let plan = Plan::new(SweepSpec {
+            path: "ngw-study.toml",
+            base: &base,
+            dir: &dir,
+            variations: [
+                "vehicle.mass_kg=2000,2300",
+                "materials.ring=42CrMo,18CrNiMo7-6",
+                "rating.life_h=1000..3000:1000",
+            ]
+            .iter()
+            .map(|v| parse_variation(v).unwrap())
+            .collect(),
+            objective: Objective::MinMass,
+            keep: 3,
+            max_variants: 100,
+            progress: false,
+            shard: None,
+        })
+        .unwrap();
+        assert_eq!(plan.total, 12);
+        let mut scratch = Scratch::default();
+        for i in [0, 1, 2, 5, 4, 11, 3, 6, 7] {
+            let (_, values, kept) = plan.design_in(i, &mut scratch);
+            let mut t = base.clone();
+            for (v, value) in plan.variations.iter().zip(&values) {
+                set_key(&mut t, &v.key, value.to_toml()).unwrap();
+            }
+            let fresh = design::from_table("ngw-study.toml", &t, &dir).unwrap();
+            let kept = kept.unwrap();
+            assert_eq!(format!("{kept:?}"), format!("{fresh:?}"), "variant {i}");
+            scratch.design = Some(kept);
+        }
+        let d = scratch.design.take().unwrap();
+        let shown = format!("{d:?}");
+        assert_eq!(format!("{:?}", crate::with_quiet(|| analyse(d)).design), shown);
     }
 
     #[test]
