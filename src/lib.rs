@@ -471,8 +471,73 @@ fn device_checks(r: &clutch::DeviceResults, checks: &mut Vec<Check>) {
 }
 
 /// A stage's drawing data. The drivetrain gives no blanks: solid sun and planet, the ring's rim
-/// assumed (a note).
+/// assumed (a note). Reused in a sweep when everything they read is an earlier variant's
+/// ([`DrawingKey`]: a sweep of the rating's hours, the load cases or the devices keeps the gear
+/// set, and with it the drawings); audited once, when made.
 fn stage_drawings(design: &Design, g: &gears::stage::GearSet) -> gears::measurement::Drawings {
+    let (m, mat) = (&design.manufacturing, &design.materials);
+    let quiet = quiet();
+    let cuts = [g.sun.cut, g.planet.cut, g.ring.cut];
+    let grades = design.rating.accuracy_grades;
+    let densities = [mat.sun.density_kg_m3, mat.planet.density_kg_m3, mat.ring.density_kg_m3].map(f64::to_bits);
+    rating::reuse::Recent::get_or_by(
+        &DRAWINGS,
+        |(q, c, meshes, gr, specs, center, rho)| {
+            *q == quiet
+                && *c == cuts
+                && *gr == grades
+                && *rho == densities
+                && *center == m.center_distance
+                && meshes[0] == g.sun_planet
+                && meshes[1] == g.planet_ring
+                && *specs == m.gears
+        },
+        || {
+            (
+                quiet,
+                cuts,
+                [g.sun_planet.clone(), g.planet_ring.clone()],
+                grades,
+                m.gears.clone(),
+                m.center_distance,
+                densities,
+            )
+        },
+        || {
+            let mut d = stage_drawings_fresh(design, g);
+            if rating::reuse::on() {
+                d.audit = finite::Verdict::of(&d);
+            }
+            d
+        },
+    )
+}
+
+/// What [`stage_drawings`] reads: whether its texts are written, the set's cut sun, planet and
+/// ring and its two meshes, the accuracy grades, each gear's manufacturing inputs, the centre
+/// distance tolerance and the three materials' densities (as bits).
+type DrawingKey = (
+    bool,
+    [gears::mesh::CutGear; 3],
+    [gears::mesh::Mesh; 2],
+    [u32; 3],
+    Vec<design::manufacturing::GearSpec>,
+    Option<design::manufacturing::CenterDistanceSpec>,
+    [u64; 3],
+);
+
+thread_local! {
+    static DRAWINGS: std::cell::RefCell<rating::reuse::Recent<DrawingKey, gears::measurement::Drawings>> =
+        const { std::cell::RefCell::new(rating::reuse::Recent::new(4)) };
+}
+
+/// Forgets this thread's reused drawings (after a panic in a sweep's worker).
+pub(crate) fn clear_reuse() {
+    rating::reuse::Recent::clear(&DRAWINGS);
+}
+
+/// [`stage_drawings`] computed.
+fn stage_drawings_fresh(design: &Design, g: &gears::stage::GearSet) -> gears::measurement::Drawings {
     let m = &design.manufacturing;
     let mut d = gears::measurement::stage_drawings(g, design.rating.accuracy_grades, &m.gears, m.center_distance);
     let solid =
@@ -844,6 +909,58 @@ mod tests {
     fn ngw() -> Design {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
         design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn reused_drawings_are_the_fresh_ones_and_their_key_holds_every_input() {
+        // The study's stage drawn after a design or set that differs in one input the drawings
+        // read: the drawings a sweep reuses equal the fresh ones to the byte, and each change
+        // changes them (so a key without it would hand out the first's).
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw-study.toml");
+        let mut d = design::parse("designs/ngw-study.toml", &std::fs::read_to_string(path).unwrap()).unwrap();
+        // The study gives no [manufacturing]: thickness allowances, so that the backlash, and
+        // with it the centre distance tolerance, is drawn.
+        let fit = crate::standards::fits::ThicknessFit::parse("cd25").unwrap();
+        let spec = |ball| design::manufacturing::GearSpec {
+            thickness: Some(design::manufacturing::ThicknessSpec::Din3967(fit.clone())),
+            ball_diameter_mm: ball,
+        };
+        d.manufacturing.gears = vec![spec(None), spec(None), spec(None)];
+        let a = analyse(d.clone());
+        let g = a.gear_stage.chosen.as_ref().and_then(|c| c.gear_set.clone()).unwrap();
+        let json = |x: &gears::measurement::Drawings| serde_json::to_string(x).unwrap();
+        let fresh = |d: &Design, g: &gears::stage::GearSet| json(&stage_drawings_fresh(d, g));
+        assert_eq!(json(a.drawings.as_ref().unwrap()), fresh(&d, &g));
+        type Change = fn(&mut Design, &mut gears::stage::GearSet);
+        let changes: [(&str, Change); 8] = [
+            ("accuracy grades", |d, _| d.rating.accuracy_grades[1] += 1),
+            ("a gear's ball", |d, _| d.manufacturing.gears[2].ball_diameter_mm = Some(3.5)),
+            ("the centre distance tolerance", |d, _| {
+                d.manufacturing.center_distance =
+                    Some(design::manufacturing::CenterDistanceSpec::Given { upper_mm: 0.02, lower_mm: -0.02 })
+            }),
+            ("a density", |d, _| d.materials.ring.density_kg_m3 *= 1.01),
+            ("the sun's cut", |_, g| g.sun.cut.face_width_mm += 1.0),
+            ("the ring's cut", |_, g| g.ring.cut.tip_diameter_mm -= 0.1),
+            ("the sun-planet mesh", |_, g| g.sun_planet.working_pitch_diameters_mm[0] += 0.01),
+            ("the planet-ring mesh", |_, g| g.planet_ring.working_pressure_angle_deg += 0.01),
+        ];
+        for (name, change) in changes {
+            let (mut d2, mut g2) = (d.clone(), g.clone());
+            change(&mut d2, &mut g2);
+            let want = fresh(&d2, &g2);
+            assert_ne!(want, fresh(&d, &g), "{name}: changes nothing");
+            let got = rating::reuse::within(|| {
+                clear_reuse();
+                stage_drawings(&d, &g);
+                let got = stage_drawings(&d2, &g2);
+                let again = stage_drawings(&d2, &g2);
+                assert!(again.audit.finite(), "{name}: the second is reused, with its verdict");
+                clear_reuse();
+                got
+            });
+            assert_eq!(json(&got), want, "{name}");
+        }
     }
 
     #[test]

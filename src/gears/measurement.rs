@@ -410,6 +410,18 @@ pub struct Drawings {
     pub bodies: Vec<crate::gears::body::Body>,
     /// Every gear's notes and the meshes'.
     pub notes: Vec<String>,
+    /// The finiteness audit's verdict when a sweep reuses the drawings (`crate::analyse`'s
+    /// stage drawings, kept by their inputs).
+    #[serde(skip)]
+    pub audit: crate::finite::Verdict,
+}
+
+/// Drawings a sweep reused are walked by the audit only when their verdict does not say
+/// finite (outside a sweep, or when they held a NaN or an infinity when made).
+impl crate::finite::Finite for Drawings {
+    fn is_finite(&self) -> bool {
+        self.audit.finite() || crate::finite::walk_is_finite(self)
+    }
 }
 
 impl Drawings {
@@ -483,11 +495,13 @@ pub fn checks(d: &Drawings) -> Vec<(String, bool, String)> {
         .map(|b| {
             let mesh = b.mesh.label();
             (
-                format!("backlash: {mesh}"),
+                crate::detail!("backlash: {mesh}"),
                 b.normal_mm[1] > 0.0,
-                format!(
+                crate::detail!(
                     "j_n = {:.3} .. {:.3} mm (thickness allowances, centre distance {}); the minimum must stay above 0",
-                    b.normal_mm[1], b.normal_mm[0], b.center_distance_source
+                    b.normal_mm[1],
+                    b.normal_mm[0],
+                    b.center_distance_source
                 ),
             )
         })

@@ -12,7 +12,7 @@
 //!   search memo, the same for every variant that reuses it, and carry the verdict they had when
 //!   first seen ([`SetVerdicts`]); the rest of the candidate (its rating margins, score) is
 //!   checked each time;
-//! - results that carry their own verdict (reused scuffing results, device results) or check
+//! - results that carry their own verdict (reused scuffing results, device results, drawings) or check
 //!   themselves without serde ([`crate::finite::Finite`]: the stage's rating rows, the duty, the
 //!   efficiency, the scuffing summary), and the rest by the serde walk.
 //!
@@ -130,7 +130,7 @@ pub(super) fn first_walk(rule: &Rule, known: &mut Known, a: &Analysis, sets: Opt
         && walk_is_finite(rating)
         && walk_is_finite(device_results)
         && walk_is_finite(life)
-        && walk_is_finite(drawings)
+        && drawings.is_finite()
         && scuffing.is_finite()
         && efficiency.is_finite()
         && checks.is_finite()

@@ -916,6 +916,7 @@ impl<'a> Plan<'a> {
                                         crate::duty::stage::clear_reuse();
                                         crate::clutch::clear_reuse();
                                         crate::gears::teeth::clear_reuse();
+                                        crate::clear_reuse();
                                     }
                                 }
                                 done.fetch_add(1, Ordering::Relaxed);
