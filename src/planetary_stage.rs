@@ -504,6 +504,23 @@ mod tests {
             assert_eq!(kept(), 4, "the last four kept");
             crate::rating::reuse::clear();
         });
+        // Quiet, a summary is kept without its notes: taken, its numbers are the fresh ones
+        // (every case, the governing cases), and a run that is not quiet is not given it.
+        let summary = |x: &Inputs| stage_scuffing(&x.0, &x.1, g, &x.2, x.3, x.4, d.rating.flank_roughness_rz_um);
+        let numbers = |mut s: crate::rating::scuffing::ScuffingSummary| {
+            s.notes.clear();
+            s.cases.iter_mut().for_each(|c| c.result.notes.clear());
+            serde_json::to_string(&s).unwrap()
+        };
+        let fresh_numbers = numbers(summary(&base));
+        crate::rating::reuse::within(|| {
+            crate::rating::reuse::clear();
+            let taken = crate::with_quiet(|| [0, 1, 2].map(|_| summary(&base)));
+            assert!(taken.iter().all(|s| numbers(s.clone()) == fresh_numbers));
+            assert!(taken[2].notes.is_empty() && !taken[1].notes.is_empty(), "the third taken without notes");
+            assert!(run(&base) == fresh_base, "not quiet: the notes");
+            crate::rating::reuse::clear();
+        });
     }
 
     #[test]

@@ -234,6 +234,15 @@ pub(crate) fn drivetrain_cases(
     g: &crate::gears::stage::GearSet,
     couplings: &[crate::vehicle::coupling::CaseCoupling],
 ) -> Vec<CaseEfficiency> {
+    crate::rating::reuse::efficiency(d, g, couplings, || cases_of(d, g, couplings))
+}
+
+/// [`drivetrain_cases`], computed.
+fn cases_of(
+    d: &crate::design::Design,
+    g: &crate::gears::stage::GearSet,
+    couplings: &[crate::vehicle::coupling::CaseCoupling],
+) -> Vec<CaseEfficiency> {
     let (inputs, notes) = d.efficiency.inputs(d.rating.lubricant_viscosity_40c_mm2_s, d.rating.flank_roughness_rz_um);
     let mut out = Vec::new();
     for c in couplings {
@@ -271,6 +280,71 @@ mod tests {
             tip_diameters_mm: [380.747, 1395.376],
             face_width_mm: 360.0,
         }
+    }
+
+    #[test]
+    fn a_sweep_reuses_the_efficiency_only_for_what_it_reads() {
+        // designs/ngw-study.toml's stage. In a sweep the efficiency seen a second time is kept
+        // and the third time taken; ν40, R_z, a given μ_m, one side's sun torque, one side's
+        // ring speed, a load case's name and the planet-ring mesh's working pitch diameter each
+        // change it, and each is what it is afresh, to the byte: a key that missed one of them
+        // would give the first design's efficiency.
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw-study.toml");
+        let a = crate::analyse(
+            crate::design::parse("designs/ngw-study.toml", &std::fs::read_to_string(path).unwrap()).unwrap(),
+        );
+        type Inputs =
+            (crate::design::Design, crate::gears::stage::GearSet, Vec<crate::vehicle::coupling::CaseCoupling>);
+        let g = a.gear_stage.chosen.as_ref().unwrap().gear_set.clone().unwrap();
+        let base: Inputs = (a.design.clone(), g, a.couplings.clone());
+        let mut others: Vec<(&str, Inputs)> = Vec::new();
+        let mut x = base.clone();
+        x.0.rating.lubricant_viscosity_40c_mm2_s *= 1.3;
+        others.push(("ν40", x));
+        let mut x = base.clone();
+        x.0.rating.flank_roughness_rz_um *= 1.3;
+        others.push(("R_z", x));
+        let mut x = base.clone();
+        x.0.efficiency.friction_coefficient = Some(0.05);
+        others.push(("μ_m", x));
+        let k = base.2.iter().position(|c| c.outer.sun_torque_nm != 0.0 && c.outer.ring_speed_rpm != 0.0).unwrap();
+        let mut x = base.clone();
+        x.2[k].outer.sun_torque_nm *= 1.1;
+        others.push(("a sun torque", x));
+        let mut x = base.clone();
+        x.2[k].outer.ring_speed_rpm *= 1.1;
+        others.push(("a ring speed", x));
+        let mut x = base.clone();
+        x.2[k].name.push_str(" renamed");
+        others.push(("a load case's name", x));
+        let mut x = base.clone();
+        x.1.planet_ring.working_pitch_diameters_mm[0] *= 1.01;
+        others.push(("the planet-ring mesh", x));
+        let run = |(d, g, c): &Inputs| serde_json::to_string(&drivetrain_cases(d, g, c)).unwrap();
+        let fresh_base = run(&base);
+        let fresh: Vec<String> = others.iter().map(|(_, x)| run(x)).collect();
+        let kept = crate::rating::reuse::efficiency_entries;
+        crate::rating::reuse::within(|| {
+            crate::rating::reuse::clear();
+            assert!(run(&base) == fresh_base);
+            assert_eq!(kept(), 0);
+            assert!(run(&base) == fresh_base);
+            assert_eq!(kept(), 1);
+            for ((what, x), want) in others.iter().zip(&fresh) {
+                assert!(*want != fresh_base, "{what} changes the efficiency");
+                assert!(run(&base) == fresh_base && run(&base) == fresh_base);
+                assert!(run(x) == *want, "{what}");
+                assert!(run(x) == *want, "{what}, kept");
+                assert!(run(x) == *want, "{what}, taken");
+            }
+            // Quiet: kept without notes, and a run that is not quiet is not given it.
+            crate::rating::reuse::clear();
+            let quiet = crate::with_quiet(|| [0, 1, 2].map(|_| drivetrain_cases(&base.0, &base.1, &base.2)));
+            assert!(quiet[2].iter().all(|c| c.efficiency.notes.is_empty()));
+            assert!(quiet[1].iter().any(|c| !c.efficiency.notes.is_empty()), "the design takes defaults");
+            assert!(run(&base) == fresh_base);
+            crate::rating::reuse::clear();
+        });
     }
 
     #[test]

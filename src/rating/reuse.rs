@@ -268,15 +268,118 @@ pub(crate) fn stage_scuffing(
             nu,
             inputs.iter().map(|i| (i.mesh, i.load_case.to_string(), i.side, i.input)).collect(),
         );
-        STAGE_SCUFFING.with_borrow_mut(|s| {
-            if s.entries.len() >= s.capacity {
-                s.entries.pop_front();
+        // A quiet run reads no note (the checks read the governing cases, the audit the
+        // numbers): a quiet summary is kept without its notes, so that each variant that takes
+        // it copies no text. The key holds the quiet switch, so a run that is not quiet never
+        // takes it.
+        let mut kept = v.clone();
+        if quiet {
+            kept.notes = Vec::new();
+            for c in &mut kept.cases {
+                c.result.notes = Vec::new();
             }
-            s.entries.push_back((key, v.clone()));
-            s.next = s.entries.len();
-        });
+        }
+        STAGE_SCUFFING.with_borrow_mut(|s| s.keep(key, kept));
     }
     v
+}
+
+/// What the drivetrain's efficiency reads: the quiet switch, `[efficiency]`, ν40 and R_z as
+/// bits, the planets, the tooth counts, the three cut gears and both meshes, and each loaded
+/// load case's name, side, sun torque, sun speed and ring speed as bits.
+type EfficiencyKey = (
+    bool,
+    crate::design::efficiency::EfficiencySpec,
+    [u64; 2],
+    (u32, crate::design::model::Teeth, [crate::gears::mesh::CutGear; 3], [crate::gears::mesh::Mesh; 2]),
+    Vec<(String, crate::ids::Side, [u64; 3])>,
+);
+
+thread_local! {
+    static EFFICIENCY: RefCell<Recent<EfficiencyKey, Vec<super::efficiency::CaseEfficiency>>> =
+        const { RefCell::new(Recent::new(4)) };
+    static EFFICIENCY_SEEN: RefCell<VecDeque<u64>> = const { RefCell::new(VecDeque::new()) };
+}
+
+/// Each loaded load point of the drivetrain's couplings: name, side and the bits of its sun
+/// torque, sun speed and ring speed (what the efficiency reads of a coupling).
+fn efficiency_points(
+    couplings: &[crate::vehicle::coupling::CaseCoupling],
+) -> impl Iterator<Item = (&str, crate::ids::Side, [u64; 3])> {
+    couplings.iter().flat_map(|c| {
+        crate::ids::sides(&c.outer, &c.inner).into_iter().map(move |(side, s)| {
+            (c.name.as_str(), side, [s.sun_torque_nm, s.propulsion.speed_rpm, s.ring_speed_rpm].map(f64::to_bits))
+        })
+    })
+}
+
+/// The drivetrain's efficiency per load case (`compute`), reused whole in a sweep when what it
+/// reads ([`EfficiencyKey`]) is that of an earlier variant; kept on its second sighting (a
+/// fingerprint of the points), and, quiet, without its notes (a quiet run reads none: the key
+/// holds the quiet switch).
+pub(crate) fn efficiency(
+    d: &crate::design::Design,
+    g: &crate::gears::stage::GearSet,
+    couplings: &[crate::vehicle::coupling::CaseCoupling],
+    compute: impl FnOnce() -> Vec<super::efficiency::CaseEfficiency>,
+) -> Vec<super::efficiency::CaseEfficiency> {
+    if !on() {
+        return compute();
+    }
+    let quiet = crate::quiet();
+    let bits = [d.rating.lubricant_viscosity_40c_mm2_s.to_bits(), d.rating.flank_roughness_rz_um.to_bits()];
+    let cuts = [g.sun.cut, g.planet.cut, g.ring.cut];
+    let matches = |(q, spec, b, (planets, teeth, c, meshes), points): &EfficiencyKey| {
+        *q == quiet
+            && *b == bits
+            && *planets == g.planets
+            && *teeth == g.teeth
+            && *c == cuts
+            && *spec == d.efficiency
+            && points.iter().map(|(n, s, x)| (n.as_str(), *s, *x)).eq(efficiency_points(couplings))
+            && meshes[0] == g.sun_planet
+            && meshes[1] == g.planet_ring
+    };
+    if let Some(v) = EFFICIENCY.with_borrow_mut(|s| s.find_by(matches)) {
+        return v;
+    }
+    let print = efficiency_points(couplings).fold(couplings.len() as u64, |h, (n, _, x)| {
+        x.into_iter().fold(h ^ n.len() as u64, |h, x| (h.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95))
+    });
+    let seen = EFFICIENCY_SEEN.with_borrow_mut(|q| match q.iter().position(|p| *p == print) {
+        Some(at) => {
+            q.remove(at);
+            true
+        }
+        None => {
+            if q.len() >= 8 {
+                q.pop_front();
+            }
+            q.push_back(print);
+            false
+        }
+    });
+    let v = compute();
+    if seen {
+        let key = (
+            quiet,
+            d.efficiency,
+            bits,
+            (g.planets, g.teeth, cuts, [g.sun_planet.clone(), g.planet_ring.clone()]),
+            efficiency_points(couplings).map(|(n, s, x)| (n.to_string(), s, x)).collect(),
+        );
+        let mut kept = v.clone();
+        if quiet {
+            kept.iter_mut().for_each(|c| c.efficiency.notes = Vec::new());
+        }
+        EFFICIENCY.with_borrow_mut(|s| s.keep(key, kept));
+    }
+    v
+}
+
+#[cfg(test)]
+pub(crate) fn efficiency_entries() -> usize {
+    EFFICIENCY.with_borrow(|s| s.entries_len())
 }
 
 /// How many stage scuffing summaries are kept on this thread (for tests).
@@ -588,6 +691,8 @@ pub fn clear() {
     Recent::clear(&STAGE_MESHES);
     POINTS.with_borrow_mut(|s| s.clear());
     POINTS_SEEN.with_borrow_mut(|s| s.clear());
+    Recent::clear(&EFFICIENCY);
+    EFFICIENCY_SEEN.with_borrow_mut(|s| s.clear());
 }
 
 #[cfg(test)]
