@@ -234,12 +234,25 @@ pub fn strength_bound(
     let none = rating::Overrides::new();
     let [sp_in, pr_in] = rating::planetary::pair_inputs(design, g, cycles, f_t, &sp, &none);
     let rated = rating::planetary::rate_meshes(&sp_in, &pr_in, r.planetary_k_v);
-    let m = rated
-        .iter()
-        .flat_map(|pr| &pr.gears)
-        .map(|gr| (gr.s_h / r.min_safety_contact).min(gr.s_f / r.min_safety_bending))
-        .fold(f64::INFINITY, f64::min);
-    m.is_finite().then_some(m)
+    least_finite_margin(
+        rated.iter().flat_map(|pr| &pr.gears).map(|gr| [gr.s_h / r.min_safety_contact, gr.s_f / r.min_safety_bending]),
+    )
+}
+
+/// The least of the margins `pairs` (each gear's S_H/S_Hmin and S_F/S_Fmin), or None when any is
+/// not finite or there is none. `f64::min` ignores a NaN, and the stage rating's governing rows
+/// put a negative NaN first (`total_cmp`), so a NaN row would let [`strength_margin`] take a
+/// larger margin than the bound found here: a set with a NaN row is rated whole instead, as the
+/// full search rates it (final review of the bound, review-14).
+fn least_finite_margin(pairs: impl Iterator<Item = [f64; 2]>) -> Option<f64> {
+    let mut least = f64::INFINITY;
+    for [contact, bending] in pairs {
+        if !(contact.is_finite() && bending.is_finite()) {
+            return None;
+        }
+        least = least.min(contact.min(bending));
+    }
+    least.is_finite().then_some(least)
 }
 
 /// A warning when the vehicle's drive ratio i_g and the planetary stage's ratio disagree by more
@@ -972,6 +985,26 @@ mod tests {
     fn ngw() -> Design {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
         design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn a_bound_with_a_non_finite_margin_is_none_so_the_set_is_rated_whole() {
+        // Finite margins: the least of the eight values, by hand 0.9 (the second gear's bending).
+        let finite = [[1.2, 1.5], [1.1, 0.9], [2.0, 1.3]];
+        assert_eq!(least_finite_margin(finite.into_iter()), Some(0.9));
+        // A NaN that f64::min would drop (a positive one and the negative one 0/0 gives on
+        // x86), and an infinity: each makes the bound unknown, never the least of the rest.
+        for bad in [f64::NAN, -f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for at in 0..3 {
+                for side in 0..2 {
+                    let mut pairs = finite;
+                    pairs[at][side] = bad;
+                    assert_eq!(least_finite_margin(pairs.into_iter()), None, "{bad} at {at}/{side}");
+                }
+            }
+        }
+        // No gear rated: no bound.
+        assert_eq!(least_finite_margin(std::iter::empty()), None);
     }
 
     #[test]
