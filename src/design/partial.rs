@@ -34,6 +34,8 @@ pub const TOP_SECTIONS: &[&str] = &[
     "steering_motor",
     "coupling",
     "model",
+    // A root key, not a section: read against the time-domain sections it needs.
+    "load_cases_from",
     "load_cases",
     "planetary",
     "basic_rack",
@@ -66,6 +68,8 @@ pub const DEPENDS_ON: &[(&str, &[&str])] = &[
     ("terrain", SIMULATION_GROUP),
     ("control", SIMULATION_GROUP),
     ("manoeuvres", SIMULATION_GROUP),
+    // "simulation" needs the time-domain sections (`read::load_cases_from`).
+    ("load_cases_from", SIMULATION_GROUP),
     // The duty names load cases and manoeuvres and defaults to `rating.life_h`.
     ("duty", &["load_cases", "rating", "simulation", "terrain", "control", "manoeuvres"]),
 ];
@@ -246,6 +250,11 @@ fn reread(root: &Section, again: &Reread, d: &mut Design) -> bool {
     if again.any(SIMULATION_GROUP) {
         take(manoeuvre::read(root).map(|s| d.simulation = s));
     }
+    if has("load_cases_from") {
+        // Not re-read before: a sweep of it kept the base's value in every variant (review-14).
+        let from = root.choice("load_cases_from", &["file", "simulation"], Some("file"));
+        d.load_cases_from = super::read::load_cases_from(root, from, d.simulation.is_none());
+    }
     if has("manufacturing") {
         d.manufacturing = manufacturing::read(&root.table("manufacturing"), &["sun", "planet", "ring"]);
     }
@@ -308,6 +317,8 @@ pub fn reread_is_finite(d: &Design, again: &Reread) -> bool {
         "coupling" => walk(coupling),
         "model" => walk(model),
         "load_cases" => walk(load_cases),
+        // A choice of two, no number (the field is named `load_cases_from: _` above).
+        "load_cases_from" => true,
         "planetary" => walk(planetary),
         "basic_rack" => walk(basic_rack),
         "module_sizing" => walk(module_sizing),
@@ -348,8 +359,13 @@ mod tests {
         assert_eq!(names(&Reread::of(&["vehicle"])), ["vehicle", "load_cases", "duty"]);
         // The planet count sets K_γ's default, and the duty defaults to the rating's life.
         assert_eq!(names(&Reread::of(&["planetary"])), ["planetary", "rating", "duty"]);
-        // The time-domain set-up is read as one, and the duty names its manoeuvres.
-        assert_eq!(names(&Reread::of(&["terrain"])), ["simulation", "terrain", "control", "manoeuvres", "duty"]);
+        // The time-domain set-up is read as one, the duty names its manoeuvres, and
+        // load_cases_from = "simulation" needs the set-up.
+        assert_eq!(
+            names(&Reread::of(&["terrain"])),
+            ["load_cases_from", "simulation", "terrain", "control", "manoeuvres", "duty"]
+        );
+        assert_eq!(names(&Reread::of(&["load_cases_from"])), ["load_cases_from"]);
         // Sections nothing is read against stay alone.
         assert_eq!(names(&Reread::of(&["clutch_2"])), ["clutch_2"]);
         assert_eq!(names(&Reread::of(&["manufacturing"])), ["manufacturing"]);
@@ -379,7 +395,7 @@ mod tests {
         let mut d = base.clone();
         d.load_cases[2].yaw_rate_rad_s = f64::NAN;
         assert!(!reread_is_finite(&d, &Reread::of(&["vehicle"])), "load_cases is read against the vehicle");
-        assert!(reread_is_finite(&d, &Reread::of(&["load_cases_from"])), "a root key re-reads no section");
+        assert!(reread_is_finite(&d, &Reread::of(&["load_cases_from"])), "load_cases_from holds no number");
         let mut d = base.clone();
         d.scuffing.oil_temperature_c = Some(f64::NAN);
         assert!(!reread_is_finite(&d, &Reread::of(&["scuffing"])));
@@ -391,6 +407,36 @@ mod tests {
         let table: toml::Table = text.parse().unwrap();
         let base = super::super::from_table("designs/ngw.toml", &table, &dir).unwrap();
         (table, base, dir)
+    }
+
+    #[test]
+    fn a_variant_of_load_cases_from_is_read_as_the_whole_file_reads_it() {
+        // `load_cases_from` is a root key, not a section: a sweep of it kept the base's value in
+        // every variant (review-14). designs/ngw.toml gives none (so "file") and has the
+        // time-domain sections "simulation" needs.
+        let (base_table, base, dir) = ngw();
+        assert_eq!(base.load_cases_from, super::super::LoadCasesFrom::File);
+        let changed = vec!["load_cases_from".to_string()];
+        let mut whole_table = base_table.clone();
+        whole_table.insert("load_cases_from".into(), toml::Value::String("simulation".into()));
+        let whole = super::super::from_table("designs/ngw.toml", &whole_table, &dir).unwrap();
+        assert_eq!(whole.load_cases_from, super::super::LoadCasesFrom::Simulation);
+        let part_table = variant_table(&whole_table, &Reread::of(&changed));
+        let part = from_table_partial("designs/ngw.toml", &part_table, &dir, &base, &changed).unwrap();
+        assert_eq!(format!("{whole:?}"), format!("{part:?}"));
+        // designs/ngw-study.toml has no [simulation]: both reads refuse "simulation" by its key.
+        let text = std::fs::read_to_string(dir.join("ngw-study.toml")).unwrap();
+        let study_table: toml::Table = text.parse().unwrap();
+        let study = super::super::from_table("designs/ngw-study.toml", &study_table, &dir).unwrap();
+        let mut t = study_table.clone();
+        t.insert("load_cases_from".into(), toml::Value::String("simulation".into()));
+        let whole = super::super::from_table("designs/ngw-study.toml", &t, &dir).unwrap_err().to_string();
+        let part_table = variant_table(&t, &Reread::of(&changed));
+        let part =
+            from_table_partial("designs/ngw-study.toml", &part_table, &dir, &study, &changed).unwrap_err().to_string();
+        for e in [&whole, &part] {
+            assert!(e.contains("load_cases_from") && e.contains("needs the [simulation]"), "{e}");
+        }
     }
 
     #[test]

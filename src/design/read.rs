@@ -153,7 +153,7 @@ pub(crate) fn read_design(root: &Section) -> Option<Design> {
     let clutch_2 = read_device(&root.table("clutch_2"), Device::Clutch2);
     let brake_1 = read_device(&root.table("brake_1"), Device::Brake1);
     let simulation = manoeuvre::read(root);
-    let load_cases_from = load_cases_from(root, from, &simulation);
+    let load_cases_from = load_cases_from(root, from, matches!(simulation, Some(None)));
     let manufacturing = manufacturing::read(&root.table("manufacturing"), &["sun", "planet", "ring"]);
     let scuffing = super::scuffing::read(&root.table("scuffing"));
     let efficiency = super::efficiency::read(&root.table("efficiency"));
@@ -200,15 +200,12 @@ pub(crate) fn read_design(root: &Section) -> Option<Design> {
     })
 }
 
-/// `load_cases_from`: the file's load cases, or the simulation's, which needs its sections.
-fn load_cases_from(
-    root: &Section,
-    from: Option<&str>,
-    simulation: &Option<Option<manoeuvre::SimulationSpec>>,
-) -> LoadCasesFrom {
+/// `load_cases_from`: the file's load cases, or the simulation's, which needs its sections
+/// (`no_simulation`: the file has none of them).
+pub(super) fn load_cases_from(root: &Section, from: Option<&str>, no_simulation: bool) -> LoadCasesFrom {
     match from {
         Some("simulation") => {
-            if matches!(simulation, Some(None)) {
+            if no_simulation {
                 root.reader().problem(
                     "load_cases_from",
                     root.raw("load_cases_from"),
