@@ -152,7 +152,7 @@ fn select_teeth(design: &Design, couplings: &[CaseCoupling]) -> GearStage {
 /// [`teeth::Memo`]), the one [`select_teeth`] chooses; with the strength gate's rating of the
 /// chosen set, which in a quiet run is the rating stage's own (so it is not run twice). A set
 /// that surely ranks after the best found so far is not rated whole ([`gears::ranking::Gate`]):
-/// the rating of one load point bounds its margin ([`strength_bound`]).
+/// the rating of one mesh at one load point bounds its margin ([`strength_bound`]).
 pub fn select_teeth_memo(
     design: &Design,
     couplings: &[CaseCoupling],
@@ -184,38 +184,40 @@ pub fn select_teeth_memo(
     (stage, rating)
 }
 
-/// The load point of a stage rating `r` over `couplings` (numbered as [`strength_bound`] takes it)
-/// whose rows give the smallest min(S_H/S_Hmin, S_F/S_Fmin); None without rows.
+/// The part of a stage rating `r` over `couplings` (numbered as [`strength_bound`] takes it:
+/// a load point's mesh) whose rows give the smallest min(S_H/S_Hmin, S_F/S_Fmin); None
+/// without rows.
 pub fn tightest_point(couplings: &[CaseCoupling], r: &rating::planetary::StageRating) -> Option<usize> {
     let (s_h_min, s_f_min) = r.min_safety;
     let margin = |row: &rating::planetary::RatingRow| (row.s_h / s_h_min).min(row.s_f / s_f_min);
     let row = r.rows.iter().min_by(|a, b| margin(a).total_cmp(&margin(b)))?;
     let case = couplings.iter().position(|c| c.name == row.load_case)?;
-    Some(2 * case + usize::from(row.side == Some(ids::Side::Inner)))
+    let side = usize::from(row.side == Some(ids::Side::Inner));
+    Some(4 * case + 2 * side + usize::from(row.mesh == ids::MeshId::PlanetRing))
 }
 
-/// min(S_H/S_Hmin, S_F/S_Fmin) over the four rows (both meshes, both gears) that
-/// [`rating::planetary::rate`] gives set `g` at load point `point` (2 × the load case's index
-/// in `couplings`, + 1 for its inner side), rated alone by the same code: never below the
-/// least over every row, [`strength_margin`]'s min(contact, bending). A symmetric case's inner
-/// side is its outer side's rows (the stage rating copies them). None when the point is not
-/// rated (no such case, no sun torque) or its margin is not finite.
+/// min(S_H/S_Hmin, S_F/S_Fmin) over the two rows (both gears) that
+/// [`rating::planetary::rate`] gives set `g` in one mesh at one load point, rated alone by the
+/// same code: never below the least over every row, [`strength_margin`]'s min(contact,
+/// bending). `part` is 4 × the load case's index in `couplings`, + 2 for its inner side, + 1
+/// for the planet–ring mesh. A symmetric case's inner side is its outer side's rows (the stage
+/// rating copies them). None when the point is not rated (no such case, no sun torque) or its
+/// margin is not finite.
 pub fn strength_bound(
     design: &Design,
     couplings: &[CaseCoupling],
     g: &gears::stage::GearSet,
-    point: usize,
+    part: usize,
 ) -> Option<f64> {
-    let (case, spec) = (couplings.get(point / 2)?, design.load_cases.get(point / 2)?);
-    let outer = &case.outer;
-    let inner = &case.inner;
+    let (case, spec) = (couplings.get(part / 4)?, design.load_cases.get(part / 4)?);
+    let (outer, inner) = (&case.outer, &case.inner);
     // The inner side of a symmetric case (a pivot turn) is rated as its outer side, whose rows
     // `rating::planetary::rate` copies when it rated them (the same test).
     let symmetric = (inner.sun_torque_nm.abs() - outer.sun_torque_nm.abs()).abs() < 1e-12
         && inner.propulsion.speed_rpm == outer.propulsion.speed_rpm
         && inner.ring_speed_rpm == outer.ring_speed_rpm
         && outer.sun_torque_nm.abs() > 0.0;
-    let s = if point % 2 == 1 && !symmetric { inner } else { outer };
+    let s = if part % 4 >= 2 && !symmetric { inner } else { outer };
     let t_sun = s.sun_torque_nm.abs();
     if t_sun <= 0.0 {
         return None;
@@ -232,11 +234,21 @@ pub fn strength_bound(
     ];
     let f_t = units::N_PER_NM_PER_MM_DIAMETER * t_sun / (g.sun.reference_diameter_mm * n_p);
     let none = rating::Overrides::new();
-    let [sp_in, pr_in] = rating::planetary::pair_inputs(design, g, cycles, f_t, &sp, &none);
-    let rated = rating::planetary::rate_meshes(&sp_in, &pr_in, r.planetary_k_v);
+    let inputs = rating::planetary::pair_inputs(design, g, cycles, f_t, &sp, &none);
+    let mesh = part % 2;
+    let rated = match r.planetary_k_v {
+        // Each mesh rated alone with its own K_v, as `rating::planetary::rate_prepared` rates it.
+        design::PlanetaryKv::PerMesh => rating::Method::default().prepare(&inputs[mesh]).rate(&inputs[mesh].load()),
+        // K_v of the larger mesh: both are needed.
+        design::PlanetaryKv::LargerOfMeshes => {
+            let [sp_in, pr_in] = inputs;
+            let [a, b] = rating::planetary::rate_meshes(&sp_in, &pr_in, r.planetary_k_v);
+            if mesh == 0 { a } else { b }
+        }
+    };
     let m = rated
+        .gears
         .iter()
-        .flat_map(|pr| &pr.gears)
         .map(|gr| (gr.s_h / r.min_safety_contact).min(gr.s_f / r.min_safety_bending))
         .fold(f64::INFINITY, f64::min);
     m.is_finite().then_some(m)

@@ -295,13 +295,13 @@ fn the_sweeps_best_only_search_chooses_what_the_full_ranking_chooses() {
 
 #[test]
 fn a_load_points_bound_is_that_points_rows_of_the_whole_stage_rating() {
-    // The sweep's search skips a set when the rating of one load point alone
+    // The sweep's search skips a set when the rating of one mesh at one load point alone
     // (coupler_design::strength_bound) shows it ranks after the best so far; that is sound only
-    // if the point's margin is exactly that of its rows in the whole stage rating, so never
-    // below the least over every row. Every point of every feasible set of three searches
+    // if that margin is exactly that of its rows in the whole stage rating, so never below the
+    // least over every row. Every mesh and point of every feasible set of three searches
     // (the study, with K_v of the larger mesh and other hours, and designs/ngw.toml, whose
     // pivot turns are symmetric cases: their inner rows are copies of the outer's), to the bit.
-    use coupler_design::ids::Side;
+    use coupler_design::ids::{MeshId, Side};
     use coupler_design::vehicle::{coupling, steering};
     let read = |f: &str| {
         let text = std::fs::read_to_string(root().join(f)).unwrap();
@@ -325,13 +325,18 @@ fn a_load_points_bound_is_that_points_rows_of_the_whole_stage_rating() {
             let (s_h_min, s_f_min) = r.min_safety;
             let margin =
                 |row: &coupler_design::rating::planetary::RatingRow| (row.s_h / s_h_min).min(row.s_f / s_f_min);
-            for p in 0..2 * couplings.len() {
-                let (case, side) = (&couplings[p / 2], if p % 2 == 1 { Side::Inner } else { Side::Outer });
-                let rows: Vec<f64> =
-                    r.rows.iter().filter(|x| x.load_case == case.name && x.side == Some(side)).map(margin).collect();
+            for p in 0..4 * couplings.len() {
+                let (case, side) = (&couplings[p / 4], if p % 4 >= 2 { Side::Inner } else { Side::Outer });
+                let mesh = if p % 2 == 1 { MeshId::PlanetRing } else { MeshId::SunPlanet };
+                let rows: Vec<f64> = r
+                    .rows
+                    .iter()
+                    .filter(|x| x.load_case == case.name && x.side == Some(side) && x.mesh == mesh)
+                    .map(margin)
+                    .collect();
                 let own = (!rows.is_empty()).then(|| rows.iter().copied().fold(f64::INFINITY, f64::min));
                 let bound = coupler_design::with_quiet(|| coupler_design::strength_bound(&d, &couplings, g, p));
-                assert_eq!(bound.map(f64::to_bits), own.map(f64::to_bits), "{} {:?} point {p}", d.name, g.teeth);
+                assert_eq!(bound.map(f64::to_bits), own.map(f64::to_bits), "{} {:?} part {p}", d.name, g.teeth);
                 points += usize::from(bound.is_some());
                 symmetric += usize::from(side == Side::Inner && case.inner.sun_torque_nm == case.outer.sun_torque_nm);
             }
@@ -343,7 +348,7 @@ fn a_load_points_bound_is_that_points_rows_of_the_whole_stage_rating() {
             tightest += 1;
         }
     }
-    assert!(points > 200 && tightest >= 6 && symmetric > 0, "{points} {tightest} {symmetric}");
+    assert!(points > 400 && tightest >= 6 && symmetric > 0, "{points} {tightest} {symmetric}");
 }
 
 #[test]

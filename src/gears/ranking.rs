@@ -55,21 +55,23 @@ pub struct StrengthMargin {
 /// import the rating stage, which comes after it).
 pub type Rater<'a> = &'a dyn Fn(&GearSet) -> Option<StrengthMargin>;
 
-/// A set's margins from its whole rating, with the load point of its smallest margin.
+/// A set's margins from its whole rating, with the part of it (see [`Gate::bound`]) that gave
+/// its smallest margin.
 pub type Rated = (Option<StrengthMargin>, Option<usize>);
 
 /// The strength gate of a sweep's best-only search (`gears::teeth::Memo::best`): a set's whole
-/// rating, and a bound of its margin from the rating of one load point, so that a set that
-/// surely ranks after the best set found so far is not rated whole.
+/// rating, and a bound of its margin from the rating of a part of it (one mesh at one load
+/// point), so that a set that surely ranks after the best set found so far, or surely misses a
+/// minimum safety, is not rated whole.
 #[derive(Clone, Copy)]
 pub struct Gate<'a> {
-    /// The set's margins, as a [`Rater`] gives them, with the load point (numbered as `bound`
-    /// takes it) whose ratings give its smallest min(S_H/S_Hmin, S_F/S_Fmin); None when it has
-    /// none.
+    /// The set's margins, as a [`Rater`] gives them, with the part (numbered as `bound` takes
+    /// it) whose ratings give its smallest min(S_H/S_Hmin, S_F/S_Fmin); None when it has none.
     pub rate: &'a dyn Fn(&GearSet) -> Rated,
-    /// min(S_H/S_Hmin, S_F/S_Fmin) over the ratings of the set's load point `k` alone, as its
-    /// whole rating rates that point: never below min(contact, bending) of `rate`'s margins,
-    /// which are the least over every point. None when the set has no point `k`.
+    /// min(S_H/S_Hmin, S_F/S_Fmin) over the ratings of the set's part `k` alone, as its whole
+    /// rating rates that part: never below min(contact, bending) of `rate`'s margins, which are
+    /// the least over every part. None when the set has no part `k`. Parts are numbered in
+    /// pairs: `k ^ 1` is the other mesh at `k`'s load point.
     pub bound: &'a dyn Fn(&GearSet, usize) -> Option<f64>,
 }
 

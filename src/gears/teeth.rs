@@ -424,12 +424,24 @@ pub struct Memo {
     evaluated: Vec<Eval>,
     /// The smallest module any set can get (for the concentricity pre-check), 0 when unknown.
     smallest_module_mm: f64,
-    /// The set chosen by this memo's last search, rated first by the next (see [`Memo::best`]).
-    last: Option<SetId>,
+    /// What this memo's last search kept for the next.
+    last: Option<Last>,
 }
 
 /// A tooth-count set's identity: z_sun, z_planet, z_ring, planets.
 type SetId = (u32, u32, u32, u32);
+
+/// What a search keeps of the last it made for the next (see [`Memo::best`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct Last {
+    /// The set it chose: rated first.
+    set: Option<SetId>,
+    /// The part of a rating (one mesh at one load point) where that set's margin was
+    /// smallest: sets are bounded there before any set is rated.
+    part: Option<usize>,
+    /// The part whose bound last decided that a set is not rated whole: tried first.
+    decider: Option<usize>,
+}
 
 fn set_id(s: &Slot) -> SetId {
     (s.teeth.sun, s.teeth.planet, s.teeth.ring, s.planets)
@@ -573,20 +585,28 @@ impl Memo {
     /// built for an earlier variant, or skipped by [`surely_infeasible`], are not counted).
     ///
     /// The best is the least of a total order (its [`RankKey`] ends in the enumeration index),
-    /// so the order in which a group's sets are rated does not change it: the set that was best
-    /// in this thread's last search is rated first. A later set is rated whole only when it may
-    /// rank before the best so far: its key with the gate's bound in place of its margin
-    /// ([`Gate::bound`], one load point's rating, at the point that gave the best its smallest
-    /// margin) ranks at or below the best's own, or it may rank before it by a key its margin
-    /// does not enter (every objective's but `strength`, whose score is the margin).
+    /// so the order in which sets are rated does not change it: the set that was best in this
+    /// memo's (or thread's) last search is rated first in its group. With a gate's bound
+    /// ([`Gate::bound`]: one mesh rated at one load point, the part that gave the best so far
+    /// its smallest margin, or the last search's best), a set is not rated whole when its key
+    /// with the bound in place of its margin ranks after the best so far, and it is rated whole
+    /// only at the end, if no set passes, when the bound shows it misses a minimum safety (it
+    /// then ranks after every set that passes). Not for the `strength` objective, whose score
+    /// is the margin.
     pub fn best(&mut self, d: &Design, sun: &SunLoad, gate: Option<&Gate>) -> (Option<Candidate>, usize) {
-        // The best so far, with the load point of its smallest margin.
+        // The best so far, with the part of its rating that gave its smallest margin.
         let mut best: Option<(RankKey, Candidate, Option<usize>)> = None;
         let mut used = 0;
         let mut key: Option<Vec<u64>> = None;
         let mut k = 0;
         let bounded = d.planetary.search_objective != SearchObjective::Strength;
-        let last = self.last.or_else(|| kept_best(d, sun, &mut key));
+        let Last { set: last, part: mut hint, mut decider } = match self.last {
+            Some(l) => l,
+            None => kept_best(d, sun, &mut key).unwrap_or_default(),
+        };
+        // Feasible sets whose bound shows they miss a minimum safety: rated whole only if no set
+        // passes (they rank after every one that does).
+        let mut weak: Vec<usize> = Vec::new();
         let mut members: Vec<usize> = Vec::new();
         while let Some((_, group)) = self.ranked(k) {
             // The group's feasible sets, each evaluated when first needed. Without an objective
@@ -619,24 +639,43 @@ impl Memo {
                     }
                     continue;
                 };
-                if let Some((b, _, Some(point))) = &best
-                    && bounded
-                    && !b.weak
-                    && let Some(m) = (gate.bound)(g, *point)
-                    && surely_after(RankKey::of(base, seq), m, b)
-                {
-                    continue;
+                // Bounded at the part that gave the best its smallest margin, else at the last
+                // such part of this memo or thread.
+                // Then at its neighbour (the other mesh at that point); first at the part that
+                // last decided.
+                // The set chosen last is rated whole at once: it is likely the best again.
+                let first = best.is_none() && Some(set_id(&self.slots[seq])) == last;
+                let part = best.as_ref().and_then(|b| b.2).or(hint).filter(|_| bounded && !first);
+                let parts = part.map_or([None; 3], |p| {
+                    let d = decider.filter(|q| *q == p || *q == p ^ 1).unwrap_or(p);
+                    [decider.filter(|q| *q != p && *q != p ^ 1), Some(d), Some(d ^ 1)]
+                });
+                let unrated = RankKey::of(base, seq);
+                let mut decided = None;
+                for part in parts.into_iter().flatten() {
+                    let Some(m) = (gate.bound)(g, part) else { continue };
+                    if best.as_ref().is_some_and(|(b, ..)| surely_after(unrated, m, b)) {
+                        decided = Some(false);
+                    } else if surely_weak(m) {
+                        decided = Some(true);
+                    } else {
+                        continue;
+                    }
+                    decider = Some(part);
+                    break;
                 }
-                let (strength, point) = (gate.rate)(g);
-                let mut c = (**base).clone();
-                c.strength = strength;
-                c.rated = true;
-                if d.planetary.search_objective == SearchObjective::Strength {
-                    c.score = ranking::score(SearchObjective::Strength, d.planetary.phasing_preference, g, c.strength);
+                match decided {
+                    Some(false) => continue,
+                    Some(true) => {
+                        weak.push(seq);
+                        continue;
+                    }
+                    None => {}
                 }
-                let key = RankKey::of(&c, seq);
-                if best.as_ref().is_none_or(|(b, ..)| key.cmp(b).is_lt()) {
-                    best = Some((key, c, point));
+                let (c, point) = rated(d, base, seq, gate);
+                hint = point.or(hint);
+                if best.as_ref().is_none_or(|(b, ..)| c.0.cmp(b).is_lt()) {
+                    best = Some((c.0, c.1, point));
                 }
             }
             // A set whose rating passes ends the search at the end of its group; one that
@@ -645,25 +684,59 @@ impl Memo {
                 break;
             }
         }
+        if best.as_ref().is_none_or(|(b, ..)| b.weak)
+            && let Some(gate) = gate
+        {
+            // No set passes: the best is the least of the weak ones.
+            for seq in weak {
+                let Eval::Done(base) = &self.evaluated[seq] else { continue };
+                let (c, point) = rated(d, base, seq, gate);
+                if best.as_ref().is_none_or(|(b, ..)| c.0.cmp(b).is_lt()) {
+                    best = Some((c.0, c.1, point));
+                }
+            }
+        }
+        let point = best.as_ref().and_then(|b| b.2).or(hint);
         let best = best.map(|(_, c, _)| c);
         if let Some(c) = &best {
             let id = (c.teeth.sun, c.teeth.planet, c.teeth.ring, c.planets);
-            self.last = Some(id);
-            keep_best(id, key.as_deref());
+            let last = Last { set: Some(id), part: point, decider };
+            self.last = Some(last);
+            keep_best(last, key.as_deref());
         }
         (best, used)
     }
 }
 
+/// `base` rated whole by `gate`, with its key (enumeration index `seq`) and the part of its
+/// rating that gave its smallest margin.
+fn rated(d: &Design, base: &Candidate, seq: usize, gate: &Gate) -> ((RankKey, Candidate), Option<usize>) {
+    let g = base.gear_set.as_ref();
+    let (strength, point) = g.map_or((None, None), |g| (gate.rate)(g));
+    let mut c = base.clone();
+    c.strength = strength;
+    c.rated = g.is_some();
+    if let (Some(g), SearchObjective::Strength) = (g, d.planetary.search_objective) {
+        c.score = ranking::score(SearchObjective::Strength, d.planetary.phasing_preference, g, c.strength);
+    }
+    ((RankKey::of(&c, seq), c), point)
+}
+
+/// Whether a set whose min(S_H/S_Hmin, S_F/S_Fmin) is at most `bound` surely misses a minimum
+/// safety (ranks as `weak`): its margin is below 1.
+fn surely_weak(bound: f64) -> bool {
+    (0.0..1.0).contains(&bound)
+}
+
 /// Whether a feasible set whose key before rating is `unrated`, with min(S_H/S_Hmin,
-/// S_F/S_Fmin) of its rating at most `bound`, surely ranks after `best`, a set whose rating
-/// passes. Its rated key differs from `unrated` only in `weak` and `strength` (the objective is
-/// not `strength`): a margin at most `bound` < 1 makes it weak; otherwise it is weak (after
-/// `best`) or its strength key q(−margin) is at least q(−bound) (q is monotone on the bound's
-/// range [0, 1e11]), so it ranks at or after the key with the bound in place of its margin.
-/// (The bound is one load point's rows of the whole rating, so the margin, the least over every
-/// row, is at most the bound unless a row's safety is NaN, which the finiteness audit refuses
-/// in every output.)
+/// S_F/S_Fmin) of its rating at most `bound`, surely ranks after `best`. Its rated key differs
+/// from `unrated` only in `weak` and `strength` (the objective is not `strength`), and ranks at
+/// or after the key with the bound in place of its margin: a bound below 1 makes it weak, and
+/// a weak set ranks after every set that is not; of two sets alike in `weak`, its strength key
+/// q(−margin) is at least q(−bound) (q is monotone on the bound's range [0, 1e11], and a set
+/// rated without margins keeps the key q(0) ≥ q(−bound)). The bound is one mesh's rows at one
+/// load point of the whole rating, so the margin, the least over every row, is at most the
+/// bound unless a row's safety is NaN, which the finiteness audit refuses in every output.
 fn surely_after(unrated: RankKey, bound: f64, best: &RankKey) -> bool {
     if !(0.0..=1e11).contains(&bound) {
         return false;
@@ -685,8 +758,8 @@ const EVALUATIONS_KEPT: usize = 256;
 struct Evaluations {
     key: Vec<u64>,
     sets: std::collections::HashMap<SetId, Eval>,
-    /// The set chosen by this thread's last search of these inputs.
-    best: Option<SetId>,
+    /// What this thread's last search of these inputs kept for the next.
+    best: Option<Last>,
 }
 
 thread_local! {
@@ -833,7 +906,7 @@ fn evaluation(
 
 /// The set chosen by this thread's last search whose inputs less the ratio are those of `d`
 /// and `sun` (within a sweep's reuse only); `key` is the evaluation key, made when first needed.
-fn kept_best(d: &Design, sun: &SunLoad, key: &mut Option<Vec<u64>>) -> Option<SetId> {
+fn kept_best(d: &Design, sun: &SunLoad, key: &mut Option<Vec<u64>>) -> Option<Last> {
     if !crate::quiet::reuse_on() {
         return None;
     }
@@ -843,13 +916,13 @@ fn kept_best(d: &Design, sun: &SunLoad, key: &mut Option<Vec<u64>>) -> Option<Se
 
 /// Keeps `id` as the set this thread's searches of `key` chose last (when the key was made for
 /// this search and the store holds its sets).
-fn keep_best(id: SetId, key: Option<&[u64]>) {
+fn keep_best(last: Last, key: Option<&[u64]>) {
     if let Some(key) = key
         && crate::quiet::reuse_on()
     {
         EVALUATIONS.with_borrow_mut(|ev| {
             if ev.key == key {
-                ev.best = Some(id);
+                ev.best = Some(last);
             }
         });
     }
