@@ -341,8 +341,10 @@ mod tests {
         }
         for s in design::partial::TOP_SECTIONS {
             // The study has no time-domain set-up and no [duty] (its duty is its load cases' life
-            // shares over rating.life_h: the rating's edit re-reads it).
-            let absent = ["simulation", "terrain", "control", "manoeuvres", "duty"].contains(s);
+            // shares over rating.life_h: the rating's edit re-reads it); load_cases_from's other
+            // value, "simulation", needs that set-up, and a variant with it is walked whole
+            // (`first_walk`).
+            let absent = ["simulation", "terrain", "control", "manoeuvres", "duty", "load_cases_from"].contains(s);
             assert!(seen.contains(s) || absent, "{s} is not edited");
         }
     }
