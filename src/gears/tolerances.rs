@@ -35,11 +35,27 @@ fn range_mean(x: f64, limits: &[f64]) -> (f64, bool) {
 /// prescribe: above 10 µm to a whole µm, from 5 to 10 µm to 0.5 µm, below 5 µm to 0.1 µm.
 pub(crate) fn round_tolerance_um(v: f64) -> f64 {
     if v > 10.0 {
-        v.round()
+        round_half_away(v)
     } else if v >= 5.0 {
-        (2.0 * v).round() / 2.0
+        round_half_away(2.0 * v) / 2.0
     } else {
-        (10.0 * v).round() / 10.0
+        round_half_away(10.0 * v) / 10.0
+    }
+}
+
+/// `x.round()` (halves away from zero), the same bits, by an integer conversion where `x` is
+/// below 2^52 in magnitude: there `f64::round` is a library call on the baseline x86-64 target
+/// (~25 instructions), the conversion two instructions. t = trunc(x) is exact and so is x − t,
+/// so x − t >= 1/2 is the exact test of rounding away from zero; larger, infinite and NaN `x`
+/// take `f64::round`.
+fn round_half_away(x: f64) -> f64 {
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let t = (x as i64) as f64;
+        let r = if (x - t).abs() >= 0.5 { t + x.signum() } else { t };
+        // −0.4 rounds to −0, as f64::round gives.
+        r.copysign(x)
+    } else {
+        x.round()
     }
 }
 
@@ -328,6 +344,38 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    #[test]
+    fn rounding_halves_away_is_f64_round_bit_for_bit() {
+        // round_half_away against f64::round over the halves and their neighbours, signed zeros,
+        // values just below 1/2 (0.49999999999999994 rounds to 0), the limit 2^52 and beyond,
+        // infinities, NaN and a million pseudo-random values of every magnitude (a test of
+        // x − t > 1/2, or a lost sign of zero, fails).
+        let mut xs = vec![0.0, -0.0, 0.5, -0.5, 1.5, 2.5, -2.5, 0.49999999999999994, -0.49999999999999994];
+        xs.extend([
+            4_503_599_627_370_495.5,
+            4_503_599_627_370_496.0,
+            1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ]);
+        for k in 0..2000 {
+            let h = f64::from(k) + 0.5;
+            xs.extend([h, -h, h.next_up(), h.next_down(), -h.next_up(), 0.1 * f64::from(k)]);
+        }
+        let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..1_000_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            xs.push(f64::from_bits(s));
+            xs.push((s >> 11) as f64 / (1u64 << 40) as f64);
+        }
+        for x in xs {
+            assert_eq!(round_half_away(x).to_bits(), x.round().to_bits(), "{x:e}");
         }
     }
 

@@ -61,6 +61,7 @@ impl Prepared {
 
     /// σ_F (ISO 6336-3:2006 Eqs. (1), (2)), σ_FP (Eq. (3)) and S_F at `n` load cycles.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub fn rate(
         &self,
         life: &life_factors::Prepared,

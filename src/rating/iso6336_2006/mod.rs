@@ -430,7 +430,10 @@ impl Mesh {
         };
     }
 
-    /// One gear's contact and bending at this load case, into `out`.
+    /// One gear's contact and bending at this load case, into `out`. This and the steps' `rate`
+    /// are inlined into the load case's rating: LLVM's choice of which to inline shifted with
+    /// unrelated edits elsewhere in the crate, costing up to 270 instructions a load case.
+    #[inline(always)]
     fn rate_gear(
         &self,
         i: usize,

@@ -87,6 +87,7 @@ impl Prepared {
     }
 
     /// The mesh's pitting factors and σ_H0 at one load case.
+    #[inline(always)]
     pub fn rate(&self, g: &Geometry, load: &PairLoad, k: &LoadFactors, c: &mut Rec) -> MeshPitting {
         c.put(Symbol::ZH, self.z_h);
         c.put(Symbol::ZE, self.z_e);
@@ -147,6 +148,7 @@ impl GearPrepared {
     /// σ_H (ISO 6336-2:2006 Eqs. (3), (4)), σ_HP (Eq. (5)) and S_H at `n` load cycles, with
     /// Z_L Z_v Z_R and Z_X run from 1 at the static limb to their values at the knee
     /// (clause 10). `zbd` is Z_B of the pinion or Z_D of the wheel.
+    #[inline(always)]
     pub fn rate(
         &self,
         life: &life_factors::Prepared,
