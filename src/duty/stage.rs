@@ -152,9 +152,14 @@ fn gears_life(
 /// What a stage's life reads besides its meshes' inputs ([`PairKey`]), as bits: the duty's
 /// settings (life, K_A, curve, beyond the knee, pitting), the minimum safeties and the gears'
 /// classes, every spectrum bin (label, torque, speed, hours) and every point with load (label,
-/// torque, speed, hours, cycles of sun, planet and ring, both meshes' loads).
+/// torque, speed, hours, cycles of sun, planet and ring, both meshes' loads), and the quiet
+/// switch (a quiet life's first part to fail, when a gear's flank or root, has no text: final
+/// review, review-15a F1; reuse is on only in a sweep's quiet variants, so no output reaches it
+/// today, and the study's first part to fail is the planet root, whose text is fixed, so no
+/// test shows it).
 #[derive(Clone, PartialEq)]
 struct LifeKey {
+    quiet: bool,
     meshes: Option<[PairKey; 2]>,
     settings:
         ([u64; 4], crate::design::duty::SnCurve, crate::rating::life::BeyondEndurance, crate::design::duty::Pitting),
@@ -199,9 +204,10 @@ impl LifeKey {
         inputs: Option<&[PairInput; 2]>,
         s: &DutySettings,
     ) -> bool {
-        let LifeKey { meshes, settings, classes, spectrum: bins, points: kept } = self;
+        let LifeKey { quiet, meshes, settings, classes, spectrum: bins, points: kept } = self;
         let method = Method::default();
-        *settings == LifeKey::settings(ctx, s)
+        *quiet == crate::quiet()
+            && *settings == LifeKey::settings(ctx, s)
             && *classes == LifeKey::classes(ctx)
             && bins.len() == spectrum.bins.len()
             && kept.len() == points.len()
@@ -226,6 +232,7 @@ impl LifeKey {
     ) -> LifeKey {
         let method = Method::default();
         LifeKey {
+            quiet: crate::quiet(),
             meshes: inputs.map(|i| [PairKey::of(method, &i[0]), PairKey::of(method, &i[1])]),
             settings: LifeKey::settings(ctx, s),
             classes: LifeKey::classes(ctx),
