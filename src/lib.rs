@@ -133,11 +133,26 @@ pub fn teeth_search(design: &Design) -> GearStage {
     select_teeth(design, &couplings)
 }
 
-/// The smallest S_H/S_Hmin and S_F/S_Fmin of a stage rating (None when one is not finite).
+/// The smallest S_H/S_Hmin and S_F/S_Fmin of a stage rating (None when any governing value is
+/// not finite: `f64::min` would drop a NaN, and the governing rows put a negative NaN first,
+/// so a margin over the rest could exceed the best-only search's bound of the set and the two
+/// searches choose differently; final review, review-15b).
 pub(crate) fn strength_margin(r: &rating::planetary::StageRating) -> Option<gears::ranking::StrengthMargin> {
-    let contact = r.governing.iter().map(|g| g.s_h / r.min_safety.0).fold(f64::INFINITY, f64::min);
-    let bending = r.governing.iter().map(|g| g.s_f / r.min_safety.1).fold(f64::INFINITY, f64::min);
-    (contact.is_finite() && bending.is_finite()).then_some(gears::ranking::StrengthMargin { contact, bending })
+    let contact = least_finite(r.governing.iter().map(|g| g.s_h / r.min_safety.0))?;
+    let bending = least_finite(r.governing.iter().map(|g| g.s_f / r.min_safety.1))?;
+    Some(gears::ranking::StrengthMargin { contact, bending })
+}
+
+/// The least of `values`, or None when any is not finite or there is none.
+fn least_finite(values: impl Iterator<Item = f64>) -> Option<f64> {
+    let mut least = f64::INFINITY;
+    for v in values {
+        if !v.is_finite() {
+            return None;
+        }
+        least = least.min(v);
+    }
+    least.is_finite().then_some(least)
 }
 
 /// The gear stage, with the stage rating as the quick rating of the ranking's strength gate
@@ -250,19 +265,10 @@ pub fn strength_bound(
 }
 
 /// The least of the margins `pairs` (each gear's S_H/S_Hmin and S_F/S_Fmin), or None when any is
-/// not finite or there is none. `f64::min` ignores a NaN, and the stage rating's governing rows
-/// put a negative NaN first (`total_cmp`), so a NaN row would let [`strength_margin`] take a
-/// larger margin than the bound found here: a set with a NaN row is rated whole instead, as the
-/// full search rates it (final review of the bound, review-14).
+/// not finite or there is none: a bound over a NaN row is unknown, and such a set is rated
+/// whole, where [`strength_margin`] gives it no margin (review-14, review-15b).
 fn least_finite_margin(pairs: impl Iterator<Item = [f64; 2]>) -> Option<f64> {
-    let mut least = f64::INFINITY;
-    for [contact, bending] in pairs {
-        if !(contact.is_finite() && bending.is_finite()) {
-            return None;
-        }
-        least = least.min(contact.min(bending));
-    }
-    least.is_finite().then_some(least)
+    least_finite(pairs.flatten())
 }
 
 /// A warning when the vehicle's drive ratio i_g and the planetary stage's ratio disagree by more
@@ -1015,6 +1021,12 @@ mod tests {
         }
         // No gear rated: no bound.
         assert_eq!(least_finite_margin(std::iter::empty()), None);
+        // The whole rating's margin: the same rule over each of contact and bending (by hand,
+        // the least of 1.2, 1.1, 2.0 is 1.1).
+        assert_eq!(least_finite([1.2, 1.1, 2.0].into_iter()), Some(1.1));
+        for bad in [f64::NAN, -f64::NAN, f64::INFINITY] {
+            assert_eq!(least_finite([1.2, bad, 2.0].into_iter()), None, "{bad}");
+        }
     }
 
     #[test]

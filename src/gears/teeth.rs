@@ -736,7 +736,8 @@ fn surely_weak(bound: f64) -> bool {
 /// q(−margin) is at least q(−bound) (q is monotone on the bound's range [0, 1e11], and a set
 /// rated without margins keeps the key q(0) ≥ q(−bound)). The bound is one mesh's rows at one
 /// load point of the whole rating, so the margin, the least over every row, is at most the
-/// bound unless a row's safety is NaN, which the finiteness audit refuses in every output.
+/// bound; a rating with a row that is not finite has no margin (`strength_margin`), and a
+/// bound over such a row is None (`strength_bound`): neither case is skipped unsoundly.
 fn surely_after(unrated: RankKey, bound: f64, best: &RankKey) -> bool {
     if !(0.0..=1e11).contains(&bound) {
         return false;
