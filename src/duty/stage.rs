@@ -12,7 +12,7 @@ use crate::duty::{
 use crate::gears::kinematics;
 use crate::gears::stage::GearSet;
 use crate::rating::planetary::StageContext;
-use crate::rating::reuse::{PairKey, Recent};
+use crate::rating::reuse::{PairKey, Recent, SeenOnce};
 use crate::rating::{Method, Overrides, PairInput, PairLoad, PreparedMesh};
 use crate::vehicle::coupling::CaseCoupling;
 
@@ -263,8 +263,7 @@ thread_local! {
     /// The lives of a sweep's recent duties (issue 14: a sweep of the devices changes nothing
     /// of the stage's duty), and the fingerprints of duties seen once and not kept.
     static LIVES: std::cell::RefCell<Recent<LifeKey, DutyResult>> = const { std::cell::RefCell::new(Recent::new(4)) };
-    static LIVES_SEEN: std::cell::RefCell<std::collections::VecDeque<u64>> =
-        const { std::cell::RefCell::new(std::collections::VecDeque::new()) };
+    static LIVES_SEEN: std::cell::RefCell<SeenOnce> = const { std::cell::RefCell::new(SeenOnce::new()) };
 }
 
 /// The stage's life (`compute`), in a sweep taken from an earlier variant whose duty is this
@@ -287,19 +286,7 @@ fn reused_life(
         return v;
     }
     let print = LifeKey::fingerprint(&spectrum, points);
-    let seen = LIVES_SEEN.with_borrow_mut(|q| match q.iter().position(|p| *p == print) {
-        Some(at) => {
-            q.remove(at);
-            true
-        }
-        None => {
-            if q.len() >= 8 {
-                q.pop_front();
-            }
-            q.push_back(print);
-            false
-        }
-    });
+    let seen = LIVES_SEEN.with_borrow_mut(|q| q.again(print));
     // The key from the spectrum as given (a copy, only for a life that is kept).
     let key = seen.then(|| LifeKey::of(ctx, &spectrum, points, inputs, s));
     let v = compute(spectrum);

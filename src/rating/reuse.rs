@@ -194,9 +194,45 @@ thread_local! {
         const { RefCell::new(Recent::new(4)) };
 }
 
+/// Fingerprints of inputs seen once and not kept, the last eight: a store keeps a result only
+/// the second time its inputs come, so that a sweep whose every variant is new copies nothing
+/// into it (the stage's scuffing, the efficiency, the life over the duty). A fingerprint only
+/// decides whether a result is kept, never whether one is taken.
+pub(crate) struct SeenOnce(VecDeque<u64>);
+
+impl SeenOnce {
+    /// None seen.
+    pub(crate) const fn new() -> Self {
+        SeenOnce(VecDeque::new())
+    }
+
+    /// Whether `print` was seen once before, and is forgotten now; otherwise it is remembered,
+    /// the oldest of eight let go.
+    pub(crate) fn again(&mut self, print: u64) -> bool {
+        match self.0.iter().position(|p| *p == print) {
+            Some(at) => {
+                self.0.remove(at);
+                true
+            }
+            None => {
+                if self.0.len() >= 8 {
+                    self.0.pop_front();
+                }
+                self.0.push_back(print);
+                false
+            }
+        }
+    }
+
+    /// Forgets every fingerprint.
+    pub(crate) fn clear(&mut self) {
+        self.0.clear();
+    }
+}
+
 thread_local! {
     /// Fingerprints of the stage scuffing inputs seen once and not kept (see [`stage_scuffing`]).
-    static STAGE_SCUFFING_SEEN: RefCell<VecDeque<u64>> = const { RefCell::new(VecDeque::new()) };
+    static STAGE_SCUFFING_SEEN: RefCell<SeenOnce> = const { RefCell::new(SeenOnce::new()) };
 }
 
 /// A fingerprint of a stage's scuffing inputs: equal inputs have equal fingerprints. It only
@@ -247,19 +283,7 @@ pub(crate) fn stage_scuffing(
         return v;
     }
     let print = stage_fingerprint(inputs);
-    let seen = STAGE_SCUFFING_SEEN.with_borrow_mut(|s| match s.iter().position(|p| *p == print) {
-        Some(at) => {
-            s.remove(at);
-            true
-        }
-        None => {
-            if s.len() >= 8 {
-                s.pop_front();
-            }
-            s.push_back(print);
-            false
-        }
-    });
+    let seen = STAGE_SCUFFING_SEEN.with_borrow_mut(|q| q.again(print));
     let v = compute();
     if seen {
         let key = (
@@ -298,7 +322,7 @@ type EfficiencyKey = (
 thread_local! {
     static EFFICIENCY: RefCell<Recent<EfficiencyKey, Vec<super::efficiency::CaseEfficiency>>> =
         const { RefCell::new(Recent::new(4)) };
-    static EFFICIENCY_SEEN: RefCell<VecDeque<u64>> = const { RefCell::new(VecDeque::new()) };
+    static EFFICIENCY_SEEN: RefCell<SeenOnce> = const { RefCell::new(SeenOnce::new()) };
 }
 
 /// Each loaded load point of the drivetrain's couplings: name, side and the bits of its sun
@@ -346,19 +370,7 @@ pub(crate) fn efficiency(
     let print = efficiency_points(couplings).fold(couplings.len() as u64, |h, (n, _, x)| {
         x.into_iter().fold(h ^ n.len() as u64, |h, x| (h.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95))
     });
-    let seen = EFFICIENCY_SEEN.with_borrow_mut(|q| match q.iter().position(|p| *p == print) {
-        Some(at) => {
-            q.remove(at);
-            true
-        }
-        None => {
-            if q.len() >= 8 {
-                q.pop_front();
-            }
-            q.push_back(print);
-            false
-        }
-    });
+    let seen = EFFICIENCY_SEEN.with_borrow_mut(|q| q.again(print));
     let v = compute();
     if seen {
         let key = (
@@ -699,6 +711,26 @@ pub fn clear() {
 mod tests {
     use super::*;
     use std::cell::Cell;
+
+    #[test]
+    fn a_fingerprint_is_seen_again_once_and_eight_others_push_it_out() {
+        let mut seen = SeenOnce::new();
+        assert!(!seen.again(7), "first time");
+        assert!(seen.again(7), "second time");
+        assert!(!seen.again(7), "taken the second time, so new again");
+        // 7 is remembered; eight others let it go (the oldest), seven would not.
+        for p in 100..107 {
+            assert!(!seen.again(p));
+        }
+        assert!(seen.again(7), "seven others keep it");
+        assert!(!seen.again(7));
+        for p in 200..208 {
+            assert!(!seen.again(p));
+        }
+        assert!(!seen.again(7), "eight others let it go");
+        seen.clear();
+        assert!(!seen.again(200), "cleared");
+    }
 
     thread_local! {
         static T: RefCell<Recent<u32, u32>> = const { RefCell::new(Recent::new(2)) };
