@@ -1279,13 +1279,16 @@ mod tests {
         // [scuffing] and [efficiency] were not among the sections a variant re-reads: every
         // variant took the base file's value, so a sweep of the oil's FZG load stage passed
         // every variant. Each variant's pass and reason equal those of the design read whole
-        // with its value.
+        // with its value. The flank roughness R_a feeds the flash method (at 3.0 µm the study's
+        // sun–planet S_B falls below 2; at 0.1 µm it passes), so a sweep that kept the base's
+        // value fails here; the efficiency's friction coefficient alone changes nothing a sweep
+        // reports (review-14).
         let _one = SWEEPS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
         let dir = root.join("designs");
         let text = std::fs::read_to_string(dir.join("ngw-study.toml")).unwrap();
         let base = design::parse_toml("ngw-study.toml", &text).unwrap();
-        for vary in ["scuffing.fzg_load_stage=12,13,14", "efficiency.friction_coefficient=0.03,0.3"] {
+        for vary in ["scuffing.fzg_load_stage=12,13,14", "efficiency.flank_roughness_ra_um=0.1,3.0"] {
             let variation = parse_variation(vary).unwrap();
             let sweep = run(SweepSpec {
                 path: "ngw-study.toml",
