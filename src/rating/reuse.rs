@@ -38,34 +38,17 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
         Recent { entries: VecDeque::new(), next: 0, capacity }
     }
 
-    fn find(&mut self, key: &K) -> Option<usize> {
-        let n = self.entries.len();
-        (0..n).map(|k| (self.next + k) % n).find(|&i| self.entries[i].0 == *key)
-    }
-
     /// The result for `key` from `store` when reuse is on and it was computed before, else
     /// `compute()` (kept when reuse is on).
     pub(crate) fn get_or(store: &'static LocalKey<RefCell<Recent<K, V>>>, key: K, compute: impl FnOnce() -> V) -> V {
         if !on() {
             return compute();
         }
-        let hit = store.with_borrow_mut(|s| {
-            s.find(&key).map(|i| {
-                s.next = i + 1;
-                s.entries[i].1.clone()
-            })
-        });
-        if let Some(v) = hit {
+        if let Some(v) = store.with_borrow_mut(|s| s.find_by(|k| *k == key)) {
             return v;
         }
         let v = compute();
-        store.with_borrow_mut(|s| {
-            if s.entries.len() >= s.capacity {
-                s.entries.pop_front();
-            }
-            s.entries.push_back((key, v.clone()));
-            s.next = s.entries.len();
-        });
+        store.with_borrow_mut(|s| s.keep(key, v.clone()));
         v
     }
 
@@ -81,25 +64,12 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
         if !on() {
             return compute();
         }
-        let hit = store.with_borrow_mut(|s| {
-            let n = s.entries.len();
-            (0..n).map(|k| (s.next + k) % n).find(|&i| matches(&s.entries[i].0)).map(|i| {
-                s.next = i + 1;
-                s.entries[i].1.clone()
-            })
-        });
-        if let Some(v) = hit {
+        if let Some(v) = store.with_borrow_mut(|s| s.find_by(matches)) {
             return v;
         }
         let v = compute();
         let k = key();
-        store.with_borrow_mut(|s| {
-            if s.entries.len() >= s.capacity {
-                s.entries.pop_front();
-            }
-            s.entries.push_back((k, v.clone()));
-            s.next = s.entries.len();
-        });
+        store.with_borrow_mut(|s| s.keep(k, v.clone()));
         v
     }
 
@@ -272,14 +242,7 @@ pub(crate) fn stage_scuffing(
     if !on() {
         return compute();
     }
-    let hit = STAGE_SCUFFING.with_borrow_mut(|s| {
-        let n = s.entries.len();
-        (0..n).map(|k| (s.next + k) % n).find(|&i| matches(&s.entries[i].0)).map(|i| {
-            s.next = i + 1;
-            s.entries[i].1.clone()
-        })
-    });
-    if let Some(v) = hit {
+    if let Some(v) = STAGE_SCUFFING.with_borrow_mut(|s| s.find_by(matches)) {
         return v;
     }
     let print = stage_fingerprint(inputs);
