@@ -364,11 +364,61 @@ fn damage(b: &BinLoad, s: f64) -> f64 {
     }
 }
 
+/// What Miner's sums read of a bin besides its cycles and hours, found once from its stress
+/// and curve (in a sweep kept with the bin's rating, which the hours do not change: see
+/// `stage::rated_bins`): its curve's exponents, its permissible cycles at its stress, and the
+/// logarithms [`log_bracket`] reads.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct BinPrep {
+    limited_slope: f64,
+    beyond_slope: f64,
+    /// 1 / `limited_slope` and 1 / `beyond_slope`.
+    k_limited: f64,
+    k_beyond: f64,
+    /// N at the bin's stress, as [`SnPoints::permissible_cycles`] gives it.
+    permissible_cycles: Option<f64>,
+    /// ln(σ_knee / σ), ln N_knee and ln of the plateau's end.
+    ln_ratio: f64,
+    ln_knee: f64,
+    ln_plateau_end: f64,
+}
+
+/// Each bin's [`BinPrep`]: a pure function of its stress and curve; a run of bins on the same
+/// curve (the bins of one gear share it but for their speed's factors) takes the curve's
+/// exponents and logarithms once, the same values (four logarithms a curve instead of a bin).
+pub(crate) fn bin_preps(bins: &[BinLoad]) -> Vec<BinPrep> {
+    let mut out: Vec<BinPrep> = Vec::with_capacity(bins.len());
+    for (i, b) in bins.iter().enumerate() {
+        let c = &b.curve;
+        let (limited_slope, beyond_slope, ln_knee, ln_plateau_end) = match i.checked_sub(1) {
+            Some(j) if bins[j].curve.same_bits(c) => {
+                let p = &out[j];
+                (p.limited_slope, p.beyond_slope, p.ln_knee, p.ln_plateau_end)
+            }
+            _ => {
+                let ln_knee = c.n_knee.ln();
+                let ln_pe = if c.n_plateau_end == c.n_knee { ln_knee } else { c.n_plateau_end.ln() };
+                (c.limited_slope(), c.beyond_slope(), ln_knee, ln_pe)
+            }
+        };
+        out.push(BinPrep {
+            limited_slope,
+            beyond_slope,
+            k_limited: 1.0 / limited_slope,
+            k_beyond: 1.0 / beyond_slope,
+            permissible_cycles: c.cycles_with(b.stress_mpa, limited_slope, beyond_slope).map(|(n, _)| n),
+            ln_ratio: (c.sigma_knee_mpa / b.stress_mpa).ln(),
+            ln_knee,
+            ln_plateau_end,
+        });
+    }
+    out
+}
+
 /// A bin made ready for many damage sums: its curve's exponents computed once.
 struct ReadyBin<'a> {
     bin: &'a BinLoad,
-    limited_slope: f64,
-    beyond_slope: f64,
+    prep: &'a BinPrep,
 }
 
 impl ReadyBin<'_> {
@@ -378,7 +428,7 @@ impl ReadyBin<'_> {
         if b.cycles <= 0.0 {
             return (0.0, 0.0);
         }
-        match b.curve.cycles_with(s * b.stress_mpa, self.limited_slope, self.beyond_slope) {
+        match b.curve.cycles_with(s * b.stress_mpa, self.prep.limited_slope, self.prep.beyond_slope) {
             None => (0.0, 0.0),
             Some((n, slope)) => {
                 let u = b.cycles / n.max(1.0);
@@ -407,34 +457,181 @@ impl ReadyBin<'_> {
 /// rounding at the curves' exponents of 5 and more), those inside summed as before: the
 /// result is the bisection's own, bit for bit, from 6 sums instead of 47 (the mean over the
 /// nine Miner sums of designs/ngw-study.toml; 15 over the test's 3000 random spectra).
+/// Where it can, the bracket is found first on logarithms ([`log_bracket`]: Newton's steps
+/// with one `exp` a bin, 3.7 of them a sum on the study) and only checked by two exact sums;
+/// the exact Newton above runs where that check fails or the steps do not settle.
 pub fn equivalent_safety(bins: &[BinLoad]) -> Option<f64> {
-    equivalent_safety_with(bins, &curve_slopes(bins))
+    equivalent_safety_with(bins, &bin_preps(bins))
 }
 
-/// [`equivalent_safety`] with each bin's curve exponents given ([`curve_slopes`]).
-fn equivalent_safety_with(bins: &[BinLoad], slopes: &[(f64, f64)]) -> Option<f64> {
-    let ready: Vec<ReadyBin> = bins
-        .iter()
-        .zip(slopes)
-        .map(|(b, &(limited_slope, beyond_slope))| ReadyBin { bin: b, limited_slope, beyond_slope })
-        .collect();
+/// The bins ready for their sums, each with its [`BinPrep`].
+fn ready_bins<'a>(bins: &'a [BinLoad], preps: &'a [BinPrep]) -> Vec<ReadyBin<'a>> {
+    bins.iter().zip(preps).map(|(b, p)| ReadyBin { bin: b, prep: p }).collect()
+}
+
+/// [`equivalent_safety`] with each bin's [`BinPrep`] given.
+fn equivalent_safety_with(bins: &[BinLoad], preps: &[BinPrep]) -> Option<f64> {
+    let ready = ready_bins(bins, preps);
+    // The root found on logarithms and checked by two exact sums; else Newton on exact sums.
+    if let Some((a, b)) = log_bracket(&ready) {
+        return replay_bisection(&ready, Some(a), Some(b));
+    }
     let (a, b) = newton_bracket(&ready);
     replay_bisection(&ready, a, b)
 }
 
-/// Each bin's curve exponents (limited life, beyond the knee), computed once for a run of bins
-/// on the same curve (the bins of one gear share it but for their speed's factors): the values
-/// of `limited_slope` and `beyond_slope`, four logarithms a curve instead of a bin.
-fn curve_slopes(bins: &[BinLoad]) -> Vec<(f64, f64)> {
-    let mut out: Vec<(f64, f64)> = Vec::with_capacity(bins.len());
-    for (i, b) in bins.iter().enumerate() {
-        let slopes = match i.checked_sub(1) {
-            Some(j) if bins[j].curve.same_bits(&b.curve) => out[j],
-            _ => (b.curve.limited_slope(), b.curve.beyond_slope()),
-        };
-        out.push(slopes);
+/// One bin's damage on logarithms: ln U = ln n − ln N(S σ), where on each piece of the curve
+/// ln N is linear in ln S (the exponents of [`SnPoints::cycles_with`], the pieces chosen by the
+/// same comparisons of S σ with the curve's strengths). Only an approximation of the exact
+/// damage (its sums round otherwise): it finds where D reaches 1 with one `exp` a bin instead
+/// of a `pow`, and two exact sums then show the root between their points (or not, and the
+/// exact Newton runs).
+struct LogBin<'a> {
+    ready: &'a ReadyBin<'a>,
+    /// ln n.
+    ln_cycles: f64,
+    /// ln(σ_knee / σ).
+    ln_ratio: f64,
+    /// ln N_knee and ln of the end of the plateau.
+    ln_knee: f64,
+    ln_plateau_end: f64,
+    /// 1/p of the limited-life line and of the line beyond the knee.
+    k_limited: f64,
+    k_beyond: f64,
+}
+
+impl<'a> LogBin<'a> {
+    fn of(r: &'a ReadyBin<'a>) -> Self {
+        let p = r.prep;
+        LogBin {
+            ready: r,
+            ln_cycles: r.bin.cycles.ln(),
+            ln_ratio: p.ln_ratio,
+            ln_knee: p.ln_knee,
+            ln_plateau_end: p.ln_plateau_end,
+            k_limited: p.k_limited,
+            k_beyond: p.k_beyond,
+        }
     }
-    out
+}
+
+impl LogBin<'_> {
+    /// U and d U / d ln S at S = exp(`u`) (`s`), as [`ReadyBin::damage`] finds them but for the
+    /// rounding.
+    fn damage(&self, s: f64, u: f64) -> (f64, f64) {
+        let r = self.ready;
+        let (b, c) = (r.bin, &r.bin.curve);
+        if b.cycles <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let sigma = s * b.stress_mpa;
+        if sigma <= 0.0 {
+            return (0.0, 0.0);
+        }
+        if sigma > c.sigma_knee_mpa {
+            if (sigma > c.sigma_static_mpa && !c.extended_below_static) || r.prep.limited_slope <= 0.0 {
+                return (b.cycles, 0.0);
+            }
+            let ln_n = self.ln_knee + self.k_limited * (self.ln_ratio - u);
+            if ln_n < 0.0 {
+                return (b.cycles, 0.0);
+            }
+            let x = (self.ln_cycles - ln_n).exp();
+            (x, x * self.k_limited)
+        } else if r.prep.beyond_slope <= 0.0 || sigma <= c.sigma_far_mpa {
+            (0.0, 0.0)
+        } else {
+            let ln_n = self.ln_plateau_end + self.k_beyond * (self.ln_ratio - u);
+            let x = (self.ln_cycles - ln_n).exp();
+            (x, x * self.k_beyond)
+        }
+    }
+
+    /// ln of the factor at which this bin alone reaches U = 1 (its strength at its cycles over
+    /// its stress, [`SnPoints::strength_with`] on logarithms).
+    fn ln_alone(&self) -> f64 {
+        let (b, c) = (self.ready.bin, &self.ready.bin.curve);
+        let n = b.cycles;
+        if n <= c.n_static && !c.extended_below_static {
+            (c.sigma_static_mpa / b.stress_mpa).ln()
+        } else if n <= c.n_knee {
+            self.ln_ratio + self.ready.prep.limited_slope * (self.ln_knee - self.ln_cycles.max(0.0))
+        } else if n <= c.n_plateau_end {
+            self.ln_ratio
+        } else {
+            self.ln_ratio + self.ready.prep.beyond_slope * (self.ln_plateau_end - n.min(N_FAR).ln())
+        }
+    }
+}
+
+/// Half the relative width of the bracket [`log_bracket`] checks around the root it finds on
+/// logarithms: the logarithms' rounding moves that root by a few 10^-16 (ln D's error of some
+/// 10^-15 times p, below 1 on every curve).
+const LOG_ROOT_WIDTH: f64 = 6e-15;
+
+/// Newton steps on logarithms before [`log_bracket`] gives up (the exact Newton then runs).
+const LOG_STEPS: usize = 8;
+
+/// The bracket [a, b] of the equivalent safety, b/a − 1 of about 10^-14, found by Newton's
+/// method on the bins' damage on logarithms ([`LogBin`]: ln D(u) = 0 in u = ln S, from where
+/// the most damaging bin alone reaches U = 1, until a step is below 10^-8, after which the
+/// next would be below 10^-15) and checked by two exact sums, D(a) ≤ 1 < D(b). None when the
+/// steps do not settle (D's pieces can make them cycle), the root is not strictly inside the
+/// bisection's range or the check fails (the logarithms' rounding put the root outside, a NaN,
+/// a step of D at a flat endurance limit): the caller then finds it on exact sums. Two exact
+/// sums and a few rounds of one `exp` a bin instead of about six sums of a `pow` a bin
+/// (issue 14).
+fn log_bracket(ready: &[ReadyBin]) -> Option<(f64, f64)> {
+    let mut logs: Vec<LogBin> = Vec::with_capacity(ready.len());
+    let mut alone = f64::INFINITY;
+    for r in ready {
+        if !(r.bin.cycles > 0.0 && r.bin.stress_mpa > 0.0) {
+            continue;
+        }
+        let l = LogBin::of(r);
+        alone = alone.min(l.ln_alone());
+        logs.push(l);
+    }
+    // Safeguarded as the exact Newton is: a bisection step where Newton's would leave the
+    // bracket found so far or D gives no step.
+    let (mut lo, mut hi) = (S_LO_END.ln(), S_HI_END.ln());
+    let mut u = if alone > lo && alone < hi { alone } else { 0.0 };
+    let mut settled = false;
+    for _ in 0..LOG_STEPS {
+        let s = u.exp();
+        let (d, dd) = logs.iter().map(|l| l.damage(s, u)).fold((0.0, 0.0), |(d, dd), (x, dx)| (d + x, dd + dx));
+        if d <= 1.0 {
+            lo = u;
+        } else {
+            hi = u;
+        }
+        let newton = if d > 0.0 && dd > 0.0 { u - d.ln() * d / dd } else { f64::NAN };
+        if (newton - u).abs() < 1e-8 {
+            (u, settled) = (newton, true);
+            break;
+        }
+        if newton > lo && newton < hi {
+            u = newton;
+        } else {
+            u = 0.5 * (lo + hi);
+        }
+    }
+    let root = u.exp();
+    let (a, b) = (root * (1.0 - LOG_ROOT_WIDTH), root * (1.0 + LOG_ROOT_WIDTH));
+    if !(settled && a > S_LO_END && b < S_HI_END) {
+        return None;
+    }
+    let d = |s: f64| damage_and_slope(ready, s).0;
+    let found = d(a) <= 1.0 && d(b) > 1.0;
+    #[cfg(test)]
+    LOG_BRACKETS.with(|n| n.set([n.get()[0] + usize::from(found), n.get()[1] + 1]));
+    found.then_some((a, b))
+}
+
+#[cfg(test)]
+thread_local! {
+    /// How many brackets on logarithms held, of how many checked (for the tests).
+    static LOG_BRACKETS: std::cell::Cell<[usize; 2]> = const { std::cell::Cell::new([0, 0]) };
 }
 
 /// The lower end of [`equivalent_safety`]'s bisection on S.
@@ -464,15 +661,17 @@ fn smallest_over_loaded(ready: &[ReadyBin], ratio: impl Fn(&BinLoad) -> f64) -> 
 fn newton_bracket(ready: &[ReadyBin]) -> (Option<f64>, Option<f64>) {
     // Below the lowest onset, S σ_i at or below every bin's floor σ_far, D is 0.
     let onset = smallest_over_loaded(ready, |b| b.curve.sigma_far_mpa / b.stress_mpa);
-    let (mut a, mut b): (Option<f64>, Option<f64>) = (None, None);
     // Start where the most damaging bin alone would reach D = 1 (its strength at its cycles
     // over its stress): D is at least 1 there, and Newton from that side of a convex ln D
     // stays on it and converges.
     let alone = ready
         .iter()
         .filter(|r| r.bin.cycles > 0.0 && r.bin.stress_mpa > 0.0)
-        .map(|r| r.bin.curve.strength_with(r.bin.cycles, || r.limited_slope, || r.beyond_slope) / r.bin.stress_mpa)
+        .map(|r| {
+            r.bin.curve.strength_with(r.bin.cycles, || r.prep.limited_slope, || r.prep.beyond_slope) / r.bin.stress_mpa
+        })
         .fold(f64::INFINITY, f64::min);
+    let (mut a, mut b): (Option<f64>, Option<f64>) = (None, None);
     let mut s = if alone > S_LO_END && alone < S_HI_END { alone } else { 1.0 };
     // Newton's step is taken while it shrinks at least as fast as bisection's, else a
     // bisection step (`rtsafe`, Press et al., Numerical Recipes 9.4): D's pieces can make
@@ -568,8 +767,20 @@ fn replay_bisection(ready: &[ReadyBin], mut a: Option<f64>, mut b: Option<f64>) 
 
 /// Miner summation of one gear and kind of damage over its bins.
 pub(crate) fn miner(failure: Failure, bins: Vec<BinLoad>, min_safety: f64, duty_h: f64) -> Life {
-    let slopes = curve_slopes(&bins);
-    let s_eq = equivalent_safety_with(&bins, &slopes);
+    let preps = bin_preps(&bins);
+    miner_prepared(failure, bins, &preps, min_safety, duty_h)
+}
+
+/// [`miner`] with each bin's [`BinPrep`] given (`bin_preps(&bins)`, perhaps kept from an
+/// earlier duty whose bins had these stresses and curves).
+pub(crate) fn miner_prepared(
+    failure: Failure,
+    bins: Vec<BinLoad>,
+    preps: &[BinPrep],
+    min_safety: f64,
+    duty_h: f64,
+) -> Life {
+    let s_eq = equivalent_safety_with(&bins, preps);
     let s = s_eq.unwrap_or(f64::INFINITY);
     // Each bin's curve read twice, at its stress and at S times it, its exponents computed
     // once: the values of `permissible_cycles` and `damage`, the same arithmetic.
@@ -579,11 +790,15 @@ pub(crate) fn miner(failure: Failure, bins: Vec<BinLoad>, min_safety: f64, duty_
     };
     let results: Vec<BinResult> = bins
         .into_iter()
-        .zip(slopes)
-        .map(|(b, (lim, beyond))| {
+        .zip(preps)
+        .map(|(b, p)| {
             let at_s = if s.is_finite() { s * b.stress_mpa } else { 0.0 };
-            let n = b.curve.cycles_with(b.stress_mpa, lim, beyond).map(|(n, _)| n);
-            let n_s = if s.is_finite() { b.curve.cycles_with(at_s, lim, beyond).map(|(n, _)| n) } else { None };
+            let n = p.permissible_cycles;
+            let n_s = if s.is_finite() {
+                b.curve.cycles_with(at_s, p.limited_slope, p.beyond_slope).map(|(n, _)| n)
+            } else {
+                None
+            };
             BinResult {
                 permissible_cycles: n,
                 damage: damage_of(&b, n),
@@ -1025,10 +1240,78 @@ mod tests {
                 .collect();
             let (new, old) = (equivalent_safety(&bins), bisection(&bins));
             assert_eq!(new.map(f64::to_bits), old.map(f64::to_bits), "case {case}: {new:?} against {old:?}");
+            // The Newton on exact sums, which runs where the bracket on logarithms fails its
+            // check, gives the same.
+            let preps = bin_preps(&bins);
+            let ready = ready_bins(&bins, &preps);
+            let (a, b) = newton_bracket(&ready);
+            let exact = replay_bisection(&ready, a, b);
+            assert_eq!(exact.map(f64::to_bits), old.map(f64::to_bits), "case {case}, exact Newton");
             some += usize::from(new.is_some_and(|s| s > 1e-6));
         }
         // Most cases have a safety strictly inside the bisection's range.
         assert!(some > 2000, "{some}");
+        // Most of those were found on logarithms, each checked by two exact sums and every
+        // check held (1870 of the 3000; the rest have their root at a step of D, a flat
+        // endurance limit or static limb that Newton's steps on logarithms do not settle on,
+        // or no root inside the range, and are found on exact sums).
+        let [held, tried] = LOG_BRACKETS.with(|n| n.get());
+        assert!(held == tried && held > 1800, "{held} of {tried}");
+    }
+
+    #[test]
+    fn a_bins_prep_reads_its_stress_and_curve_and_not_its_cycles_or_hours() {
+        // A sweep keeps each bin's prep with its rating and puts another duty's hours and
+        // cycles into the bin (duty::stage::rated_bins): the prep must be the same for any
+        // cycles and hours, and a Miner sum on the kept prep the sum on a fresh one, while
+        // another stress or curve makes another prep.
+        let bits = |p: &BinPrep| {
+            let BinPrep {
+                limited_slope,
+                beyond_slope,
+                k_limited,
+                k_beyond,
+                permissible_cycles,
+                ln_ratio,
+                ln_knee,
+                ln_plateau_end,
+            } = *p;
+            [
+                limited_slope,
+                beyond_slope,
+                k_limited,
+                k_beyond,
+                permissible_cycles.unwrap_or(-1.0),
+                ln_ratio,
+                ln_knee,
+                ln_plateau_end,
+            ]
+            .map(f64::to_bits)
+        };
+        let c = eh_contact(BeyondEndurance::Descending);
+        let bins = vec![
+            bin(1200.0, 2e6, c),
+            bin(1000.0, 1e8, c),
+            bin(900.0, 3e9, limited_pitting_points(BeyondEndurance::Descending, 1000.0)),
+        ];
+        let kept = bin_preps(&bins);
+        let mut other = bins.clone();
+        for (k, b) in other.iter_mut().enumerate() {
+            (b.cycles, b.hours) = (b.cycles * 3.7 + k as f64, b.hours * 0.3);
+        }
+        let fresh = bin_preps(&other);
+        assert_eq!(kept.iter().map(bits).collect::<Vec<_>>(), fresh.iter().map(bits).collect::<Vec<_>>());
+        let json = |l: &Life| serde_json::to_string(l).unwrap();
+        assert_eq!(
+            json(&miner_prepared(Failure::Flank, other.clone(), &kept, 1.0, 10.0)),
+            json(&miner(Failure::Flank, other.clone(), 1.0, 10.0))
+        );
+        let mut stressed = bins.clone();
+        stressed[1].stress_mpa = 1100.0;
+        assert_ne!(bits(&bin_preps(&stressed)[1]), bits(&kept[1]));
+        let mut curved = bins.clone();
+        curved[1].curve.sigma_knee_mpa = 990.0;
+        assert_ne!(bits(&bin_preps(&curved)[1]), bits(&kept[1]));
     }
 
     #[test]
@@ -1050,7 +1333,8 @@ mod tests {
             let bins: Vec<BinLoad> = [c, c, o, o, c].iter().map(|k| bin(1100.0, 1e6, *k)).collect();
             let each: Vec<(u64, u64)> =
                 bins.iter().map(|b| (b.curve.limited_slope().to_bits(), b.curve.beyond_slope().to_bits())).collect();
-            let shared: Vec<(u64, u64)> = curve_slopes(&bins).iter().map(|(l, b)| (l.to_bits(), b.to_bits())).collect();
+            let shared: Vec<(u64, u64)> =
+                bin_preps(&bins).iter().map(|p| (p.limited_slope.to_bits(), p.beyond_slope.to_bits())).collect();
             assert_eq!(shared, each);
         }
         assert!(

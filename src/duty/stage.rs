@@ -7,7 +7,8 @@
 use crate::design::Design;
 use crate::design::duty::{DutySettings, ShareOf};
 use crate::duty::{
-    BinLoad, BinSpec, DutyResult, Failure, GearLife, Spectrum, SpectrumBin, StaticCheck, miner, rate_bin,
+    BinLoad, BinPrep, BinSpec, DutyResult, Failure, GearLife, Spectrum, SpectrumBin, StaticCheck, bin_preps,
+    miner_prepared, rate_bin,
 };
 use crate::gears::kinematics;
 use crate::gears::stage::GearSet;
@@ -115,7 +116,7 @@ fn gears_life(
     s: &DutySettings,
     mut notes: Vec<String>,
 ) -> DutyResult {
-    let (loads, statics) = match inputs {
+    let (loads, statics, preps) = match inputs {
         Some(inputs) => rated_bins(ctx, inputs, points, s),
         None => Default::default(),
     };
@@ -124,15 +125,18 @@ fn gears_life(
     let names = [(SunPlanet, Sun), (SunPlanet, Planet), (PlanetRing, Planet), (PlanetRing, Ring)];
     // The planet's root in both meshes at once: one root, two sets of bins.
     let planet_root: Vec<BinLoad> = loads[1][1].iter().chain(loads[2][1].iter()).cloned().collect();
-    let planet_root =
-        (!planet_root.is_empty()).then(|| miner(Failure::Root, planet_root, r.min_safety_bending, s.life_h));
-    let mut gears = Vec::new();
-    for ((k, [fl, rt]), st) in loads.into_iter().enumerate().zip(statics) {
+    let planet_root = (!planet_root.is_empty()).then(|| {
+        // Each bin's prep is its own (bin_preps is a function of each bin alone).
+        let p: Vec<BinPrep> = preps[1][1].iter().chain(&preps[2][1]).copied().collect();
+        miner_prepared(Failure::Root, planet_root, &p, r.min_safety_bending, s.life_h)
+    });
+    let mut gears = Vec::with_capacity(4);
+    for (((k, [fl, rt]), st), [pf, pr]) in loads.into_iter().enumerate().zip(statics).zip(&preps) {
         gears.push(GearLife {
             mesh: names[k].0.into(),
             gear: names[k].1.into(),
-            flank: miner(Failure::Flank, fl, r.min_safety_contact, s.life_h),
-            root: miner(Failure::Root, rt, r.min_safety_bending, s.life_h),
+            flank: miner_prepared(Failure::Flank, fl, pf, r.min_safety_contact, s.life_h),
+            root: miner_prepared(Failure::Root, rt, pr, r.min_safety_bending, s.life_h),
             static_check: st,
         });
     }
@@ -343,8 +347,10 @@ fn without_cycles(l: PairLoad) -> PairLoad {
     PairLoad { load_cycles: [0.0, 0.0], ..l }
 }
 
-/// Per mesh and gear, the flank and root loads of every point, and the static checks.
-type RatedBins = ([[Vec<BinLoad>; 2]; 4], Vec<StaticCheck>);
+/// Per mesh and gear, the flank and root loads of every point, the static checks, and per mesh
+/// and gear each flank and root bin's [`BinPrep`] (a function of its stress and curve, which
+/// the hours do not change).
+type RatedBins = ([[Vec<BinLoad>; 2]; 4], Vec<StaticCheck>, [[Vec<BinPrep>; 2]; 4]);
 
 thread_local! {
     /// The bin ratings of a sweep's recent duties, by their meshes' inputs and [`BinsKey`]
@@ -362,9 +368,9 @@ pub(crate) fn clear_reuse() {
 }
 
 /// Both meshes prepared from `inputs`, every point's bins rated on them and the static check
-/// at the duty's peak sun torque (K_A = 1, on the static limb); in a sweep reused from an
-/// earlier variant whose meshes and [`BinsKey`] are the same, with this duty's hours and
-/// cycles put into the bins.
+/// at the duty's peak sun torque (K_A = 1, on the static limb), with each bin's [`BinPrep`]; in
+/// a sweep reused from an earlier variant whose meshes and [`BinsKey`] are the same, with this
+/// duty's hours and cycles put into the bins (a prep reads neither).
 fn rated_bins(ctx: StageContext, inputs: &[PairInput; 2], points: &[Point], s: &DutySettings) -> RatedBins {
     let r = ctx.rating;
     let mats = ctx.materials;
@@ -396,9 +402,10 @@ fn rated_bins(ctx: StageContext, inputs: &[PairInput; 2], points: &[Point], s: &
                 .collect(),
             None => Vec::new(),
         };
-        (loads, statics)
+        let preps = loads.each_ref().map(|g| g.each_ref().map(|b| bin_preps(b)));
+        (loads, statics, preps)
     };
-    let (mut loads, statics) = Recent::get_or_by(
+    let (mut loads, statics, preps) = Recent::get_or_by(
         &BINS,
         |(k, rest)| {
             rest.matches(points, &classes, s, min_safety)
@@ -418,7 +425,7 @@ fn rated_bins(ctx: StageContext, inputs: &[PairInput; 2], points: &[Point], s: &
             }
         }
     }
-    (loads, statics)
+    (loads, statics, preps)
 }
 
 /// The stage points as loads of both meshes: the spectrum (every point), the points with load
