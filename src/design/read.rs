@@ -868,8 +868,16 @@ pub(crate) fn read_rating(s: &Section, planets: u32) -> Option<RatingSettings> {
 
 pub(crate) fn read_overrides(s: &Section) -> std::collections::BTreeMap<StageScope, Overrides> {
     let mut out = std::collections::BTreeMap::new();
+    // An absent table gives no override and no problem: its keys are not asked for (issue 14:
+    // a sweep's variant re-reading [rating] asked for every symbol of every scope).
+    if !s.present() {
+        return out;
+    }
     for scope in StageScope::ALL {
         let t = s.table(scope.key());
+        if !t.present() {
+            continue;
+        }
         let mut f = Overrides::new();
         for k in scope.allowed() {
             if let Some(v) = t.f64_opt(k.as_str(), Range::ge_le(0.01, 10.0)) {

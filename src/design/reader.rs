@@ -140,7 +140,17 @@ impl Reader {
 
     /// A view of a table at a dotted prefix.
     pub fn section<'r, 't>(&'r self, prefix: &str, table: Option<&'t Table>) -> Section<'r, 't> {
-        Section { reader: self, prefix: prefix.to_string(), table, known: RefCell::new(Vec::with_capacity(32)) }
+        self.section_at(prefix.to_string(), table)
+    }
+
+    /// [`Reader::section`] at an owned prefix. An absent table records no key and holds no
+    /// index (its `finish` has nothing to report, and every read of it finds nothing).
+    fn section_at<'r, 't>(&'r self, prefix: String, table: Option<&'t Table>) -> Section<'r, 't> {
+        let (index, known) = match table {
+            Some(t) => (t.iter().map(|(k, v)| (k.as_str(), v)).collect(), Vec::with_capacity(32)),
+            None => (Vec::new(), Vec::new()),
+        };
+        Section { reader: self, prefix, table, index, known: RefCell::new(known) }
     }
 }
 
@@ -172,13 +182,24 @@ pub struct Section<'r, 't> {
     reader: &'r Reader,
     prefix: String,
     table: Option<&'t Table>,
+    /// The table's entries, looked up by a scan that compares lengths first (issue 14: a
+    /// sweep's variant re-reads its sections, and most keys asked for are short and absent;
+    /// the map's ordered search compared every key's bytes).
+    index: Vec<(&'t str, &'t Value)>,
     known: RefCell<Vec<&'static str>>,
 }
 
 impl<'r, 't> Section<'r, 't> {
     /// The dotted key of `key` in this section.
     pub fn key(&self, key: &str) -> String {
-        if self.prefix.is_empty() { key.to_string() } else { format!("{}.{}", self.prefix, key) }
+        if self.prefix.is_empty() {
+            return key.to_string();
+        }
+        let mut dotted = String::with_capacity(self.prefix.len() + 1 + key.len());
+        dotted.push_str(&self.prefix);
+        dotted.push('.');
+        dotted.push_str(key);
+        dotted
     }
 
     /// Whether the section exists in the file.
@@ -197,8 +218,9 @@ impl<'r, 't> Section<'r, 't> {
     }
 
     fn get(&self, key: &'static str) -> Option<&'t Value> {
+        self.table?;
         self.known.borrow_mut().push(key);
-        self.table.and_then(|t| t.get(key))
+        self.index.iter().find(|(k, _)| *k == key).map(|(_, v)| *v)
     }
 
     /// The raw value of `key`, for messages about cross-field problems.
@@ -435,7 +457,7 @@ impl<'r, 't> Section<'r, 't> {
             }
             None => None,
         };
-        self.reader.section(&self.key(key), sub)
+        self.reader.section_at(self.key(key), sub)
     }
 
     /// An array of tables `[[key]]`; each element is a section named `key[i]`.
@@ -447,7 +469,7 @@ impl<'r, 't> Section<'r, 't> {
                 .filter_map(|(i, item)| {
                     let name = format!("{}[{}]", self.key(key), i);
                     match item {
-                        Value::Table(t) => Some(self.reader.section(&name, Some(t))),
+                        Value::Table(t) => Some(self.reader.section_at(name, Some(t))),
                         other => {
                             self.reader.problem_of(
                                 crate::error::ProblemKind::Value,
