@@ -959,17 +959,46 @@ impl<'a> Plan<'a> {
         }
     }
 
+    /// The failures' reasons in full: each failure that computed is analysed again, not
+    /// quiet, on every core (issue 14: a full analysis searches the tooth counts afresh, about
+    /// 26 M instructions of the ratio sweep, and the first 20 failures ran one after another
+    /// on one thread: a quarter of a 2 001-variant sweep's time). Each reason is its own
+    /// variant's, so the order of the work changes nothing.
+    fn full_reasons(&self, failures: &mut [Outcome]) {
+        let todo: Vec<&mut Outcome> = failures.iter_mut().filter(|f| !f.invalid).collect();
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(todo.len());
+        if threads <= 1 {
+            for f in todo {
+                self.full_reason(f);
+            }
+            return;
+        }
+        let work = std::sync::Mutex::new(todo);
+        std::thread::scope(|scope| {
+            for _ in 0..threads {
+                scope.spawn(|| {
+                    loop {
+                        let next = work.lock().unwrap_or_else(std::sync::PoisonError::into_inner).pop();
+                        let Some(f) = next else { break };
+                        self.full_reason(f);
+                    }
+                });
+            }
+        });
+    }
+
+    /// A failure's reason from its variant's full analysis (unchanged when it does not read).
+    fn full_reason(&self, f: &mut Outcome) {
+        if let (_, _, Ok(d)) = self.design(f.index) {
+            f.reason = outcome(f.index, Vec::new(), &analyse(d)).reason;
+        }
+    }
+
     /// The sweep from what the workers kept: the failures run again, not quiet, for their
-    /// reasons in full.
+    /// reasons in full ([`Plan::full_reasons`]).
     fn finish(self, acc: Acc, start: Instant) -> Sweep {
         let mut failures = acc.failures;
-        for f in &mut failures {
-            if !f.invalid
-                && let (_, _, Ok(d)) = self.design(f.index)
-            {
-                f.reason = outcome(f.index, Vec::new(), &analyse(d)).reason;
-            }
-        }
+        self.full_reasons(&mut failures);
         let mut front = acc.front;
         front.sort_by(|a, b| a.mass().total_cmp(&b.mass()).then(a.index.cmp(&b.index)));
         Sweep {
