@@ -43,7 +43,6 @@ use crate::check::Check;
 use crate::design::device::PressureModel;
 use crate::design::{Design, Device, DeviceSpec, PackKind};
 use crate::gears::stage::GearSet;
-use crate::rating::reuse::Recent;
 use crate::units::{MM_PER_M, rpm_to_rad_s};
 use crate::vehicle::coupling::CaseCoupling;
 
@@ -162,6 +161,10 @@ pub struct DeviceResult {
     /// audited once, when made; not part of the output.
     #[serde(skip)]
     pub audit: crate::finite::Verdict,
+    /// Which entry of a sweep's device store this result is a copy of ([`give_back`]); not
+    /// part of the output.
+    #[serde(skip)]
+    pub lent: Lent,
 }
 
 // A reused device result is walked by the audit only when its verdict does not say finite
@@ -346,30 +349,134 @@ fn device(
 /// and whether its texts are written ([`crate::quiet()`]).
 type DeviceKey = (bool, crate::design::DeviceSpec, Duty, (f64, f64, f64));
 
+/// A sweep worker's device results by their inputs ([`DeviceKey`]), and the results it lent
+/// to a variant and got back (issue 14: a variant of a sweep that keeps the devices' inputs
+/// cloned three results from the store, 12 k instructions, and dropped them at its end).
+///
+/// A result handed out carries the number of its entry ([`DeviceResult::lent`]); given back
+/// unchanged after the variant ([`give_back`]), it is handed out again, moved instead of
+/// cloned, the next time its entry is asked for. The key decides every hit; the number only
+/// says which entry's copy a given-back result is. An entry is kept the second time its inputs
+/// come (`SeenOnce`): a sweep whose every variant moves the duty (a ratio sweep) clones
+/// nothing into the store.
+struct DeviceStore {
+    /// Key, result, entry number; at most [`DeviceStore::CAPACITY`].
+    entries: std::collections::VecDeque<(DeviceKey, DeviceResult, u64)>,
+    /// Results given back, by entry number; only of entries still kept.
+    back: Vec<DeviceResult>,
+    /// The next entry's number (from 1: 0 is "not lent").
+    next: u64,
+    seen: crate::rating::reuse::SeenOnce,
+}
+
+impl DeviceStore {
+    const CAPACITY: usize = 6;
+
+    const fn new() -> Self {
+        DeviceStore {
+            entries: std::collections::VecDeque::new(),
+            back: Vec::new(),
+            next: 1,
+            seen: crate::rating::reuse::SeenOnce::new(),
+        }
+    }
+
+    /// The result of the entry whose key `matches`: its given-back copy moved out, else a
+    /// clone; None when no entry matches.
+    fn take(&mut self, matches: impl Fn(&DeviceKey) -> bool) -> Option<DeviceResult> {
+        let (_, kept, id) = self.entries.iter().find(|(k, _, _)| matches(k))?;
+        match self.back.iter().position(|r| r.lent.0 == *id) {
+            Some(at) => Some(self.back.swap_remove(at)),
+            None => Some(kept.clone()),
+        }
+    }
+
+    /// Keeps `r` under `key` (the oldest entry and its given-back copy dropped when full),
+    /// and returns it numbered as the entry's.
+    fn keep(&mut self, key: DeviceKey, mut r: DeviceResult) -> DeviceResult {
+        if self.entries.len() >= Self::CAPACITY
+            && let Some((_, _, old)) = self.entries.pop_front()
+        {
+            self.back.retain(|b| b.lent.0 != old);
+        }
+        r.lent = Lent(self.next);
+        self.next += 1;
+        self.entries.push_back((key, r.clone(), r.lent.0));
+        r
+    }
+
+    /// Takes back `r`, a result this store handed out, unchanged, when its entry is still
+    /// kept and holds no given-back copy; anything else is dropped.
+    fn give_back(&mut self, r: DeviceResult) {
+        let id = r.lent.0;
+        if id != 0 && self.entries.iter().any(|(_, _, e)| *e == id) && self.back.iter().all(|b| b.lent.0 != id) {
+            self.back.push(r);
+        }
+    }
+}
+
+/// Which entry of the sweep's device store a result is a copy of (0: none); not part of the
+/// output.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Lent(u64);
+
 thread_local! {
-    static DEVICES: std::cell::RefCell<Recent<DeviceKey, DeviceResult>> =
-        const { std::cell::RefCell::new(Recent::new(6)) };
+    static DEVICES: std::cell::RefCell<DeviceStore> = const { std::cell::RefCell::new(DeviceStore::new()) };
+}
+
+/// A fingerprint of a device's inputs: equal inputs have equal fingerprints. It only decides
+/// whether a result is kept, never whether one is taken.
+fn device_fingerprint(quiet: bool, spec: &DeviceSpec, duty: &Duty, paper: [u64; 3]) -> u64 {
+    let numbers = [
+        duty.static_torque_nm,
+        duty.dynamic_torque_nm,
+        duty.load_torque_nm,
+        duty.slip_speed_rpm,
+        duty.max_speed_rpm,
+        duty.driven_inertia_kgm2,
+        spec.service_factor,
+    ];
+    let h = numbers.iter().fold(u64::from(quiet) ^ (spec.device as u64) << 3, |h, x| h.rotate_left(11) ^ x.to_bits());
+    paper.iter().fold(h, |h, p| h.rotate_left(7) ^ p)
 }
 
 /// [`rate`] (the pack designed for the duty, its engagement and catalogue
 /// choice), reused in a sweep when the device's settings and duty are those of an earlier
 /// variant (a sweep of the rating, the materials or the load cases' hours changes neither);
-/// audited once, when made.
+/// audited once, when made. A result reused is lent ([`give_back`]).
 pub fn reused(spec: &crate::design::DeviceSpec, duty: Duty, paper: (f64, f64, f64)) -> DeviceResult {
+    if !crate::rating::reuse::on() {
+        return rate(spec, duty, paper);
+    }
     let quiet = crate::quiet();
     let paper_bits = paper_bits(paper);
-    Recent::get_or_by(
-        &DEVICES,
-        |(q, s, d, p)| *q == quiet && paper_bits == self::paper_bits(*p) && *d == duty && s == spec,
-        || (quiet, spec.clone(), duty.clone(), paper),
-        || {
-            let mut r = rate(spec, duty.clone(), paper);
-            if crate::rating::reuse::on() {
-                r.audit = crate::finite::Verdict::of(&r);
-            }
-            r
-        },
-    )
+    let matches =
+        |(q, s, d, p): &DeviceKey| *q == quiet && paper_bits == self::paper_bits(*p) && *d == duty && s == spec;
+    if let Some(r) = DEVICES.with_borrow_mut(|s| s.take(matches)) {
+        return r;
+    }
+    let print = device_fingerprint(quiet, spec, &duty, paper_bits);
+    let seen = DEVICES.with_borrow_mut(|s| s.seen.again(print));
+    let mut r = rate(spec, duty.clone(), paper);
+    r.audit = crate::finite::Verdict::of(&r);
+    if !seen {
+        return r;
+    }
+    DEVICES.with_borrow_mut(|s| s.keep((quiet, spec.clone(), duty, paper), r))
+}
+
+/// Gives a sweep variant's device results back to this thread's store when done with them,
+/// unchanged: a result the store lent is moved out again for the next variant that asks for
+/// its inputs ([`DeviceStore`]); the rest are dropped.
+pub fn give_back(r: DeviceResults) {
+    if !crate::rating::reuse::on() {
+        return;
+    }
+    DEVICES.with_borrow_mut(|s| {
+        for d in [r.clutch_1, r.clutch_2, r.brake_1] {
+            s.give_back(d);
+        }
+    });
 }
 
 /// The paper's figures as bits (equal figures, equal bits; the figures are constants).
@@ -379,7 +486,7 @@ fn paper_bits(p: (f64, f64, f64)) -> [u64; 3] {
 
 /// Forgets this thread's reused device results (after a panic in a sweep's worker).
 pub fn clear_reuse() {
-    Recent::clear(&DEVICES);
+    DEVICES.with_borrow_mut(|s| *s = DeviceStore::new());
 }
 
 /// Sizes and checks one device for its duty: the pack (see [`pack`]), pressure, p·v, sliding
@@ -435,6 +542,7 @@ pub fn rate(spec: &DeviceSpec, duty: Duty, paper: (f64, f64, f64)) -> DeviceResu
         pass,
         paper,
         audit: crate::finite::Verdict::default(),
+        lent: Lent::default(),
     }
 }
 
@@ -605,23 +713,99 @@ mod tests {
         let fresh_heavier = json(&crate::with_quiet(|| rate(spec, heavier.clone(), PAPER_CLUTCH_1)));
         let loud = json(&rate(spec, duty.clone(), PAPER_CLUTCH_1));
         assert!(fresh != fresh_wider && fresh != fresh_heavier && fresh != loud);
-        let kept = || DEVICES.with_borrow(|s| s.entries_len());
+        let kept = || DEVICES.with_borrow(|s| s.entries.len());
+        let quiet = |spec: &DeviceSpec, duty: &Duty| crate::with_quiet(|| reused(spec, duty.clone(), PAPER_CLUTCH_1));
         within(|| {
             clear_reuse();
-            let first = crate::with_quiet(|| reused(spec, duty.clone(), PAPER_CLUTCH_1));
-            let again = crate::with_quiet(|| reused(spec, duty.clone(), PAPER_CLUTCH_1));
+            let first = quiet(spec, &duty);
+            assert_eq!(kept(), 0, "inputs seen once are not kept");
+            let again = quiet(spec, &duty);
+            assert_eq!(kept(), 1, "kept the second time");
+            let third = quiet(spec, &duty);
             assert_eq!(kept(), 1, "the same inputs: the same entry");
-            assert_eq!((json(&first), json(&again)), (fresh.clone(), fresh.clone()));
-            assert!(again.audit.finite(), "audited when made");
-            assert_eq!(json(&crate::with_quiet(|| reused(&wider, duty.clone(), PAPER_CLUTCH_1))), fresh_wider);
-            assert_eq!(kept(), 2);
-            assert_eq!(json(&crate::with_quiet(|| reused(spec, heavier.clone(), PAPER_CLUTCH_1))), fresh_heavier);
+            for r in [&first, &again, &third] {
+                assert_eq!(json(r), fresh);
+            }
+            assert!(third.audit.finite(), "audited when made");
+            // Each change of the key misses: computed afresh, and kept on its second sighting.
+            for _ in 0..2 {
+                assert_eq!(json(&quiet(&wider, &duty)), fresh_wider);
+                assert_eq!(json(&quiet(spec, &heavier)), fresh_heavier);
+            }
             assert_eq!(kept(), 3);
             // Not quiet: the texts are written, so not the quiet run's result.
+            assert_eq!(json(&reused(spec, duty.clone(), PAPER_CLUTCH_1)), loud);
             assert_eq!(json(&reused(spec, duty.clone(), PAPER_CLUTCH_1)), loud);
             assert_eq!(kept(), 4);
             clear_reuse();
         });
+    }
+
+    #[test]
+    fn a_device_result_given_back_goes_to_its_own_inputs_only() {
+        use crate::rating::reuse::within;
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
+        let d = crate::design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap();
+        let devices = crate::analyse(d.clone()).device_results;
+        let duty = devices.clutch_1.duty.clone();
+        let spec = &d.clutch_1;
+        let json = |r: &DeviceResult| serde_json::to_string(r).unwrap();
+        let mut wider = spec.clone();
+        wider.service_factor = 1.75;
+        let (fresh, fresh_wider) = crate::with_quiet(|| {
+            (json(&rate(spec, duty.clone(), PAPER_CLUTCH_1)), json(&rate(&wider, duty.clone(), PAPER_CLUTCH_1)))
+        });
+        assert_ne!(fresh, fresh_wider);
+        let back = || DEVICES.with_borrow(|s| s.back.len());
+        within(|| {
+            clear_reuse();
+            let get = |s: &DeviceSpec| crate::with_quiet(|| reused(s, duty.clone(), PAPER_CLUTCH_1));
+            for _ in 0..2 {
+                get(spec);
+                get(&wider);
+            }
+            let others = |r: DeviceResult| DeviceResults {
+                clutch_1: r,
+                clutch_2: devices.clutch_2.clone(),
+                brake_1: devices.brake_1.clone(),
+            };
+            // Both kept; both lent and given back, the wider one first; then asked for in
+            // either order: each goes to the variant that asks for its own inputs, moved out of
+            // the store (a pick by position, first or last, fails one of the orders).
+            for wider_first in [false, true] {
+                let (a, b) = (get(spec), get(&wider));
+                give_back(others(b));
+                give_back(others(a));
+                assert_eq!(back(), 2, "the two lent results back; the others were not lent");
+                let (x, y) = if wider_first {
+                    let y = json(&get(&wider));
+                    (json(&get(spec)), y)
+                } else {
+                    (json(&get(spec)), json(&get(&wider)))
+                };
+                assert_eq!((x, y), (fresh.clone(), fresh_wider.clone()));
+                assert_eq!(back(), 0);
+            }
+            // A result not given back is cloned from its entry.
+            assert_eq!(json(&get(spec)), fresh);
+            // A result given back twice is kept once.
+            let a = get(spec);
+            give_back(others(a.clone()));
+            give_back(others(a));
+            assert_eq!(back(), 1);
+            clear_reuse();
+        });
+        // Outside a sweep nothing is kept.
+        give_back(devices);
+        assert_eq!(back(), 0);
+    }
+
+    #[test]
+    fn a_device_result_outside_a_sweep_is_computed() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
+        let d = crate::design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap();
+        let duty = crate::analyse(d.clone()).device_results.clutch_1.duty;
+        let spec = &d.clutch_1;
         // Outside a sweep: computed, and not audited.
         assert!(!reused(spec, duty, PAPER_CLUTCH_1).audit.finite());
     }

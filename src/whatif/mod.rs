@@ -864,6 +864,9 @@ impl<'a> Plan<'a> {
             if a.design.load_cases_from == design::LoadCasesFrom::File {
                 scratch.design = Some(a.design);
             }
+            // The device results go back to their store unchanged, to be moved, not cloned,
+            // into the next variant that asks for their inputs (`clutch::give_back`).
+            crate::clutch::give_back(a.device_results);
             o
         })
     }
