@@ -463,6 +463,26 @@ mod tests {
         assert!(first_non_finite(&f).unwrap().value.is_nan());
     }
 
+    #[test]
+    fn a_factor_set_is_finite_unless_one_slot_is_not() {
+        // `Factors::all_finite` sums v · 0 in four lanes: every slot, in any lane or in the
+        // remainder, is seen; the largest finite values (whose sums would overflow) are finite.
+        use crate::rating::{Factors, Symbol};
+        let mut big = Factors::new();
+        for s in Symbol::ALL {
+            big.insert(s, if s.index() % 2 == 0 { f64::MAX } else { -f64::MAX });
+        }
+        assert!(big.all_finite());
+        assert!(Factors::new().all_finite());
+        for s in Symbol::ALL {
+            for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, -f64::NAN] {
+                let mut f = big.clone();
+                f.insert(s, bad);
+                assert!(!f.all_finite(), "{s:?} = {bad}");
+            }
+        }
+    }
+
     fn study() -> crate::Analysis {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw-study.toml");
         let d = crate::design::parse("designs/ngw-study.toml", &std::fs::read_to_string(path).unwrap()).unwrap();

@@ -103,7 +103,19 @@ impl Factors {
     /// Whether every recorded value is finite (the finiteness audit's first walk, issue 14):
     /// the whole array is tested, since a slot never recorded holds 0.
     pub(crate) fn all_finite(&self) -> bool {
-        self.values.iter().all(|v| v.is_finite())
+        // v · 0 is ±0 for a finite v and NaN for an infinity or a NaN, so four running sums of
+        // them are 0 exactly when every value is finite: no branch per value, and the four
+        // lanes are independent, so they run as vector adds (a stage's 48 rows of 69 slots
+        // were 13 k instructions of a sweep variant's audit tested one by one).
+        let chunks = self.values.chunks_exact(4);
+        let rest = chunks.remainder();
+        let mut lanes = [0.0f64; 4];
+        for c in chunks {
+            for (lane, v) in lanes.iter_mut().zip(c) {
+                *lane += v * 0.0;
+            }
+        }
+        rest.iter().all(|v| v.is_finite()) && lanes[0] + lanes[1] + lanes[2] + lanes[3] == 0.0
     }
 
     /// The indices of the recorded symbols, in declaration order: the set bits of `present`,
