@@ -14,7 +14,11 @@
 //! `fewer-plain`, the same load case at those cycles rated afresh; `stage-fresh` and
 //! `stage-again`: the designs/ngw-study.toml stage at 1.5 times its hours, rated afresh and from
 //! its rating at its own hours (`planetary::rate_at_life`; the stage afresh here prepares its
-//! meshes again, which a sweep reuses, so the sweep would gain far less: README "Speed").
+//! meshes again, which a sweep reuses, so the sweep would gain far less: README "Speed");
+//! `into-full-override`, `into-full-plain`, `into-further-override`, `into-further-plain`: the
+//! first four into a caller's buffer (`rate_pair_into`, `PreparedMesh::rate_into`), as a caller
+//! rating many meshes or load cases keeps one. Under `--calls N CASE` only the case named CASE
+//! runs; otherwise every case whose name contains CASE.
 //!
 //! For instruction counts, run one case a given number of times under callgrind and take the
 //! difference of two counts (the set-up is the same in both):
@@ -27,7 +31,7 @@ use std::time::Instant;
 
 use coupler_design::design::{AnyDesign, PairScope};
 use coupler_design::rating::gear_pair::{self, LoadPoint};
-use coupler_design::rating::{Method, Overrides, PairLoad, planetary, rate_pair};
+use coupler_design::rating::{Method, Overrides, PairLoad, PairRating, planetary, rate_pair, rate_pair_into};
 
 /// The allocator the binary uses (src/main.rs), so that in-process figures match it.
 #[global_allocator]
@@ -36,12 +40,15 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 const SAMPLES: usize = 21;
 const CALLS_PER_SAMPLE: usize = 20_000;
 
-/// CPU time this thread has run, in seconds (/proc/thread-self/schedstat, nanoseconds): on a
-/// machine shared with other jobs the wall time includes waiting for a core; None where the
-/// kernel does not give it.
+/// CPU time this thread has run, in seconds (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`, in
+/// nanoseconds: /proc/thread-self/schedstat moved in steps of about 4 ms on this kernel, which
+/// put the medians on a 0.2 µs grid): on a machine shared with other jobs the wall time
+/// includes waiting for a core; None where the clock is not given.
 fn thread_cpu_s() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse::<f64>().ok().map(|ns| ns * 1e-9)
+    let mut t = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: `t` is a valid timespec for the call to write.
+    let ok = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) } == 0;
+    ok.then(|| t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9)
 }
 
 /// The time of one call: CPU time where the kernel gives it, else wall time.
@@ -78,7 +85,8 @@ fn main() {
     let calls = args.iter().position(|a| a == "--calls").map(|i| args[i + 1].parse::<usize>().unwrap());
     let only: Option<&str> =
         args.iter().rfind(|a| !a.starts_with('-') && a.parse::<usize>().is_err()).map(|s| s.as_str());
-    let want = |name: &str| only.is_none_or(|o| name.contains(o));
+    // Under `--calls` only the case of that name (`full-plain` is part of `into-full-plain`).
+    let want = |name: &str| only.is_none_or(|o| if calls.is_some() { name == o } else { name.contains(o) });
 
     let AnyDesign::GearPair(d) = coupler_design::design::load_any(&root.join("designs/iso-tr-6336-30-example-1.toml"))
         .expect("the bundled design reads")
@@ -125,8 +133,10 @@ fn main() {
     let (_, memo) = planetary::rate_kept(&study.design, set, &study.couplings);
     let mut longer = study.design.clone();
     longer.rating.life_h *= 1.5;
+    // The buffers of `rate_into` (a caller rating many load cases keeps one).
+    let buffers: [std::cell::RefCell<PairRating>; 4] = Default::default();
     type Case<'a> = (&'static str, &'static str, Box<dyn Fn() + 'a>);
-    let cases: [Case; 9] = [
+    let cases: [Case; 13] = [
         (
             "full-override",
             "one mesh rating, with K_Hβ given",
@@ -153,6 +163,38 @@ fn main() {
             "a further load case on the prepared mesh, no override",
             Box::new(|| {
                 black_box(black_box(&prepared[1]).rate(black_box(&further)));
+            }),
+        ),
+        (
+            "into-full-override",
+            "one mesh rating into a caller's buffer (rate_pair_into), with K_Hβ given",
+            Box::new(|| {
+                rate_pair_into(black_box(&with_override), &mut buffers[0].borrow_mut());
+                black_box(&buffers[0]);
+            }),
+        ),
+        (
+            "into-full-plain",
+            "one mesh rating into a caller's buffer (rate_pair_into), no override",
+            Box::new(|| {
+                rate_pair_into(black_box(&without), &mut buffers[1].borrow_mut());
+                black_box(&buffers[1]);
+            }),
+        ),
+        (
+            "into-further-override",
+            "a further load case into a caller's buffer (PreparedMesh::rate_into), with K_Hβ given",
+            Box::new(|| {
+                black_box(&prepared[0]).rate_into(black_box(&further), &mut buffers[2].borrow_mut());
+                black_box(&buffers[2]);
+            }),
+        ),
+        (
+            "into-further-plain",
+            "a further load case into a caller's buffer (PreparedMesh::rate_into), no override",
+            Box::new(|| {
+                black_box(&prepared[1]).rate_into(black_box(&further), &mut buffers[3].borrow_mut());
+                black_box(&buffers[3]);
             }),
         ),
         (

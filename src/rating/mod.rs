@@ -68,6 +68,12 @@ impl Factors {
         self.present.count_ones() as usize
     }
 
+    /// Forgets every recorded factor (a buffer rated into again: [`PreparedMesh::rate_into`]).
+    #[inline]
+    pub fn clear(&mut self) {
+        *self = Factors::default();
+    }
+
     /// True when none is recorded.
     pub fn is_empty(&self) -> bool {
         self.present == 0
@@ -255,7 +261,7 @@ pub struct PairInput<'a> {
 }
 
 /// One gear's result.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct GearRating {
     /// σ_H.
     pub sigma_h_mpa: f64,
@@ -273,8 +279,9 @@ pub struct GearRating {
     pub factors: Factors,
 }
 
-/// A pair's result.
-#[derive(Debug, Clone, Serialize)]
+/// A pair's result ([`PairRating::default`] is an empty one: a buffer for
+/// [`PreparedMesh::rate_into`]).
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct PairRating {
     /// Mesh-level factors and intermediate values.
     pub mesh_factors: Factors,
@@ -418,6 +425,17 @@ impl PreparedMesh {
         }
     }
 
+    /// [`Self::rate`] into `out`, a caller's buffer holding any earlier rating (of any mesh) or
+    /// [`PairRating::default`]: `out` becomes what [`Self::rate`] returns, and the storage of its
+    /// notes is kept, so that a caller rating many load cases allocates no notes after the first
+    /// and does not move the 1.9 kB result about.
+    #[inline]
+    pub fn rate_into(&self, load: &PairLoad, out: &mut PairRating) {
+        match &self.0 {
+            Prepared::Iso6336_2006B(m) => m.rate_over(load, None, out),
+        }
+    }
+
     /// Rates one load case with K_v taken as `k_v` where the design does not give it, without
     /// a note of its own (the caller says why): a planetary stage's "larger of the meshes".
     pub(crate) fn rate_with_k_v(&self, load: &PairLoad, k_v: f64) -> PairRating {
@@ -464,4 +482,10 @@ impl PreparedMesh {
 /// [`PreparedMesh::rate`]. A caller with several load cases on one mesh prepares it once.
 pub fn rate_pair(p: &PairInput) -> PairRating {
     Method::default().prepare(p).rate(&p.load())
+}
+
+/// [`rate_pair`] into `out`, a caller's buffer holding any earlier rating or
+/// [`PairRating::default`] (see [`PreparedMesh::rate_into`]).
+pub fn rate_pair_into(p: &PairInput, out: &mut PairRating) {
+    Method::default().prepare(p).rate_into(&p.load(), out)
 }

@@ -345,15 +345,20 @@ impl Mesh {
     pub fn rate(&self, load: &PairLoad, k_v: Option<f64>) -> PairRating {
         // Made here and filled by pointer, so that the result is built where the caller
         // receives it rather than built on this frame and copied out (1.9 kB).
-        let mut out = PairRating {
-            mesh_factors: Factors::new(),
-            gears: [empty(), empty()],
-            notes: Vec::new(),
-            resonance: Default::default(),
-            again: Default::default(),
-        };
+        let mut out = PairRating::default();
         self.rate_into(load, k_v, &mut out);
         out
+    }
+
+    /// [`Self::rate`] into `out`, a caller's buffer holding any rating (or
+    /// [`PairRating::default`]): every part of it is written again, and its notes' and factors'
+    /// storage is kept, so that a caller rating many load cases neither allocates the notes
+    /// again nor moves the 1.9 kB result.
+    #[inline]
+    pub fn rate_over(&self, load: &PairLoad, k_v: Option<f64>, out: &mut PairRating) {
+        out.mesh_factors.clear();
+        out.notes.clear();
+        self.rate_into(load, k_v, out);
     }
 
     /// `prior`, a rating of this mesh, at the load cycles `cycles` (see
@@ -400,7 +405,8 @@ impl Mesh {
         Some(again)
     }
 
-    /// [`Mesh::rate`] into `out`, whose factors are empty.
+    /// [`Mesh::rate`] into `out`, whose mesh factors and notes are empty (each gear's factors
+    /// start as a copy of the mesh's; every other part is written).
     fn rate_into(&self, load: &PairLoad, k_v: Option<f64>, out: &mut PairRating) {
         let mut rec = Rec {
             factors: &mut out.mesh_factors,
@@ -456,18 +462,6 @@ impl Mesh {
         let f = g.bending.rate(&g.life, &self.geo, mesh, load, n, self.s_min.1, &mut rec);
         (out.sigma_h_mpa, out.sigma_hp_mpa, out.s_h) = (h.sigma_mpa, h.permissible_mpa, h.safety);
         (out.sigma_f_mpa, out.sigma_fp_mpa, out.s_f) = (f.sigma_mpa, f.permissible_mpa, f.safety);
-    }
-}
-
-fn empty() -> GearRating {
-    GearRating {
-        sigma_h_mpa: 0.0,
-        sigma_hp_mpa: 0.0,
-        s_h: 0.0,
-        sigma_f_mpa: 0.0,
-        sigma_fp_mpa: 0.0,
-        s_f: 0.0,
-        factors: Factors::new(),
     }
 }
 
@@ -704,6 +698,43 @@ mod tests {
             }
         }
         assert_eq!(compared, 3 * 2 * 2 * 2 * CYCLES.len());
+    }
+
+    #[test]
+    fn a_rating_into_a_used_buffer_is_the_fresh_rating() {
+        // PreparedMesh::rate_into writes into a buffer that held another rating: the result is,
+        // bit for bit (factors, stresses, notes and their order, resonance, the record of its
+        // parts), what `rate` returns. The buffer first holds a rating of another mesh with more
+        // notes (K_v given; a light load below 100 N/mm), then stray factors, stresses and notes
+        // no rating of this mesh makes (K_v,own in every factor set, a caller's note): without
+        // the buffer's factors or notes cleared the comparison fails.
+        let other = Method::default().prepare(&spur_18_37(&[(Symbol::KV, 1.3), (Symbol::ZR, 0.95)]));
+        let mesh = Method::default().prepare(&spur_18_37(&[]));
+        let light = PairLoad { f_t_n: 300.0, n1_rpm: 9000.0, k_a: 1.0, load_cycles: [3e11, 2e10] };
+        let load = PairLoad { f_t_n: 4200.0, n1_rpm: 2100.0, k_a: 1.1, load_cycles: [1e8, 1e8] };
+        let mut buf = crate::rating::PairRating::default();
+        other.rate_into(&light, &mut buf);
+        assert_eq!(format!("{buf:?}"), format!("{:?}", other.rate(&light)));
+        let fresh = mesh.rate(&load);
+        assert!(buf.notes.len() > fresh.notes.len(), "{:?} against {:?}", buf.notes, fresh.notes);
+        mesh.rate_into(&load, &mut buf);
+        assert_eq!(format!("{buf:?}"), format!("{fresh:?}"));
+        buf.mesh_factors.insert(Symbol::KVOwn, 1.2);
+        for g in &mut buf.gears {
+            g.factors.insert(Symbol::KVOwn, 1.2);
+            (g.s_h, g.sigma_f_mpa) = (f64::NAN, -1.0);
+        }
+        buf.notes.push(crate::check::Note::warning("a caller's note"));
+        buf.resonance.ratio_n = 7.0;
+        buf.again.rerate = false;
+        mesh.rate_into(&load, &mut buf);
+        assert_eq!(format!("{buf:?}"), format!("{fresh:?}"));
+        // Through rate_pair_into as well.
+        let mut q = spur_18_37(&[]);
+        (q.f_t_n, q.n1_rpm, q.k_a, q.g1.load_cycles, q.g2.load_cycles) = (4200.0, 2100.0, 1.1, 1e8, 1e8);
+        other.rate_into(&light, &mut buf);
+        crate::rating::rate_pair_into(&q, &mut buf);
+        assert_eq!(format!("{buf:?}"), format!("{fresh:?}"));
     }
 
     #[test]
