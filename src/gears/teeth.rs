@@ -261,7 +261,8 @@ fn slots(d: &Design, planets: std::ops::RangeInclusive<u32>) -> Vec<Slot> {
 /// Values equal to 1e-9 are ties: a ring diameter of 300 mm met exactly by every set of a
 /// target (or a ratio error of 0) must fall to the next key, not to rounding noise.
 fn q(x: f64) -> f64 {
-    if x.abs() < 1e12 { (x * 1e9).round() } else { x }
+    // `round` without its library call, bit for bit.
+    if x.abs() < 1e12 { crate::gears::tolerances::round_half_away(x * 1e9) } else { x }
 }
 
 /// A candidate's place in the ranking, as a small copyable key: the search sorts these (and
@@ -448,36 +449,43 @@ fn set_id(s: &Slot) -> SetId {
 }
 
 /// A set's place in the ranking order as far as its tooth counts decide it: its score and
-/// |ratio error| (both quantised, [`q`]), then its enumeration index, which makes the order total.
-#[derive(Debug, Clone, Copy)]
-struct OrderKey(f64, f64, usize);
+/// |ratio error| (both quantised, [`q`]) in `f64::total_cmp`'s order, then its enumeration
+/// index, which makes the order total. The numbers are held as the integers whose order is
+/// `total_cmp`'s ([`total_order`]), so the heap compares integers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+struct OrderKey(i64, i64, usize);
 
-impl Ord for OrderKey {
-    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&o.0).then(self.1.total_cmp(&o.1)).then(self.2.cmp(&o.2))
+impl OrderKey {
+    fn new(score: f64, err: f64, seq: usize) -> Self {
+        OrderKey(total_order(score), total_order(err), seq)
+    }
+
+    /// The score and |ratio error|, the bits they were made from.
+    fn group(self) -> (f64, f64) {
+        (from_total_order(self.0), from_total_order(self.1))
     }
 }
 
-impl PartialOrd for OrderKey {
-    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(o))
-    }
+/// `x` as the integer whose order is `f64::total_cmp`'s (the transform it applies to both
+/// sides: negative numbers' magnitude bits flipped).
+fn total_order(x: f64) -> i64 {
+    let b = x.to_bits() as i64;
+    b ^ (((b >> 63) as u64) >> 1) as i64
 }
 
-impl PartialEq for OrderKey {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o).is_eq()
-    }
+/// The `f64` of [`total_order`]'s integer (the transform keeps the sign bit, so it undoes itself).
+fn from_total_order(k: i64) -> f64 {
+    f64::from_bits((k ^ (((k >> 63) as u64) >> 1) as i64) as u64)
 }
-
-impl Eq for OrderKey {}
 
 /// What the memo knows of one set.
 #[derive(Debug, Clone)]
 enum Eval {
     /// Not looked at yet.
     Unknown,
-    /// Fails a condition decided from its tooth counts alone ([`surely_infeasible`]): not built.
+    /// Fails a condition decided from its tooth counts alone ([`surely_infeasible`]): not built;
+    /// or, taken from this thread's [`Evaluations`], fails one the ratio's target does not
+    /// decide ([`fails_whatever_the_ratio`]): not copied.
     Infeasible,
     /// Sized, built and judged.
     Done(Box<Candidate>),
@@ -541,8 +549,13 @@ impl Memo {
                 .iter()
                 .enumerate()
                 .map(|(i, s)| {
-                    let score = q(score_before_build(objective, s).unwrap_or(0.0));
-                    std::cmp::Reverse(OrderKey(score, q(s.ratio_error_pct.abs()), i))
+                    let err = q(s.ratio_error_pct.abs());
+                    // The ratio-error objective's score is |ratio error| itself.
+                    let score = match objective {
+                        SearchObjective::RatioError => err,
+                        _ => q(score_before_build(objective, s).unwrap_or(0.0)),
+                    };
+                    std::cmp::Reverse(OrderKey::new(score, err, i))
                 })
                 .collect();
             (std::collections::BinaryHeap::from(keys), Vec::with_capacity(16))
@@ -571,8 +584,8 @@ impl Memo {
     /// far as needed; None past the last.
     fn ranked(&mut self, k: usize) -> Option<(usize, (f64, f64))> {
         while self.order.len() <= k {
-            let std::cmp::Reverse(OrderKey(score, err, i)) = self.pending.pop()?;
-            self.order.push((i, (score, err)));
+            let std::cmp::Reverse(key) = self.pending.pop()?;
+            self.order.push((key.2, key.group()));
         }
         Some(self.order[k])
     }
@@ -887,6 +900,9 @@ fn evaluation(
             ev.best = None;
         }
         match ev.sets.get(&id) {
+            // Retargeting changes only the ratio's condition: a set that fails another (or
+            // could not be built) fails at every target, and the search reads no more of it.
+            Some(Eval::Done(c)) if fails_whatever_the_ratio(c) => Some(Eval::Infeasible),
             Some(Eval::Done(c)) => Some(Eval::Done(Box::new(retargeted(d, c)))),
             Some(Eval::Infeasible) => Some(Eval::Infeasible),
             Some(Eval::Unknown) | None => None,
@@ -903,6 +919,12 @@ fn evaluation(
         ev.sets.insert(id, e.clone());
     });
     (e, built)
+}
+
+/// Whether `c` is infeasible at every ratio target: it could not be built, or its stage fails
+/// a condition other than the ratio's (the only one [`retargeted`] judges again).
+fn fails_whatever_the_ratio(c: &Candidate) -> bool {
+    c.gear_set.as_ref().is_none_or(|g| g.conditions.iter().any(|k| !k.pass && k.kind != ConditionKind::Ratio))
 }
 
 /// The set chosen by this thread's last search whose inputs less the ratio are those of `d`
@@ -1267,7 +1289,7 @@ mod tests {
         // both passes and fails, and some sets cannot be built at all.
         let base = study();
         let sun = sun();
-        let (mut compared, mut ratio_failed, mut unbuilt_seen, mut changed) = (0, 0, 0, 0);
+        let (mut compared, mut ratio_failed, mut unbuilt_seen, mut changed, mut not_copied) = (0, 0, 0, 0, 0);
         for quiet in [false, true] {
             for (from, to, tol, spur) in [(5.0, 5.013, 1.0, false), (5.2, 5.23, 0.5, false), (5.4, 5.1, 2.0, true)] {
                 let mut a = base.clone();
@@ -1282,11 +1304,19 @@ mod tests {
                 b.planetary.target_ratio = to;
                 b.planetary.ratio_tolerance_pct = tol;
                 let mut run = || {
-                    for s in slots(&a, a.planetary.planets..=a.planetary.planets_max) {
+                    // The sets of both targets: those of the new one only fail the ratio at the old.
+                    let range = a.planetary.planets..=a.planetary.planets_max;
+                    for s in slots(&a, range.clone()).into_iter().chain(slots(&b, range)) {
                         let old = candidate_rated(&a, s.teeth, s.planets, &sun, None);
                         let fresh = candidate_rated(&b, s.teeth, s.planets, &sun, None);
                         let again = retargeted(&b, &old);
                         assert_eq!(format!("{again:?}"), format!("{fresh:?}"), "{:?} {from} -> {to}", s.teeth);
+                        // A kept set the search takes as infeasible without retargeting it is
+                        // infeasible at the new target.
+                        if fails_whatever_the_ratio(&old) {
+                            assert!(!fresh.feasible, "{:?} {from} -> {to}", s.teeth);
+                            not_copied += 1;
+                        }
                         compared += 1;
                         ratio_failed +=
                             usize::from(fresh.gear_set.as_ref().is_some_and(|g| {
@@ -1300,8 +1330,42 @@ mod tests {
             }
         }
         assert!(compared > 500 && ratio_failed > 0 && unbuilt_seen > 0, "{compared} {ratio_failed} {unbuilt_seen}");
+        assert!(not_copied > 0 && not_copied < compared, "{not_copied} of {compared}");
         // The retargeting did something: most records differ between the two targets.
         assert!(changed * 2 > compared, "{changed} of {compared}");
+    }
+
+    #[test]
+    fn the_heap_keys_order_as_total_cmp_and_give_back_their_numbers() {
+        // Every pair of a spread of numbers (both zeros, subnormals, infinities, NaNs of either
+        // sign, the quantised values of the search): the integers compare as total_cmp does,
+        // and each gives back its number's bits.
+        let xs = [
+            f64::NEG_INFINITY,
+            -1e300,
+            -2.5,
+            -f64::MIN_POSITIVE / 4.0,
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE / 4.0,
+            1.0,
+            q(0.3141),
+            q(0.3142),
+            1e21,
+            f64::INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        for a in xs {
+            assert_eq!(from_total_order(total_order(a)).to_bits(), a.to_bits(), "{a}");
+            for b in xs {
+                assert_eq!(total_order(a).cmp(&total_order(b)), a.total_cmp(&b), "{a} {b}");
+            }
+        }
+        // q rounds as f64::round: halves away from zero, and −0.4e-9 to −0.
+        for x in [0.5e-9, -0.5e-9, 1.5e-9, 2.5e-9, -0.4e-9, 0.123_456_789_5, 999.999_999_999_5, 2e6] {
+            assert_eq!(q(x).to_bits(), (x * 1e9).round().to_bits(), "{x}");
+        }
     }
 
     #[test]

@@ -48,7 +48,7 @@ pub(crate) fn round_tolerance_um(v: f64) -> f64 {
 /// (~25 instructions), the conversion two instructions. t = trunc(x) is exact and so is x − t,
 /// so x − t >= 1/2 is the exact test of rounding away from zero; larger, infinite and NaN `x`
 /// take `f64::round`.
-fn round_half_away(x: f64) -> f64 {
+pub(crate) fn round_half_away(x: f64) -> f64 {
     if x.abs() < 4_503_599_627_370_496.0 {
         let t = (x as i64) as f64;
         let r = if (x - t).abs() >= 0.5 { t + x.signum() } else { t };

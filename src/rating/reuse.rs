@@ -40,7 +40,7 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
 
     /// The result for `key` from `store` when reuse is on and it was computed before, else
     /// `compute()` (kept when reuse is on).
-    pub(crate) fn get_or(store: &'static LocalKey<RefCell<Recent<K, V>>>, key: K, compute: impl FnOnce() -> V) -> V {
+    pub fn get_or(store: &'static LocalKey<RefCell<Recent<K, V>>>, key: K, compute: impl FnOnce() -> V) -> V {
         if !on() {
             return compute();
         }
@@ -105,13 +105,8 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
     }
 }
 
-/// A scuffing result's key: a fingerprint of the mesh first, then the mesh and the settings.
-/// Equal meshes have equal fingerprints (the bits of a few of its numbers: only +0 and −0 are
-/// equal numbers of other bits, and they merely miss), so the key still compares the whole
-/// input; the fingerprint first makes a lookup that misses, as each of a new gear set's does
-/// in a ratio sweep, one comparison per entry instead of a dozen fields.
-type ScuffingKey = (u64, super::scuffing::ScuffingMesh, super::scuffing::Settings);
-
+/// A fingerprint of a scuffing mesh for [`stage_fingerprint`]: equal meshes have equal
+/// fingerprints (the bits of a few of its numbers).
 fn fingerprint(m: &super::scuffing::ScuffingMesh) -> u64 {
     m.f_t_n.to_bits()
         ^ m.v_m_s.to_bits().rotate_left(13)
@@ -120,24 +115,11 @@ fn fingerprint(m: &super::scuffing::ScuffingMesh) -> u64 {
         ^ m.center_distance_mm.to_bits().rotate_left(53)
 }
 
-thread_local! {
-    static SCUFFING: RefCell<Recent<ScuffingKey, super::scuffing::ScuffingResult>> =
-        const { RefCell::new(Recent::new(256)) };
-}
-
 /// [`super::scuffing::rate`], reused in a sweep when the mesh and settings are those of an
-/// earlier variant (both methods' 400-point walks along the path of contact are most of a
-/// drivetrain variant otherwise).
+/// earlier variant: the scuffing module's store (`scuffing::kept`, by a hash index; quiet,
+/// without notes).
 pub fn scuffing(m: &super::scuffing::ScuffingMesh, s: &super::scuffing::Settings) -> super::scuffing::ScuffingResult {
-    Recent::get_or(&SCUFFING, (fingerprint(m), *m, *s), || {
-        // In a sweep, audited once, when made: the audit of each variant takes the verdict
-        // (outside one the result is not reused, and the audit walks it as before).
-        let mut r = super::scuffing::rate(m, s);
-        if on() {
-            r.audit = crate::finite::Verdict::of(&r);
-        }
-        r
-    })
+    super::scuffing::kept::rate(m, s)
 }
 
 // A reused scuffing result is walked by the audit only when its verdict does not say finite
@@ -654,12 +636,12 @@ thread_local! {
 /// The inputs of a scuffing result kept on this thread (for tests that need a real mesh).
 #[cfg(test)]
 pub(crate) fn a_scuffing_key() -> Option<(super::scuffing::ScuffingMesh, super::scuffing::Settings)> {
-    SCUFFING.with_borrow(|s| s.entries.front().map(|((_, m, s), _)| (*m, *s)))
+    super::scuffing::kept::a_key()
 }
 
 /// Forgets every stage's entries on this thread.
 pub fn clear() {
-    Recent::clear(&SCUFFING);
+    super::scuffing::kept::clear();
     Recent::clear(&STAGE_SCUFFING);
     STAGE_SCUFFING_SEEN.with_borrow_mut(|s| s.clear());
     Recent::clear(&PREPARED);

@@ -398,7 +398,7 @@ pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -
     let (x_l, x_r, mu_m) = friction(m, s, c, notes);
     let [k_a, ..] = m.k;
     let c_eff = k_a * m.f_t_n / (m.face_width_mm * m.c_gamma_alpha);
-    notes.push(Note::info(format!(
+    notes.push(Note::info(crate::detail!(
         "scuffing ({}): load sharing X_Γ for unmodified profiles (spur) or with the 1.3 buttressing at the tips (helical); the forms for modified profiles are not modelled, tip relief enters through X_J",
         m.mesh
     )));

@@ -30,6 +30,7 @@
 
 pub mod flash;
 pub mod integral;
+pub(crate) mod kept;
 
 use serde::Serialize;
 
@@ -341,16 +342,18 @@ pub fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
     let mut notes = Vec::new();
     if c.internal {
         // A method outside its documents' scope: a warning.
-        notes.push(Note::warning(format!(
+        notes.push(Note::warning(crate::detail!(
             "scuffing ({}): an internal mesh lies outside the scope of {} as far as we can establish it (external spur and helical gears); the values use the same heat balance with the ring's concave flank and are an estimate, not a rating to the documents",
             m.mesh,
             s.edition.documents()
         )));
     }
     if (m.b_m[0] - m.b_m[1]).abs() > 1e-9 {
-        notes.push(Note::info(format!(
+        notes.push(Note::info(crate::detail!(
             "scuffing ({}): B_M differs between the gears ({:.2}, {:.2}); X_M takes their mean",
-            m.mesh, m.b_m[0], m.b_m[1]
+            m.mesh,
+            m.b_m[0],
+            m.b_m[1]
         )));
     }
     let fl = flash::rate(m, s, &c, &mut notes);
@@ -387,7 +390,7 @@ impl Spec {
             let ll = |nu: f64| (nu + 0.7).log10().log10();
             let dt = (100.0 + KELVIN).log10() - (40.0 + KELVIN).log10();
             let v = 10f64.powf(10f64.powf(ll(nu40_mm2_s) - DEFAULT_WALTHER_SLOPE * dt)) - 0.7;
-            notes.push(Note::info(format!(
+            notes.push(Note::info(crate::detail!(
                 "scuffing: ν100 = {v:.2} mm²/s from ν40 = {nu40_mm2_s} mm²/s with a typical mineral-oil Walther slope {DEFAULT_WALTHER_SLOPE}; give scuffing.oil_viscosity_100c_mm2_s"
             )));
             v
@@ -558,7 +561,6 @@ pub(crate) fn summarise(edition: Edition, cases: Vec<CaseScuffing>) -> ScuffingS
                 notes.push(n.clone());
             }
         }
-        let label = c.label();
         let at = match governing.iter().position(|g| g.mesh == r.mesh) {
             Some(i) => i,
             None => {
@@ -579,11 +581,12 @@ pub(crate) fn summarise(edition: Edition, cases: Vec<CaseScuffing>) -> ScuffingS
             }
         };
         let g = &mut governing[at];
+        // The case's label only where it governs so far.
         if r.flash.s_b < g.s_b {
-            (g.s_b, g.s_b_case, g.theta_b_max_c) = (r.flash.s_b, label.clone(), r.flash.theta_b_max_c);
+            (g.s_b, g.s_b_case, g.theta_b_max_c) = (r.flash.s_b, c.label(), r.flash.theta_b_max_c);
         }
         if r.integral.s_int < g.s_int {
-            (g.s_int, g.s_int_case, g.theta_int_c) = (r.integral.s_int, label, r.integral.theta_int_c);
+            (g.s_int, g.s_int_case, g.theta_int_c) = (r.integral.s_int, c.label(), r.integral.theta_int_c);
         }
     }
     ScuffingSummary { edition, cases, governing, notes }
@@ -687,7 +690,7 @@ pub(crate) fn stage_cases(inputs: &[StageInput], settings: &Settings) -> (Vec<Ca
                 "scuffing ({}): not computed at {} ({}): the mesh does not roll relative to the carrier (v = {:.3} m/s)",
                 m.mesh, i.load_case, crate::ids::side_text(i.side), m.v_m_s
             ))),
-            Some(m) => out.push(CaseScuffing { load_case: i.load_case.to_string(), side: i.side, result: crate::rating::reuse::scuffing(&m, settings) }),
+            Some(m) => out.push(CaseScuffing { load_case: i.load_case.to_string(), side: i.side, result: kept::rate(&m, settings) }),
             None => {}
         }
     }

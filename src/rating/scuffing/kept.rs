@@ -1,0 +1,275 @@
+//! A sweep's store of scuffing results, one mesh at one load case (issue 14): both methods'
+//! result by the exact mesh input and settings it is computed from ([`super::ScuffingMesh`],
+//! [`super::Settings`]) and the quiet switch. Within `rating::reuse::within` a variant takes
+//! the result an earlier variant of its worker made for the same input; outside one (every
+//! `check`, every test that does not ask for it) each result is computed.
+//!
+//! A ratio sweep asks for 16 cases a variant, of which about three are new (the cases whose
+//! loads move with the ratio), and the ones it asks for again were made by many different
+//! variants before it: the store finds them by a fingerprint of the input in a hash index
+//! (the whole input is then compared, so a fingerprint shared by two inputs only misses),
+//! not by a walk from the last hit. It keeps [`KEPT`] results, the oldest overwritten, so its
+//! memory is flat in the variant count.
+//!
+//! Quiet (a sweep's variants, [`crate::quiet()`]), a result carries no notes, made or taken:
+//! a quiet run reads none (the checks read the governing cases, the audit the numbers), and a
+//! result without texts costs a taken copy no text. The key holds the switch, so a run that
+//! is not quiet never takes such a result.
+
+use std::cell::RefCell;
+use std::collections::HashMap;
+
+use super::{ScuffingMesh, ScuffingResult, Settings};
+
+/// How many results a thread keeps (a stage has two meshes at up to a few dozen load points).
+pub(crate) const KEPT: usize = 256;
+
+/// What a result is computed from: the mesh, the settings and the quiet switch.
+type Key = (ScuffingMesh, Settings, bool);
+
+/// A fingerprint of `key`: equal keys have equal fingerprints (the bits of their numbers: only
+/// +0 and −0 are equal numbers of other bits, and they merely miss). It decides only where a
+/// result is looked for, never whether it is taken.
+fn fingerprint((m, s, quiet): &Key) -> u64 {
+    let words = [
+        m.f_t_n.to_bits(),
+        m.v_m_s.to_bits(),
+        m.teeth[0].to_bits(),
+        m.teeth[1].to_bits(),
+        m.center_distance_mm.to_bits(),
+        m.alpha_wt.to_bits(),
+        m.k[0].to_bits(),
+        m.k[1].to_bits(),
+        m.k[2].to_bits(),
+        m.k[3].to_bits(),
+        m.k[4].to_bits(),
+        m.face_width_mm.to_bits(),
+        m.e_r_mpa.to_bits(),
+        m.ra_um.to_bits(),
+        s.lubricant.nu40_mm2_s.to_bits(),
+        s.lubricant.oil_temperature_c.to_bits(),
+        u64::from(*quiet) | (u64::from(m.pinion_drives) << 1) | (u64::from(m.pinion_meshes) << 2),
+    ];
+    words.into_iter().fold(0x243f_6a88_85a3_08d3, |h, w| (h.rotate_left(23) ^ w).wrapping_mul(0x9e37_79b9_7f4a_7c15))
+}
+
+/// A hasher that passes a fingerprint through (the index's keys are already mixed).
+#[derive(Default)]
+struct PassThrough(u64);
+
+impl std::hash::Hasher for PassThrough {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.0 = (self.0 << 8) ^ u64::from(*b);
+        }
+    }
+
+    fn write_u64(&mut self, x: u64) {
+        self.0 = x;
+    }
+}
+
+/// The kept results: a ring of at most [`KEPT`] entries and an index from fingerprint to slot.
+#[derive(Default)]
+struct Store {
+    ring: Vec<(u64, Key, ScuffingResult)>,
+    /// The slot the next result overwrites once the ring is full.
+    next: usize,
+    index: HashMap<u64, usize, std::hash::BuildHasherDefault<PassThrough>>,
+}
+
+impl Store {
+    /// A copy of the result kept for `key`.
+    fn find(&self, print: u64, key: &Key) -> Option<ScuffingResult> {
+        let &at = self.index.get(&print)?;
+        let (p, k, r) = &self.ring[at];
+        (*p == print && k == key).then(|| r.clone())
+    }
+
+    /// Keeps `result` under `key`, over the oldest entry when full.
+    fn keep(&mut self, print: u64, key: Key, result: ScuffingResult) {
+        let at = if self.ring.len() < KEPT {
+            self.ring.push((print, key, result));
+            self.ring.len() - 1
+        } else {
+            let at = self.next;
+            let old = self.ring[at].0;
+            if self.index.get(&old) == Some(&at) {
+                self.index.remove(&old);
+            }
+            self.ring[at] = (print, key, result);
+            self.next = (at + 1) % KEPT;
+            at
+        };
+        self.index.insert(print, at);
+    }
+}
+
+thread_local! {
+    static STORE: RefCell<Store> = RefCell::new(Store::default());
+}
+
+/// [`super::rate`], reused in a sweep when the mesh, the settings and the quiet switch are
+/// those of an earlier variant of this thread (both methods' walks along the path of contact
+/// were most of a drivetrain variant otherwise); quiet, without notes. A result made in a
+/// sweep carries its audit verdict (the audit of each variant takes it).
+pub(crate) fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
+    if !crate::rating::reuse::on() {
+        return super::rate(m, s);
+    }
+    let key = (*m, *s, crate::quiet());
+    let print = fingerprint(&key);
+    if let Some(r) = STORE.with_borrow(|st| st.find(print, &key)) {
+        return r;
+    }
+    let mut r = super::rate(m, s);
+    if key.2 {
+        r.notes = Vec::new();
+    }
+    r.audit = crate::finite::Verdict::of(&r);
+    STORE.with_borrow_mut(|st| st.keep(print, key, r.clone()));
+    r
+}
+
+/// The inputs of a result kept on this thread, the oldest (for tests that need a real mesh).
+#[cfg(test)]
+pub(crate) fn a_key() -> Option<(ScuffingMesh, Settings)> {
+    STORE.with_borrow(|st| st.ring.first().map(|(_, (m, s, _), _)| (*m, *s)))
+}
+
+/// How many results this thread keeps (for tests).
+#[cfg(test)]
+pub(crate) fn len() -> usize {
+    STORE.with_borrow(|st| st.ring.len())
+}
+
+/// Forgets every kept result on this thread.
+pub(crate) fn clear() {
+    STORE.with_borrow_mut(|st| {
+        st.ring.clear();
+        st.index.clear();
+        st.next = 0;
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A mesh and settings the store can rate: the pair of designs/ngw-study.toml's stage as a
+    /// sweep first meets it.
+    fn a_case() -> (ScuffingMesh, Settings) {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw-study.toml");
+        let d = crate::design::parse("designs/ngw-study.toml", &std::fs::read_to_string(path).unwrap()).unwrap();
+        crate::rating::reuse::within(|| {
+            clear();
+            crate::analyse(d);
+            let k = a_key().expect("the study's stage is checked for scuffing");
+            clear();
+            k
+        })
+    }
+
+    /// Serialised with its notes (serde: every number's shortest round-trip form).
+    fn text(r: &ScuffingResult) -> String {
+        serde_json::to_string(r).unwrap()
+    }
+
+    #[test]
+    fn a_kept_result_is_taken_only_for_the_same_input_and_is_the_fresh_one() {
+        // Each input differs from the base in one field that the methods read; with a key that
+        // missed it (a fingerprint that decided, or a comparison of part of the input) the
+        // store would hand back the base's result, which differs from the fresh one.
+        let (m, s) = a_case();
+        let mut others: Vec<(&str, ScuffingMesh, Settings)> = Vec::new();
+        let mut x = m;
+        x.tip_relief_um += 5.0;
+        others.push(("C_a", x, s));
+        let mut x = m;
+        x.b_m[1] *= 1.1;
+        others.push(("B_M of gear 2", x, s));
+        let mut x = m;
+        x.c_gamma_alpha *= 0.8;
+        others.push(("c_γα", x, s));
+        let mut x = m;
+        x.eps_beta *= 0.5;
+        others.push(("ε_β", x, s));
+        let mut x = m;
+        x.tip_diameters_mm[0] *= 1.01;
+        others.push(("d_a1", x, s));
+        let mut x = m;
+        x.pinion_drives = !x.pinion_drives;
+        others.push(("which drives", x, s));
+        let mut x = s;
+        x.lubricant.fzg_load_stage -= 2;
+        others.push(("FZG stage", m, x));
+        let mut x = s;
+        x.x_w *= 0.9;
+        others.push(("X_W", m, x));
+        let mut x = s;
+        x.lubricant.nu100_mm2_s *= 1.1;
+        others.push(("ν100", m, x));
+        let fresh: Vec<String> = others.iter().map(|(_, m, s)| text(&super::super::rate(m, s))).collect();
+        let base = text(&super::super::rate(&m, &s));
+        crate::rating::reuse::within(|| {
+            clear();
+            // Not quiet: the notes are kept and taken.
+            let first = rate(&m, &s);
+            assert_eq!(text(&first), base);
+            assert!(!first.notes.is_empty());
+            assert!(first.audit.finite(), "made in a sweep, with its verdict");
+            assert_eq!(text(&rate(&m, &s)), base, "taken");
+            for ((what, m, s), fresh) in others.iter().zip(&fresh) {
+                assert_ne!(fresh, &base, "{what} changes the result");
+                assert_eq!(&text(&rate(m, s)), fresh, "{what}: computed, not the base's");
+                assert_eq!(&text(&rate(m, s)), fresh, "{what}: taken");
+            }
+            assert_eq!(len(), 1 + others.len());
+            // Quiet: no notes, and the same numbers; a quiet result is not taken by a run that
+            // is not quiet.
+            let quiet = crate::with_quiet(|| rate(&m, &s));
+            assert!(quiet.notes.is_empty());
+            assert_eq!(text(&ScuffingResult { notes: first.notes.clone(), ..quiet.clone() }), base);
+            assert_eq!(len(), 2 + others.len(), "the quiet switch is part of the key");
+            assert!(crate::with_quiet(|| rate(&m, &s)).notes.is_empty());
+            assert_eq!(text(&rate(&m, &s)), base);
+            clear();
+        });
+    }
+
+    #[test]
+    fn the_store_keeps_its_newest_results_and_finds_each() {
+        // More inputs than it keeps: the oldest are overwritten, every newer one is found (a
+        // result taken is the fresh one), and the index never points at an overwritten slot.
+        let (m, s) = a_case();
+        let input = |i: usize| {
+            let mut x = m;
+            x.f_t_n *= 1.0 + i as f64 * 1e-3;
+            x
+        };
+        let n = KEPT + 40;
+        crate::rating::reuse::within(|| {
+            clear();
+            for i in 0..n {
+                rate(&input(i), &s);
+            }
+            assert_eq!(len(), KEPT);
+            STORE.with_borrow(|st| {
+                for i in 0..n {
+                    let key = (input(i), s, false);
+                    let kept = st.find(fingerprint(&key), &key);
+                    assert_eq!(kept.is_some(), i >= n - KEPT, "input {i}");
+                    if let Some(r) = kept {
+                        assert_eq!(text(&r), text(&super::super::rate(&key.0, &s)), "input {i}");
+                    }
+                }
+                assert_eq!(st.index.len(), KEPT);
+            });
+            clear();
+        });
+    }
+}
