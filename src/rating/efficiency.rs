@@ -243,8 +243,13 @@ fn cases_of(
     g: &crate::gears::stage::GearSet,
     couplings: &[crate::vehicle::coupling::CaseCoupling],
 ) -> Vec<CaseEfficiency> {
-    let (inputs, notes) = d.efficiency.inputs(d.rating.lubricant_viscosity_40c_mm2_s, d.rating.flank_roughness_rz_um);
-    let mut out = Vec::new();
+    let (inputs, mut notes) =
+        d.efficiency.inputs(d.rating.lubricant_viscosity_40c_mm2_s, d.rating.flank_roughness_rz_um);
+    // A quiet run reads no note (a sweep's variants): each case's copy of them is not made.
+    if crate::quiet() {
+        notes.clear();
+    }
+    let mut out = Vec::with_capacity(2 * couplings.len());
     for c in couplings {
         for (side, s) in crate::ids::sides(&c.outer, &c.inner) {
             if s.sun_torque_nm == 0.0 {
@@ -337,11 +342,13 @@ mod tests {
                 assert!(run(x) == *want, "{what}, kept");
                 assert!(run(x) == *want, "{what}, taken");
             }
-            // Quiet: kept without notes, and a run that is not quiet is not given it.
+            // Quiet: without notes, made, kept or taken, and a run that is not quiet is not
+            // given such a result (the design takes defaults, so it has notes).
             crate::rating::reuse::clear();
             let quiet = crate::with_quiet(|| [0, 1, 2].map(|_| drivetrain_cases(&base.0, &base.1, &base.2)));
-            assert!(quiet[2].iter().all(|c| c.efficiency.notes.is_empty()));
-            assert!(quiet[1].iter().any(|c| !c.efficiency.notes.is_empty()), "the design takes defaults");
+            assert!(quiet.iter().flatten().all(|c| c.efficiency.notes.is_empty()));
+            assert_eq!(kept(), 1);
+            assert!(fresh_base.contains("\"notes\":[\"efficiency: "), "the design takes defaults");
             assert!(run(&base) == fresh_base);
             crate::rating::reuse::clear();
         });

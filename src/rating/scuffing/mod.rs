@@ -553,8 +553,10 @@ pub struct GoverningScuffing {
 /// Collects `cases` into the summary: the lowest safeties per mesh, notes once each.
 pub(crate) fn summarise(edition: Edition, cases: Vec<CaseScuffing>) -> ScuffingSummary {
     let mut governing: Vec<GoverningScuffing> = Vec::new();
+    // Per governing entry, the cases of its lowest S_B and S_int: labelled once, at the end.
+    let mut governing_cases: Vec<[Option<usize>; 2]> = Vec::new();
     let mut notes: Vec<Note> = Vec::new();
-    for c in &cases {
+    for (k, c) in cases.iter().enumerate() {
         let r = &c.result;
         for n in &r.notes {
             if !notes.contains(n) {
@@ -577,16 +579,26 @@ pub(crate) fn summarise(edition: Edition, cases: Vec<CaseScuffing>) -> ScuffingS
                     theta_int_s_c: r.integral.theta_int_s_c,
                     s_int_min: r.integral.s_int_min,
                 });
+                governing_cases.push([None; 2]);
                 governing.len() - 1
             }
         };
         let g = &mut governing[at];
-        // The case's label only where it governs so far.
         if r.flash.s_b < g.s_b {
-            (g.s_b, g.s_b_case, g.theta_b_max_c) = (r.flash.s_b, c.label(), r.flash.theta_b_max_c);
+            (g.s_b, g.theta_b_max_c) = (r.flash.s_b, r.flash.theta_b_max_c);
+            governing_cases[at][0] = Some(k);
         }
         if r.integral.s_int < g.s_int {
-            (g.s_int, g.s_int_case, g.theta_int_c) = (r.integral.s_int, c.label(), r.integral.theta_int_c);
+            (g.s_int, g.theta_int_c) = (r.integral.s_int, r.integral.theta_int_c);
+            governing_cases[at][1] = Some(k);
+        }
+    }
+    for (g, [b, i]) in governing.iter_mut().zip(governing_cases) {
+        if let Some(b) = b {
+            g.s_b_case = cases[b].label();
+        }
+        if let Some(i) = i {
+            g.s_int_case = cases[i].label();
         }
     }
     ScuffingSummary { edition, cases, governing, notes }
@@ -649,7 +661,8 @@ pub(crate) fn stage_inputs<'a>(
 ) -> Vec<StageInput<'a>> {
     let mut out: Vec<StageInput<'a>> = Vec::with_capacity(rows.len() / 2);
     for r in rows {
-        if out.iter().any(|i| i.mesh == r.mesh && i.side == r.side && i.load_case == r.load_case.as_str()) {
+        // The newest first: a mesh's second gear row follows its first.
+        if out.iter().rev().any(|i| i.mesh == r.mesh && i.side == r.side && i.load_case == r.load_case.as_str()) {
             continue;
         }
         let input = if r.mesh == crate::ids::MeshId::SunPlanet {
@@ -681,7 +694,7 @@ pub(crate) fn stage_inputs<'a>(
 /// Both methods at each of a stage's load points ([`stage_inputs`]), with a note for each
 /// point whose mesh does not roll.
 pub(crate) fn stage_cases(inputs: &[StageInput], settings: &Settings) -> (Vec<CaseScuffing>, Vec<Note>) {
-    let mut out = Vec::new();
+    let mut out = Vec::with_capacity(inputs.len());
     let mut notes = Vec::new();
     for i in inputs {
         match i.input {
