@@ -302,8 +302,47 @@ pub(crate) fn analyse_staged(
     design: Design,
     stage: impl FnOnce(&Design, &[CaseCoupling]) -> (GearStage, Option<rating::planetary::StageRating>),
 ) -> Analysis {
+    analyse_staged_from(design, None, stage)
+}
+
+/// What an analysis computes from the sections of [`CASES_READ`] alone (and `load_cases_from`
+/// = "file"): R0, the load cases, their couplings and the device torques. A sweep that re-reads
+/// none of those sections has the base design's in every variant (the rule `whatif::audit`
+/// takes their verdict by, tested section by section), so a worker hands each variant the
+/// last one's instead of computing them again (issue 14).
+pub(crate) struct Cases {
+    /// R0 of Eq. (7).
+    pub r0_m: Option<f64>,
+    /// The load cases.
+    pub load_cases: Vec<LoadCase>,
+    /// Their couplings.
+    pub couplings: Vec<CaseCoupling>,
+    /// The device torques.
+    pub devices: Devices,
+}
+
+impl Cases {
+    /// The cases of `a`, moved out of it.
+    pub(crate) fn of(a: &mut Analysis) -> Cases {
+        Cases {
+            r0_m: a.r0_m,
+            load_cases: std::mem::take(&mut a.load_cases),
+            couplings: std::mem::take(&mut a.couplings),
+            devices: a.devices.clone(),
+        }
+    }
+}
+
+/// [`analyse_staged`] with `cases`, when given, as the design's [`Cases`]: the caller's word
+/// that they are what the design's sections of [`CASES_READ`] give (a sweep's worker passes the
+/// last variant's when its sweep re-reads none of them). A simulated design ignores them.
+pub(crate) fn analyse_staged_from(
+    design: Design,
+    cases: Option<Cases>,
+    stage: impl FnOnce(&Design, &[CaseCoupling]) -> (GearStage, Option<rating::planetary::StageRating>),
+) -> Analysis {
     match design.load_cases_from {
-        design::LoadCasesFrom::File => analyse_with(design, Vec::new(), stage),
+        design::LoadCasesFrom::File => analyse_with(design, Vec::new(), cases, stage),
         design::LoadCasesFrom::Simulation => analyse_simulated(design),
     }
 }
@@ -314,13 +353,13 @@ pub(crate) fn analyse_staged(
 /// the EM clutches and the brake are checked against the engagement each device was sized for.
 fn analyse_simulated(design: Design) -> Analysis {
     let fresh = |d: &Design, c: &[CaseCoupling]| (select_teeth(d, c), None);
-    let first = analyse_with(design.clone(), Vec::new(), fresh);
+    let first = analyse_with(design.clone(), Vec::new(), None, fresh);
     let start = simulate::Capacities::from_devices(&first.device_results);
     // The simulated peaks size the devices, the resized devices change the simulation: iterated
     // to a fixed point (simulate::cases::fixed_point).
     let fixed = simulate::cases::fixed_point(&design, &design.name, start, |sim| {
         let extra = sim.specs.iter().cloned().zip(sim.cases.iter().cloned()).collect();
-        let a = analyse_with(design.clone(), extra, fresh);
+        let a = analyse_with(design.clone(), extra, None, fresh);
         let caps = simulate::Capacities::from_devices(&a.device_results);
         (a, caps)
     });
@@ -422,19 +461,26 @@ fn engagement_energy_checks(a: &mut Analysis, energies: &[(f64, u32, String)]) {
 }
 
 /// The pipeline on the file's load cases and `extra` ones (a specification and its computed
-/// load case each).
+/// load case each), or on `kept` cases ([`analyse_staged_from`]; with no `extra`).
 fn analyse_with(
     mut design: Design,
     extra: Vec<(design::LoadCaseSpec, LoadCase)>,
+    kept: Option<Cases>,
     stage: impl FnOnce(&Design, &[CaseCoupling]) -> (GearStage, Option<rating::planetary::StageRating>),
 ) -> Analysis {
-    let mut load_cases = steering::load_cases(&design);
-    for (spec, case) in extra {
-        design.load_cases.push(spec);
-        load_cases.push(case);
-    }
-    let couplings = coupling::couple(&design, &load_cases);
-    let devices = coupling::devices(&couplings);
+    let Cases { r0_m, load_cases, couplings, devices } = match kept.filter(|_| extra.is_empty()) {
+        Some(k) => k,
+        None => {
+            let mut load_cases = steering::load_cases(&design);
+            for (spec, case) in extra {
+                design.load_cases.push(spec);
+                load_cases.push(case);
+            }
+            let couplings = coupling::couple(&design, &load_cases);
+            let devices = coupling::devices(&couplings);
+            Cases { r0_m: steering::r0_m(&design), load_cases, couplings, devices }
+        }
+    };
     let mut notes: Vec<Note> = check::info_notes(&design.notes).collect();
     notes.extend(drive_ratio_warning(&design));
     let mut checks = Vec::new();
@@ -481,7 +527,6 @@ fn analyse_with(
     if let Some(e) = efficiency.first() {
         notes.extend(crate::check::info_notes(&e.efficiency.notes));
     }
-    let r0_m = steering::r0_m(&design);
     Analysis {
         design,
         r0_m,
@@ -650,7 +695,7 @@ fn stage_scuffing(
     g: &gears::stage::GearSet,
 ) -> rating::scuffing::ScuffingSummary {
     let rz = design.rating.flank_roughness_rz_um;
-    let ra = design.efficiency.inputs(design.rating.lubricant_viscosity_40c_mm2_s, rz).0.flank_roughness_ra_um;
+    let ra = design.efficiency.ra_um(rz);
     let nu40 = design.rating.lubricant_viscosity_40c_mm2_s;
     planetary_stage::stage_scuffing(&design.scuffing, &design.materials, g, &r.rows, nu40, ra, rz)
 }

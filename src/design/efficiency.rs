@@ -28,6 +28,12 @@ pub fn read(t: &Section) -> EfficiencySpec {
 }
 
 impl EfficiencySpec {
+    /// R_a of the flanks, µm: given, or R_z / 6 (the ratio ISO/TR 13989-1:2000 takes when only
+    /// R_z is known), without the note [`EfficiencySpec::inputs`] writes for the default.
+    pub fn ra_um(&self, rz_um: f64) -> f64 {
+        self.flank_roughness_ra_um.unwrap_or(rz_um / 6.0)
+    }
+
     /// The friction inputs, with notes for the defaults: η_oil from ν40 at 880 kg/m³ (the oil at
     /// 40 °C, which overstates the loss of a warmer oil), R_a = R_z / 6 (the ratio ISO/TR
     /// 13989-1:2000 takes when only R_z is known).
@@ -40,15 +46,13 @@ impl EfficiencySpec {
             }
             e
         });
-        let ra = self.flank_roughness_ra_um.unwrap_or_else(|| {
-            if self.friction_coefficient.is_none() {
-                notes.push(format!(
-                    "efficiency: R_a = R_z/6 = {:.2} µm (ISO/TR 13989-1:2000); give efficiency.flank_roughness_ra_um",
-                    rz_um / 6.0
-                ));
-            }
-            rz_um / 6.0
-        });
+        if self.flank_roughness_ra_um.is_none() && self.friction_coefficient.is_none() {
+            notes.push(format!(
+                "efficiency: R_a = R_z/6 = {:.2} µm (ISO/TR 13989-1:2000); give efficiency.flank_roughness_ra_um",
+                rz_um / 6.0
+            ));
+        }
+        let ra = self.ra_um(rz_um);
         (
             super::model::FrictionInputs {
                 friction_coefficient: self.friction_coefficient,

@@ -844,8 +844,11 @@ impl<'a> Plan<'a> {
         // The outcome is taken where the analysis was made (an analysis is several kB: it is
         // not moved out of the closure); `outcome` writes its reason with `format!`, the same
         // text quiet or not.
+        // The last variant's load cases, couplings and device torques, when the sweep re-reads
+        // none of the sections they are computed from (`audit::Rule::cases_constant`).
+        let cases = scratch.cases.take().filter(|_| self.rule.cases_constant);
         crate::with_quiet(|| {
-            let a = crate::analyse_staged(d, |d, couplings| {
+            let mut a = crate::analyse_staged_from(d, cases, |d, couplings| {
                 let key = (search, crate::sun_load(couplings).torque_nm.to_bits());
                 used = Some(key.clone());
                 crate::select_teeth_memo(d, couplings, memos.get(key, d))
@@ -862,6 +865,9 @@ impl<'a> Plan<'a> {
             // The design is kept for the next variant: no stage changes a design whose load
             // cases come from the file (the simulation's add load cases to it).
             if a.design.load_cases_from == design::LoadCasesFrom::File {
+                if self.rule.cases_constant {
+                    scratch.cases = Some(crate::Cases::of(&mut a));
+                }
                 scratch.design = Some(a.design);
             }
             // The device results go back to their store unchanged, to be moved, not cloned,
@@ -1022,12 +1028,16 @@ impl<'a> Plan<'a> {
 }
 
 /// What a worker keeps of its last variant's inputs (issue 14: a variant cloned the base's
-/// table and the whole base design): the variant table with the last values set, and the last
-/// variant's design, whose sections a variant does not re-read are the base design's.
+/// table and the whole base design): the variant table with the last values set, the last
+/// variant's design, whose sections a variant does not re-read are the base design's, and its
+/// load cases and couplings where no variant changes them.
 #[derive(Default)]
 struct Scratch {
     table: Option<toml::Table>,
     design: Option<Design>,
+    /// The last variant's load cases, couplings and device torques, kept when the sweep's
+    /// rule says every variant has the base design's (`audit::Rule::cases_constant`).
+    cases: Option<crate::Cases>,
 }
 
 /// A worker's reusable tooth-count searches, keyed by the values of the varied keys the search
@@ -1346,6 +1356,67 @@ mod tests {
             }
             assert_eq!(sweep.passed, fresh_passed, "{vary}");
         }
+    }
+
+    /// A plan of ngw-study.toml with `vary`.
+    fn study_plan<'a>(base: &'a toml::Table, dir: &'a std::path::Path, vary: &[&str]) -> Plan<'a> {
+        Plan::new(SweepSpec {
+            path: "ngw-study.toml",
+            base,
+            dir,
+            variations: vary.iter().map(|v| parse_variation(v).unwrap()).collect(),
+            objective: Objective::MinMass,
+            keep: 3,
+            max_variants: 100,
+            progress: false,
+            shard: None,
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn a_worker_s_kept_load_cases_are_each_variant_s_own() {
+        // A sweep that re-reads no section the load cases, couplings and device torques are
+        // computed from hands each variant the last one's: each analysis on them is the fresh
+        // analysis to the byte (not quiet: every text too).
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs");
+        let text = std::fs::read_to_string(dir.join("ngw-study.toml")).unwrap();
+        let base = design::parse_toml("ngw-study.toml", &text).unwrap();
+        let json = |a: &Analysis| serde_json::to_string(a).unwrap();
+        let fresh_stage = |d: &Design, c: &[crate::vehicle::coupling::CaseCoupling]| (crate::select_teeth(d, c), None);
+        let plan = study_plan(&base, &dir, &["materials.ring=42CrMo,18CrNiMo7-6", "rating.life_h=1000..3000:2000"]);
+        assert!(plan.rule.cases_constant);
+        let mut last: Option<Analysis> = None;
+        for i in [0, 3, 1] {
+            let d = plan.design(i).2.unwrap();
+            let fresh = json(&analyse(d.clone()));
+            let cases = last.as_mut().map(crate::Cases::of);
+            let a = crate::analyse_staged_from(d, cases, fresh_stage);
+            assert_eq!(json(&a), fresh, "variant {i}");
+            last = Some(a);
+        }
+        // The worker's loop: the same outcomes with its kept cases as with none.
+        let same_outcomes = |plan: &Plan, order: &[usize]| {
+            let (mut memos, mut known, mut scratch) = (Memos::default(), audit::Known::default(), Scratch::default());
+            crate::rating::reuse::within(|| {
+                for &i in order {
+                    let kept = plan.run_variant(i, &mut memos, &mut known, &mut scratch);
+                    assert_eq!(scratch.cases.is_some(), plan.rule.cases_constant);
+                    let alone = plan.run_variant(i, &mut Memos::default(), &mut known, &mut Scratch::default());
+                    assert_eq!(serde_json::to_string(&kept).unwrap(), serde_json::to_string(&alone).unwrap());
+                }
+            });
+        };
+        same_outcomes(&plan, &[0, 1, 2, 3, 1]);
+        // A sweep of a section they read keeps none: the last variant's would be wrong (its
+        // outcome too: with the rule's check left out of `run_variant`, this fails).
+        let plan = study_plan(&base, &dir, &["vehicle.mass_kg=2000,2600"]);
+        assert!(!plan.rule.cases_constant);
+        let (d0, d1) = (plan.design(0).2.unwrap(), plan.design(1).2.unwrap());
+        let mut a0 = analyse(d0);
+        let wrong = crate::analyse_staged_from(d1.clone(), Some(crate::Cases::of(&mut a0)), fresh_stage);
+        assert_ne!(json(&wrong), json(&analyse(d1)));
+        same_outcomes(&plan, &[0, 1, 0]);
     }
 
     #[test]
