@@ -189,8 +189,11 @@ pub struct DeviceResults {
     pub brake_1: DeviceResult,
 }
 
+/// Records a device check; its name, an explanatory text, is skipped in a quiet run as its
+/// detail is (`crate::detail!`; `Check::within` drops a quiet check's name anyway).
 fn check(checks: &mut Vec<DeviceCheck>, name: &str, pass: bool, detail: String) {
-    checks.push(DeviceCheck { name: name.to_string(), pass, detail });
+    let name = if crate::quiet() { String::new() } else { name.to_string() };
+    checks.push(DeviceCheck { name, pass, detail });
 }
 
 /// Designs the pack for the required dynamic and static ratings (N·m), or checks the design's
@@ -220,8 +223,8 @@ pub fn design_pack_for(
     }
     let req = request(spec, o, dynamic_nm, static_nm, omega);
     let volume = |f: &pack::Face| {
-        let d = pack_from(spec, f, omega, "", Vec::new());
-        d.envelope_diameter_mm.powi(2) * d.envelope_length_mm
+        let e = envelope(spec, f);
+        e.diameter_mm.powi(2) * e.length_mm
     };
     pack::design(&req, &volume)
         .map(|s| pack_from(spec, &s.face, omega, &crate::detail!("designed ({})", s.method), s.alternatives))
@@ -262,6 +265,52 @@ fn given_pressure(spec: &DeviceSpec, dynamic_nm: f64, static_nm: f64, d_o: f64, 
     f / pack::force_per_pressure(o.pressure_model, pack::net_share(o), r_o, r_i)
 }
 
+/// A face's axial force, magnet force and pole area, disc count and envelope: the part of
+/// [`pack_from`] the designer's volume needs (issue 14: the search built a whole pack, its
+/// texts included, for each face it weighed, about 30 a device).
+struct Envelope {
+    net: f64,
+    force_n: f64,
+    magnet_force_n: f64,
+    armature_area_mm2: f64,
+    single: bool,
+    discs: u32,
+    diameter_mm: f64,
+    length_mm: f64,
+}
+
+fn envelope(spec: &DeviceSpec, face: &pack::Face) -> Envelope {
+    let o = &spec.pack;
+    let (r_o, r_i, z, p) =
+        (0.5 * face.outer_diameter_mm, 0.5 * face.inner_diameter_mm, face.surfaces, face.pressure_mpa);
+    let net = pack::net_share(o);
+    let f = net
+        * match o.pressure_model {
+            PressureModel::UniformWear => friction::uniform_wear_force_n(p, r_i, r_o),
+            PressureModel::UniformPressure => friction::uniform_pressure_force_n(p, r_i, r_o),
+        };
+    let f_mag = f * (1.0 + spec.spring_force_fraction);
+    let area = 2.0 * MU_0 * f_mag / spec.flux_density_t.powi(2) * crate::units::MM2_PER_M2; // F = B² A/(2 μ0), A in mm²
+    let single = spec.kind == PackKind::DrySingleFace;
+    let discs = if single { 1 } else { z + 1 };
+    let od = 2.0 * r_o;
+    let env_d = (od * od + 4.0 * area / std::f64::consts::PI).sqrt() + 2.0 * spec.housing_wall_mm;
+    let env_l = f64::from(discs) * spec.plate_thickness_mm
+        + spec.armature_thickness_mm
+        + spec.coil_length_mm
+        + 2.0 * spec.housing_wall_mm;
+    Envelope {
+        net,
+        force_n: f,
+        magnet_force_n: f_mag,
+        armature_area_mm2: area,
+        single,
+        discs,
+        diameter_mm: env_d,
+        length_mm: env_l,
+    }
+}
+
 fn pack_from(
     spec: &DeviceSpec,
     face: &pack::Face,
@@ -273,26 +322,21 @@ fn pack_from(
     let o = &spec.pack;
     let (r_o, r_i, z, p) =
         (0.5 * face.outer_diameter_mm, 0.5 * face.inner_diameter_mm, face.surfaces, face.pressure_mpa);
-    let net = pack::net_share(o);
-    let f = net
-        * match o.pressure_model {
-            PressureModel::UniformWear => friction::uniform_wear_force_n(p, r_i, r_o),
-            PressureModel::UniformPressure => friction::uniform_pressure_force_n(p, r_i, r_o),
-        };
+    let Envelope {
+        net,
+        force_n: f,
+        magnet_force_n: f_mag,
+        armature_area_mm2: area,
+        single,
+        discs,
+        diameter_mm: env_d,
+        length_mm: env_l,
+    } = envelope(spec, face);
     let area_face = net * std::f64::consts::PI * (r_o * r_o - r_i * r_i);
     let p_mean = f / area_face;
     let v = omega * 0.5 * (r_o + r_i) / MM_PER_M;
-    let f_mag = f * (1.0 + spec.spring_force_fraction);
-    let area = 2.0 * MU_0 * f_mag / spec.flux_density_t.powi(2) * crate::units::MM2_PER_M2; // F = B² A/(2 μ0), A in mm²
-    let single = spec.kind == PackKind::DrySingleFace;
-    let discs = if single { 1 } else { z + 1 };
     let (outer_discs, inner_discs, arrangement) = pack::arrangement(z, single);
     let od = 2.0 * r_o;
-    let env_d = (od * od + 4.0 * area / std::f64::consts::PI).sqrt() + 2.0 * spec.housing_wall_mm;
-    let env_l = f64::from(discs) * spec.plate_thickness_mm
-        + spec.armature_thickness_mm
-        + spec.coil_length_mm
-        + 2.0 * spec.housing_wall_mm;
     let torque = |mu: f64, force: f64| match o.pressure_model {
         PressureModel::UniformWear => friction::uniform_wear_torque_nmm(mu, force, r_i, r_o, z),
         PressureModel::UniformPressure => friction::uniform_pressure_torque_nmm(mu, force, r_i, r_o, z),
@@ -497,7 +541,7 @@ pub fn rate(spec: &DeviceSpec, duty: Duty, paper: (f64, f64, f64)) -> DeviceResu
     let sf = spec.service_factor;
     let req_dyn = duty.dynamic_torque_nm * sf;
     let req_static = duty.static_torque_nm * sf;
-    let mut checks = Vec::new();
+    let mut checks = Vec::with_capacity(16);
     let (design, eng) = if duty.static_torque_nm <= 0.0 {
         check(&mut checks, "duty", true, "the device never carries torque in these load cases".into());
         (None, None)
