@@ -13,8 +13,9 @@
 //!   first seen ([`SetVerdicts`]); the rest of the candidate (its rating margins, score) is
 //!   checked each time;
 //! - results that carry their own verdict (reused scuffing results, device results, drawings) or check
-//!   themselves without serde ([`crate::finite::Finite`]: the stage's rating rows, the duty, the
-//!   efficiency, the scuffing summary), and the rest by the serde walk.
+//!   themselves without serde ([`crate::finite::Finite`]: the load cases, couplings and device
+//!   torques, the stage's rating rows, the duty, the efficiency, the scuffing summary), and the
+//!   rest by the serde walk.
 //!
 //! When the first walk finds something not finite, the whole analysis is audited as outside a
 //! sweep ([`crate::audit_finite`]), which names the field.
@@ -117,8 +118,7 @@ pub(super) fn first_walk(rule: &Rule, known: &mut Known, a: &Analysis, sets: Opt
         return walk_is_finite(a);
     }
     let design_ok = rule.base_finite && design::partial::reread_is_finite(design, &rule.reread);
-    let cases =
-        || r0_m.is_finite() && walk_is_finite(load_cases) && walk_is_finite(couplings) && walk_is_finite(devices);
+    let cases = || r0_m.is_finite() && load_cases.is_finite() && couplings.is_finite() && devices.is_finite();
     let cases_ok = match (rule.cases_constant, known.cases) {
         (true, Some(v)) => v,
         (true, None) => *known.cases.insert(cases()),
@@ -273,6 +273,184 @@ impl Finite for crate::rating::scuffing::ScuffingSummary {
     }
 }
 
+/// A motor limit passed: its numbers (the limit is a name).
+impl Finite for crate::vehicle::motor::Exceedance {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::motor::Exceedance { limit: _, required, allowed, excess_pct } = self;
+        required.is_finite() && allowed.is_finite() && excess_pct.is_finite()
+    }
+}
+
+/// An operating point against a motor's envelopes (the region is a name).
+impl Finite for crate::vehicle::motor::LimitCheck {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::motor::LimitCheck { available_torque_nm, region: _, peak, rated } = self;
+        available_torque_nm.is_finite() && peak.is_finite() && rated.is_finite()
+    }
+}
+
+/// One track's load (its direction is a name).
+impl Finite for crate::vehicle::steering::TrackLoad {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::steering::TrackLoad {
+            direction: _,
+            track_speed_m_s,
+            force_n,
+            rolling_resistance_n,
+            sprocket_torque_nm,
+            sprocket_speed_rpm,
+            motor_torque_nm,
+            motor_speed_rpm,
+            motor_power_kw,
+            limits,
+        } = self;
+        [
+            track_speed_m_s,
+            force_n,
+            rolling_resistance_n,
+            sprocket_torque_nm,
+            sprocket_speed_rpm,
+            motor_torque_nm,
+            motor_speed_rpm,
+            motor_power_kw,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && limits.is_finite()
+    }
+}
+
+/// A load case (its name, regime and equation are text).
+impl Finite for crate::vehicle::steering::LoadCase {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::steering::LoadCase {
+            name: _,
+            regime: _,
+            radius_m,
+            radius_in_treads,
+            yaw_rate_rad_s,
+            yaw_acceleration_rad_s2,
+            speed_kmh,
+            lateral_acceleration_m_s2,
+            equation: _,
+            steering_resistance_coefficient,
+            steering_resistance_moment_nm,
+            longitudinal_inertia_force_n,
+            yaw_inertia_moment_nm,
+            outer,
+            inner,
+        } = self;
+        [
+            radius_m,
+            radius_in_treads,
+            yaw_rate_rad_s,
+            yaw_acceleration_rad_s2,
+            speed_kmh,
+            lateral_acceleration_m_s2,
+            steering_resistance_coefficient,
+            steering_resistance_moment_nm,
+            longitudinal_inertia_force_n,
+            yaw_inertia_moment_nm,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && outer.is_finite()
+            && inner.is_finite()
+    }
+}
+
+/// Torque, speed and power.
+impl Finite for crate::vehicle::coupling::OperatingPoint {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::coupling::OperatingPoint { torque_nm, speed_rpm, power_kw } = self;
+        torque_nm.is_finite() && speed_rpm.is_finite() && power_kw.is_finite()
+    }
+}
+
+/// One side's coupling (its modes are names).
+impl Finite for crate::vehicle::coupling::SideCoupling {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::coupling::SideCoupling {
+            mode: _,
+            needed_mode: _,
+            required,
+            available_torque_nm,
+            propulsion,
+            steering_motor,
+            sun_torque_nm,
+            ring_torque_nm,
+            ring_speed_rpm,
+            delivered_torque_nm,
+            delivered_power_kw,
+            unmet_torque_nm,
+            unmet_power_kw,
+            without,
+            clutch_1_torque_nm,
+            clutch_2_torque_nm,
+            brake_torque_nm,
+        } = self;
+        [
+            available_torque_nm,
+            sun_torque_nm,
+            ring_torque_nm,
+            ring_speed_rpm,
+            delivered_torque_nm,
+            delivered_power_kw,
+            unmet_torque_nm,
+            unmet_power_kw,
+            clutch_1_torque_nm,
+            clutch_2_torque_nm,
+            brake_torque_nm,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && required.is_finite()
+            && propulsion.is_finite()
+            && steering_motor.is_finite()
+            && without.is_finite()
+    }
+}
+
+/// The steering motor's duty (what it serves and why are names and text).
+impl Finite for crate::vehicle::coupling::SteeringMotorDuty {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::coupling::SteeringMotorDuty { point, available_torque_nm, serves: _, reason: _ } = self;
+        point.is_finite() && available_torque_nm.is_finite()
+    }
+}
+
+/// A load case's coupling (its name and notes are text).
+impl Finite for crate::vehicle::coupling::CaseCoupling {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::coupling::CaseCoupling {
+            name: _,
+            outer,
+            inner,
+            steering_motor,
+            without_speed_factor,
+            notes: _,
+        } = self;
+        outer.is_finite() && inner.is_finite() && steering_motor.is_finite() && without_speed_factor.is_finite()
+    }
+}
+
+/// A device's required torque (the case and side are names).
+impl Finite for crate::vehicle::coupling::DeviceDuty {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::coupling::DeviceDuty { required_torque_nm, governing_load_case: _, governing_side: _ } =
+            self;
+        required_torque_nm.is_finite()
+    }
+}
+
+/// The three devices' required torques.
+impl Finite for crate::vehicle::coupling::Devices {
+    fn is_finite(&self) -> bool {
+        let crate::vehicle::coupling::Devices { clutch_1, clutch_2, brake_1 } = self;
+        clutch_1.is_finite() && clutch_2.is_finite() && brake_1.is_finite()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -406,6 +584,39 @@ mod tests {
         let mut known = Known::default();
         assert!(first_walk(&vehicle, &mut known, &a, None));
         assert!(!first_walk(&vehicle, &mut known, &b, None));
+        // Without serde: every kind of field of the load cases, couplings and device torques
+        // is found, and named by the full audit.
+        let cases: [(&str, Spoil); 9] = [
+            ("load_cases[1].yaw_inertia_moment_nm", |a| a.load_cases[1].yaw_inertia_moment_nm = f64::NAN),
+            ("load_cases[0].inner.motor_power_kw", |a| a.load_cases[0].inner.motor_power_kw = f64::INFINITY),
+            ("load_cases[2].outer.limits.available_torque_nm", |a| {
+                a.load_cases[2].outer.limits.available_torque_nm = f64::NAN
+            }),
+            ("load_cases[3].outer.limits.rated[0].excess_pct", |a| {
+                a.load_cases[3].outer.limits.rated.insert(
+                    0,
+                    crate::vehicle::motor::Exceedance {
+                        limit: crate::vehicle::motor::MotorLimit::RatedPower,
+                        required: 1.0,
+                        allowed: 0.0,
+                        excess_pct: f64::INFINITY,
+                    },
+                )
+            }),
+            ("couplings[3].inner.without.power_kw", |a| a.couplings[3].inner.without.power_kw = f64::NAN),
+            ("couplings[0].steering_motor.point.speed_rpm", |a| {
+                a.couplings[0].steering_motor.point.speed_rpm = f64::NEG_INFINITY
+            }),
+            ("couplings[2].without_speed_factor", |a| a.couplings[2].without_speed_factor = f64::NAN),
+            ("couplings[1].outer.clutch_2_torque_nm", |a| a.couplings[1].outer.clutch_2_torque_nm = f64::NAN),
+            ("devices.brake_1.required_torque_nm", |a| a.devices.brake_1.required_torque_nm = f64::NAN),
+        ];
+        for (path, spoil) in cases {
+            let mut b = a.clone();
+            spoil(&mut b);
+            assert!(!first_walk(&vehicle, &mut Known::default(), &b, None), "{path}");
+            assert_eq!(named(&b).as_deref(), Some(path));
+        }
         // A section the variant took from the base: the base's verdict.
         let mut b = a.clone();
         b.design.vehicle.mass_kg = f64::NAN;
