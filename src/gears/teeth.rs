@@ -243,14 +243,19 @@ fn slots(d: &Design, planets: std::ops::RangeInclusive<u32>) -> Vec<Slot> {
             let hi = (zsf * (i * (1.0 + tol) - 1.0)).floor() as u32;
             for zr in lo..=hi {
                 let diff = zr - zs;
-                let (a, b) = if diff % 2 == 0 { (diff / 2, None) } else { ((diff - 1) / 2, Some(diff.div_ceil(2))) };
-                for zp in std::iter::once(a).chain(b).filter(|z| *z >= 3) {
-                    let ratio = 1.0 + f64::from(zr) / zsf;
-                    out.push(Slot {
-                        teeth: Teeth { sun: zs, planet: zp, ring: zr },
-                        planets: n,
-                        ratio_error_pct: (ratio / i - 1.0) * 100.0,
-                    });
+                // The ratio is the ring's and the sun's: once for both planets of an odd difference.
+                let ratio = 1.0 + f64::from(zr) / zsf;
+                let ratio_error_pct = (ratio / i - 1.0) * 100.0;
+                let mut push = |zp: u32| {
+                    if zp >= 3 {
+                        out.push(Slot { teeth: Teeth { sun: zs, planet: zp, ring: zr }, planets: n, ratio_error_pct });
+                    }
+                };
+                if diff % 2 == 0 {
+                    push(diff / 2);
+                } else {
+                    push((diff - 1) / 2);
+                    push(diff.div_ceil(2));
                 }
             }
         }
@@ -413,20 +418,157 @@ fn score_before_build(objective: SearchObjective, s: &Slot) -> Option<f64> {
 /// [`Evaluations`], retargeted.
 #[derive(Debug, Clone)]
 pub struct Memo {
-    /// The sets in their enumeration order.
-    slots: Vec<Slot>,
-    /// The sets not ranked yet, as their ranking keys (score, |ratio error|, enumeration index):
-    /// a heap, smallest first.
-    pending: std::collections::BinaryHeap<std::cmp::Reverse<OrderKey>>,
-    /// The sets ranked so far: enumeration index and group (score, |ratio error|), in ranking
-    /// order; all of them, in enumeration order, when the objective is not known before the build.
-    order: Vec<(usize, (f64, f64))>,
+    /// The sets not ranked yet.
+    pending: Pending,
+    /// How many sets the search holds.
+    count: usize,
+    /// The sets ranked so far: enumeration index, set and group (score, |ratio error|), in
+    /// ranking order; all of them, in enumeration order, when the objective is not known before
+    /// the build.
+    order: Vec<(usize, Slot, (f64, f64))>,
     /// What is known of each set, by enumeration index.
     evaluated: Vec<Eval>,
     /// The smallest module any set can get (for the concentricity pre-check), 0 when unknown.
     smallest_module_mm: f64,
     /// What this memo's last search kept for the next.
     last: Option<Last>,
+}
+
+/// The sets of a [`Memo`] not ranked yet.
+#[derive(Debug, Clone)]
+enum Pending {
+    /// Every set in enumeration order and the keys (score, |ratio error|, enumeration index)
+    /// of those not ranked yet: a heap, smallest first.
+    Sets { slots: Vec<Slot>, heap: std::collections::BinaryHeap<std::cmp::Reverse<OrderKey>> },
+    /// The ratio-error objective: each sun's sets below the target (walked down from it) and at
+    /// or above it (walked up), each a run already in ranking order, merged by a heap of the
+    /// runs' next keys ([`Runs`]).
+    Runs(Runs),
+}
+
+/// The sets of the ratio-error objective as runs in ranking order, merged. For one number of
+/// planets and z_sun, the ratio error ((1 + z_ring/z_sun)/i − 1)·100 is non-decreasing in
+/// z_ring (each operation rounds monotonically), so |error| and its quantised key [`q`] are
+/// non-decreasing walking down from the target below it and up from it at and above it; the
+/// two planets of an odd difference share a key and follow each other in the enumeration. A
+/// run walked down meets its enumeration indices in falling order, so it is in ranking order
+/// only if its keys rise strictly: neighbouring rings' errors differ by about 100/(z_sun i) %,
+/// above a key's step of 1e-9 % wherever z_sun i < 1e9 (beyond, the memo ranks every set by
+/// [`Pending::Sets`]).
+#[derive(Debug, Clone)]
+struct Runs {
+    runs: Vec<Run>,
+    /// The next key of each run not walked to its end, with the run's index.
+    heads: std::collections::BinaryHeap<std::cmp::Reverse<(OrderKey, usize)>>,
+    target: f64,
+}
+
+/// One run of [`Runs`]: the sets of one number of planets and z_sun on one side of the target.
+#[derive(Debug, Clone, Copy)]
+struct Run {
+    planets: u32,
+    sun: u32,
+    /// The enumeration index of the sun's first set, and its first z_ring.
+    base: usize,
+    lo: u32,
+    /// The next z_ring, the last one (inclusive), and whether the run walks down.
+    next: u32,
+    last: u32,
+    down: bool,
+    /// Whether the next set is the second planet of an odd difference.
+    second: bool,
+}
+
+impl Run {
+    /// The run's next set, its enumeration index and its key.
+    fn head(&self, target: f64) -> (Slot, usize, OrderKey) {
+        let (zs, zr) = (self.sun, self.next);
+        let diff = zr - zs;
+        let odd = diff % 2 == 1;
+        let planet = if self.second { diff.div_ceil(2) } else { (diff - u32::from(odd)) / 2 };
+        // Sets before it in the sun's block: one per ring, two for each odd difference.
+        let d_lo = self.lo - zs;
+        let seq = self.base + (zr - self.lo) as usize + (diff / 2 - d_lo / 2) as usize + usize::from(self.second);
+        // As `slots` computes it.
+        let ratio = 1.0 + f64::from(zr) / f64::from(zs);
+        let ratio_error_pct = (ratio / target - 1.0) * 100.0;
+        let slot = Slot { teeth: Teeth { sun: zs, planet, ring: zr }, planets: self.planets, ratio_error_pct };
+        let err = q(ratio_error_pct.abs());
+        (slot, seq, OrderKey::new(err, err, seq))
+    }
+
+    /// Steps to the next set; false at the run's end.
+    fn advance(&mut self) -> bool {
+        if !self.second && (self.next - self.sun) % 2 == 1 {
+            self.second = true;
+            return true;
+        }
+        self.second = false;
+        if self.next == self.last {
+            return false;
+        }
+        if self.down {
+            self.next -= 1;
+        } else {
+            self.next += 1;
+        }
+        true
+    }
+}
+
+impl Runs {
+    /// The runs of `d`'s search over `planets`, and how many sets they hold; None where a
+    /// walked-down run might hold equal keys (see [`Runs`]).
+    fn of(d: &Design, planets: std::ops::RangeInclusive<u32>) -> Option<(Runs, usize)> {
+        let p = &d.planetary;
+        let i = p.target_ratio;
+        let tol = p.ratio_tolerance_pct / 100.0;
+        if !(i.is_finite() && i > 0.0 && tol.is_finite() && f64::from(p.max_sun_teeth) * i < 1e9) {
+            return None;
+        }
+        let err = |zs: u32, zr: u32| ((1.0 + f64::from(zr) / f64::from(zs)) / i - 1.0) * 100.0;
+        let mut runs = Vec::new();
+        let mut base = 0usize;
+        for n in planets {
+            for zs in p.min_sun_teeth..=p.max_sun_teeth {
+                // The band as `slots` finds it.
+                let zsf = f64::from(zs);
+                let lo = (zsf * (i * (1.0 - tol) - 1.0)).ceil().max(f64::from(zs + 6)) as u32;
+                let hi = (zsf * (i * (1.0 + tol) - 1.0)).floor() as u32;
+                if lo > hi {
+                    continue;
+                }
+                // The first ring at or above the target (error >= 0; errors rise with z_ring).
+                let (mut a, mut b) = (lo, hi + 1);
+                while a < b {
+                    let m = a + (b - a) / 2;
+                    if err(zs, m) < 0.0 { a = m + 1 } else { b = m }
+                }
+                let run = Run { planets: n, sun: zs, base, lo, next: a, last: hi, down: false, second: false };
+                if a > lo {
+                    runs.push(Run { next: a - 1, last: lo, down: true, ..run });
+                }
+                if a <= hi {
+                    runs.push(run);
+                }
+                let (d_lo, d_hi) = (lo - zs, hi - zs);
+                base += (hi - lo + 1) as usize + ((d_hi + 1) / 2 - d_lo / 2) as usize;
+            }
+        }
+        let heads = runs.iter().enumerate().map(|(r, run)| std::cmp::Reverse((run.head(i).2, r))).collect();
+        Some((Runs { runs, heads, target: i }, base))
+    }
+
+    /// The next set in ranking order: its enumeration index, the set and its key.
+    fn pop(&mut self) -> Option<(usize, Slot, OrderKey)> {
+        let std::cmp::Reverse((_, r)) = self.heads.pop()?;
+        let run = &mut self.runs[r];
+        let (slot, seq, key) = run.head(self.target);
+        if run.advance() {
+            self.heads.push(std::cmp::Reverse((run.head(self.target).2, r)));
+        }
+        Some((seq, slot, key))
+    }
 }
 
 /// A tooth-count set's identity: z_sun, z_planet, z_ring, planets.
@@ -538,54 +680,65 @@ impl Memo {
     pub fn new(d: &Design) -> Self {
         let p = &d.planetary;
         let objective = p.search_objective;
-        let slots = slots(d, p.planets..=p.planets_max);
-        let n = slots.len();
-        let ordered = slots.first().is_some_and(|s| score_before_build(objective, s).is_some());
-        let (pending, order) = if ordered {
-            // Each set's key once (the hunting-tooth score takes two gcds). The enumeration
-            // index breaks every tie, so the order is total: the heap pops the one order a
-            // stable sort gives.
-            let keys: Vec<std::cmp::Reverse<OrderKey>> = slots
-                .iter()
-                .enumerate()
-                .map(|(i, s)| {
-                    let err = q(s.ratio_error_pct.abs());
-                    // The ratio-error objective's score is |ratio error| itself.
-                    let score = match objective {
-                        SearchObjective::RatioError => err,
-                        _ => q(score_before_build(objective, s).unwrap_or(0.0)),
-                    };
-                    std::cmp::Reverse(OrderKey::new(score, err, i))
-                })
-                .collect();
-            (std::collections::BinaryHeap::from(keys), Vec::with_capacity(16))
-        } else {
-            (std::collections::BinaryHeap::new(), (0..n).map(|i| (i, (0.0, 0.0))).collect())
+        let planets = p.planets..=p.planets_max;
+        let runs = if objective == SearchObjective::RatioError { Runs::of(d, planets.clone()) } else { None };
+        let (pending, order, count) = match runs {
+            Some((runs, count)) => (Pending::Runs(runs), Vec::with_capacity(16), count),
+            None => {
+                let slots = slots(d, planets);
+                let n = slots.len();
+                let ordered = slots.first().is_some_and(|s| score_before_build(objective, s).is_some());
+                if ordered {
+                    // Each set's key once (the hunting-tooth score takes two gcds). The
+                    // enumeration index breaks every tie, so the order is total: the heap pops
+                    // the one order a stable sort gives.
+                    let keys: Vec<std::cmp::Reverse<OrderKey>> = slots
+                        .iter()
+                        .enumerate()
+                        .map(|(i, s)| {
+                            let err = q(s.ratio_error_pct.abs());
+                            let score = q(score_before_build(objective, s).unwrap_or(0.0));
+                            std::cmp::Reverse(OrderKey::new(score, err, i))
+                        })
+                        .collect();
+                    let heap = std::collections::BinaryHeap::from(keys);
+                    (Pending::Sets { slots, heap }, Vec::with_capacity(16), n)
+                } else {
+                    let order = slots.iter().enumerate().map(|(i, s)| (i, *s, (0.0, 0.0))).collect();
+                    (Pending::Sets { slots, heap: std::collections::BinaryHeap::new() }, order, n)
+                }
+            }
         };
         let smallest_module_mm = match (p.normal_module_mm, p.ring_diameter_target) {
             (Some(m), _) => m,
             (None, Some(_)) => 0.0,
             (None, None) => sizing::series(p.module_series).first().map_or(0.0, |s| s.0),
         };
-        Memo { slots, pending, order, evaluated: vec![Eval::Unknown; n], smallest_module_mm, last: None }
+        Memo { pending, count, order, evaluated: vec![Eval::Unknown; count], smallest_module_mm, last: None }
     }
 
     /// How many sets the search holds.
     pub fn len(&self) -> usize {
-        self.slots.len()
+        self.count
     }
 
     /// Whether the search holds no set.
     pub fn is_empty(&self) -> bool {
-        self.slots.is_empty()
+        self.count == 0
     }
 
-    /// The `k`-th set in ranking order (enumeration index and group), ranked from the heap as
-    /// far as needed; None past the last.
-    fn ranked(&mut self, k: usize) -> Option<(usize, (f64, f64))> {
+    /// The `k`-th set in ranking order (enumeration index, set and group), ranked as far as
+    /// needed; None past the last.
+    fn ranked(&mut self, k: usize) -> Option<(usize, Slot, (f64, f64))> {
         while self.order.len() <= k {
-            let std::cmp::Reverse(key) = self.pending.pop()?;
-            self.order.push((key.2, key.group()));
+            let (seq, slot, key) = match &mut self.pending {
+                Pending::Sets { slots, heap } => {
+                    let std::cmp::Reverse(key) = heap.pop()?;
+                    (key.2, slots[key.2], key)
+                }
+                Pending::Runs(runs) => runs.pop()?,
+            };
+            self.order.push((seq, slot, key.group()));
         }
         Some(self.order[k])
     }
@@ -620,29 +773,29 @@ impl Memo {
         // Feasible sets whose bound shows they miss a minimum safety: rated whole only if no set
         // passes (they rank after every one that does).
         let mut weak: Vec<usize> = Vec::new();
-        let mut members: Vec<usize> = Vec::new();
-        while let Some((_, group)) = self.ranked(k) {
+        let mut members: Vec<(usize, Slot)> = Vec::new();
+        while let Some((_, _, group)) = self.ranked(k) {
             // The group's feasible sets, each evaluated when first needed. Without an objective
             // scored before the build every set is in one group.
             members.clear();
-            while let Some((seq, g)) = self.ranked(k) {
+            while let Some((seq, slot, g)) = self.ranked(k) {
                 if g != group {
                     break;
                 }
                 k += 1;
                 if matches!(self.evaluated[seq], Eval::Unknown) {
-                    let (e, built) = evaluation(d, self.slots[seq], sun, self.smallest_module_mm, &mut key);
+                    let (e, built) = evaluation(d, slot, sun, self.smallest_module_mm, &mut key);
                     used += usize::from(built);
                     self.evaluated[seq] = e;
                 }
                 if matches!(&self.evaluated[seq], Eval::Done(c) if c.feasible) {
-                    members.push(seq);
+                    members.push((seq, slot));
                 }
             }
-            if let Some(at) = members.iter().position(|s| Some(set_id(&self.slots[*s])) == last) {
+            if let Some(at) = members.iter().position(|(_, s)| Some(set_id(s)) == last) {
                 members[..=at].rotate_right(1);
             }
-            for &seq in &members {
+            for &(seq, slot) in &members {
                 let Eval::Done(base) = &self.evaluated[seq] else { continue };
                 let (Some(gate), Some(g)) = (gate, base.gear_set.as_ref()) else {
                     // Nothing to rate it by: its key is known.
@@ -657,7 +810,7 @@ impl Memo {
                 // Then at its neighbour (the other mesh at that point); first at the part that
                 // last decided.
                 // The set chosen last is rated whole at once: it is likely the best again.
-                let first = best.is_none() && Some(set_id(&self.slots[seq])) == last;
+                let first = best.is_none() && Some(set_id(&slot)) == last;
                 let part = best.as_ref().and_then(|b| b.2).or(hint).filter(|_| bounded && !first);
                 let parts = part.map_or([None; 3], |p| {
                     let d = decider.filter(|q| *q == p || *q == p ^ 1).unwrap_or(p);
@@ -1458,18 +1611,38 @@ mod tests {
         // what a search without them chooses, to the bit.
         let base = study();
         let sun = sun();
-        for objective in [SearchObjective::RatioError, SearchObjective::HuntingTooth] {
+        // The ratio-error objective merges runs walked from the target (`Runs`): targets whose
+        // band holds a ratio exactly (6.0 = 1 + 75/15), wide and narrow bands, several planets.
+        let cases = [
+            (SearchObjective::RatioError, 5.3, 1.0, 3, 3),
+            (SearchObjective::RatioError, 6.0, 2.0, 3, 5),
+            (SearchObjective::RatioError, 4.1234, 0.3, 3, 3),
+            (SearchObjective::RatioError, 7.77, 5.0, 2, 4),
+            (SearchObjective::HuntingTooth, 5.3, 1.0, 3, 3),
+        ];
+        for (objective, target, tol, planets, planets_max) in cases {
             let mut d = base.clone();
             d.planetary.search_objective = objective;
-            d.planetary.target_ratio = 5.3;
+            d.planetary.target_ratio = target;
+            d.planetary.ratio_tolerance_pct = tol;
+            (d.planetary.planets, d.planetary.planets_max) = (planets, planets_max);
             let mut m = Memo::new(&d);
+            assert_eq!(matches!(m.pending, Pending::Runs(_)), objective == SearchObjective::RatioError);
             let s = slots(&d, d.planetary.planets..=d.planetary.planets_max);
+            assert!(s.len() > 20, "{target}");
+            assert_eq!(m.len(), s.len(), "{target}");
             let mut sorted: Vec<usize> = (0..s.len()).collect();
             let key =
                 |i: usize| (q(score_before_build(objective, &s[i]).unwrap_or(0.0)), q(s[i].ratio_error_pct.abs()));
             sorted.sort_by(|a, b| key(*a).0.total_cmp(&key(*b).0).then(key(*a).1.total_cmp(&key(*b).1)));
-            let popped: Vec<usize> = (0..s.len()).map(|k| m.ranked(k).unwrap().0).collect();
-            assert_eq!(popped, sorted, "{objective:?}");
+            let popped: Vec<(usize, Slot, (f64, f64))> = (0..s.len()).map(|k| m.ranked(k).unwrap()).collect();
+            assert_eq!(popped.iter().map(|p| p.0).collect::<Vec<_>>(), sorted, "{objective:?} {target}");
+            for (seq, slot, group) in popped {
+                let want = &s[seq];
+                assert_eq!((slot.teeth, slot.planets), (want.teeth, want.planets), "{target}");
+                assert_eq!(slot.ratio_error_pct.to_bits(), want.ratio_error_pct.to_bits(), "{target}");
+                assert_eq!([group.0.to_bits(), group.1.to_bits()], [key(seq).0.to_bits(), key(seq).1.to_bits()]);
+            }
             assert!(m.ranked(s.len()).is_none());
         }
         let (mut built_warm, mut built_fresh) = (0, 0);
