@@ -552,7 +552,7 @@ impl Runs {
                     runs.push(run);
                 }
                 let (d_lo, d_hi) = (lo - zs, hi - zs);
-                base += (hi - lo + 1) as usize + ((d_hi + 1) / 2 - d_lo / 2) as usize;
+                base += (hi - lo + 1) as usize + (d_hi.div_ceil(2) - d_lo / 2) as usize;
             }
         }
         let heads = runs.iter().enumerate().map(|(r, run)| std::cmp::Reverse((run.head(i).2, r))).collect();
