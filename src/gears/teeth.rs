@@ -457,7 +457,8 @@ enum Pending {
 /// [`Pending::Sets`]).
 #[derive(Debug, Clone)]
 struct Runs {
-    runs: Vec<Run>,
+    /// Each run with its next set, enumeration index and key.
+    runs: Vec<(Run, (Slot, usize, OrderKey))>,
     /// The next key of each run not walked to its end, with the run's index.
     heads: std::collections::BinaryHeap<std::cmp::Reverse<(OrderKey, usize)>>,
     target: f64,
@@ -527,7 +528,8 @@ impl Runs {
             return None;
         }
         let err = |zs: u32, zr: u32| ((1.0 + f64::from(zr) / f64::from(zs)) / i - 1.0) * 100.0;
-        let mut runs = Vec::new();
+        let suns = p.max_sun_teeth.saturating_sub(p.min_sun_teeth) as usize + 1;
+        let mut runs = Vec::with_capacity(2 * suns * planets.clone().count());
         let mut base = 0usize;
         for n in planets {
             for zs in p.min_sun_teeth..=p.max_sun_teeth {
@@ -546,26 +548,28 @@ impl Runs {
                 }
                 let run = Run { planets: n, sun: zs, base, lo, next: a, last: hi, down: false, second: false };
                 if a > lo {
-                    runs.push(Run { next: a - 1, last: lo, down: true, ..run });
+                    let down = Run { next: a - 1, last: lo, down: true, ..run };
+                    runs.push((down, down.head(i)));
                 }
                 if a <= hi {
-                    runs.push(run);
+                    runs.push((run, run.head(i)));
                 }
                 let (d_lo, d_hi) = (lo - zs, hi - zs);
                 base += (hi - lo + 1) as usize + (d_hi.div_ceil(2) - d_lo / 2) as usize;
             }
         }
-        let heads = runs.iter().enumerate().map(|(r, run)| std::cmp::Reverse((run.head(i).2, r))).collect();
+        let heads = runs.iter().enumerate().map(|(r, (_, head))| std::cmp::Reverse((head.2, r))).collect();
         Some((Runs { runs, heads, target: i }, base))
     }
 
     /// The next set in ranking order: its enumeration index, the set and its key.
     fn pop(&mut self) -> Option<(usize, Slot, OrderKey)> {
         let std::cmp::Reverse((_, r)) = self.heads.pop()?;
-        let run = &mut self.runs[r];
-        let (slot, seq, key) = run.head(self.target);
+        let (run, head) = &mut self.runs[r];
+        let (slot, seq, key) = *head;
         if run.advance() {
-            self.heads.push(std::cmp::Reverse((run.head(self.target).2, r)));
+            *head = run.head(self.target);
+            self.heads.push(std::cmp::Reverse((head.2, r)));
         }
         Some((seq, slot, key))
     }
