@@ -125,6 +125,12 @@ pub fn sun_load(couplings: &[CaseCoupling]) -> SunLoad {
 pub const CASES_READ: &[&str] =
     &["vehicle", "propulsion_motor", "steering_motor", "coupling", "model", "load_cases", "planetary"];
 
+/// The part of [`CASES_READ`] that R0 and the load cases alone are computed from
+/// (`vehicle::steering::load_cases` and `r0_m`: the couplings read the rest): a sweep of the
+/// ratio re-reads `planetary`, which moves the couplings but not the load cases. The same test
+/// checks it section by section.
+pub const LOAD_CASES_READ: &[&str] = &["vehicle", "propulsion_motor", "model", "load_cases"];
+
 /// The tooth-count search of `coupler-design teeth`: load cases and coupling give the sun load,
 /// then every candidate is sized and judged.
 pub fn teeth_search(design: &Design) -> GearStage {
@@ -309,16 +315,16 @@ pub(crate) fn analyse_staged(
 /// = "file"): R0, the load cases, their couplings and the device torques. A sweep that re-reads
 /// none of those sections has the base design's in every variant (the rule `whatif::audit`
 /// takes their verdict by, tested section by section), so a worker hands each variant the
-/// last one's instead of computing them again (issue 14).
+/// last one's instead of computing them again (issue 14); one that re-reads none of
+/// [`LOAD_CASES_READ`] hands on R0 and the load cases.
 pub(crate) struct Cases {
     /// R0 of Eq. (7).
     pub r0_m: Option<f64>,
     /// The load cases.
     pub load_cases: Vec<LoadCase>,
-    /// Their couplings.
-    pub couplings: Vec<CaseCoupling>,
-    /// The device torques.
-    pub devices: Devices,
+    /// Their couplings and the device torques; None when only R0 and the load cases are kept
+    /// (a sweep that re-reads a section of [`CASES_READ`] but none of [`LOAD_CASES_READ`]).
+    pub coupled: Option<(Vec<CaseCoupling>, Devices)>,
 }
 
 impl Cases {
@@ -327,9 +333,13 @@ impl Cases {
         Cases {
             r0_m: a.r0_m,
             load_cases: std::mem::take(&mut a.load_cases),
-            couplings: std::mem::take(&mut a.couplings),
-            devices: a.devices.clone(),
+            coupled: Some((std::mem::take(&mut a.couplings), a.devices.clone())),
         }
+    }
+
+    /// R0 and the load cases alone: the couplings and device torques are computed again.
+    pub(crate) fn uncoupled(self) -> Cases {
+        Cases { coupled: None, ..self }
     }
 }
 
@@ -468,7 +478,7 @@ fn analyse_with(
     kept: Option<Cases>,
     stage: impl FnOnce(&Design, &[CaseCoupling]) -> (GearStage, Option<rating::planetary::StageRating>),
 ) -> Analysis {
-    let Cases { r0_m, load_cases, couplings, devices } = match kept.filter(|_| extra.is_empty()) {
+    let Cases { r0_m, load_cases, coupled } = match kept.filter(|_| extra.is_empty()) {
         Some(k) => k,
         None => {
             let mut load_cases = steering::load_cases(&design);
@@ -476,11 +486,14 @@ fn analyse_with(
                 design.load_cases.push(spec);
                 load_cases.push(case);
             }
-            let couplings = coupling::couple(&design, &load_cases);
-            let devices = coupling::devices(&couplings);
-            Cases { r0_m: steering::r0_m(&design), load_cases, couplings, devices }
+            Cases { r0_m: steering::r0_m(&design), load_cases, coupled: None }
         }
     };
+    let (couplings, devices) = coupled.unwrap_or_else(|| {
+        let couplings = coupling::couple(&design, &load_cases);
+        let devices = coupling::devices(&couplings);
+        (couplings, devices)
+    });
     let mut notes: Vec<Note> = check::info_notes(&design.notes).collect();
     notes.extend(drive_ratio_warning(&design));
     let mut checks = Vec::new();

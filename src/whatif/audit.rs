@@ -74,6 +74,9 @@ pub(super) struct Rule {
     /// Whether the load cases, R0, couplings and device torques are the base design's in every
     /// variant (no section of [`crate::CASES_READ`] re-read, load cases from the file).
     pub cases_constant: bool,
+    /// Whether R0 and the load cases are (no section of [`crate::LOAD_CASES_READ`] re-read,
+    /// load cases from the file).
+    pub load_cases_constant: bool,
 }
 
 impl Rule {
@@ -81,7 +84,8 @@ impl Rule {
     pub fn new(base: &Design, reread: design::partial::Reread) -> Rule {
         let from_file = base.load_cases_from == design::LoadCasesFrom::File;
         let cases_constant = from_file && !reread.any(crate::CASES_READ);
-        Rule { base_finite: from_file && walk_is_finite(base), cases_constant, reread }
+        let load_cases_constant = from_file && !reread.any(crate::LOAD_CASES_READ);
+        Rule { base_finite: from_file && walk_is_finite(base), cases_constant, load_cases_constant, reread }
     }
 }
 
@@ -91,6 +95,8 @@ pub(super) struct Known {
     /// The verdict of the first variant's load cases, R0, couplings and device torques, when
     /// [`Rule::cases_constant`].
     cases: Option<bool>,
+    /// The verdict of its R0 and load cases, when [`Rule::load_cases_constant`].
+    load_cases: Option<bool>,
 }
 
 /// The audit's first walk over variant `a` (see the module's text): true when every number is
@@ -118,11 +124,19 @@ pub(super) fn first_walk(rule: &Rule, known: &mut Known, a: &Analysis, sets: Opt
         return walk_is_finite(a);
     }
     let design_ok = rule.base_finite && design::partial::reread_is_finite(design, &rule.reread);
-    let cases = || r0_m.is_finite() && load_cases.is_finite() && couplings.is_finite() && devices.is_finite();
+    let loads = || r0_m.is_finite() && load_cases.is_finite();
+    let coupled = || couplings.is_finite() && devices.is_finite();
     let cases_ok = match (rule.cases_constant, known.cases) {
         (true, Some(v)) => v,
-        (true, None) => *known.cases.insert(cases()),
-        (false, _) => cases(),
+        (true, None) => *known.cases.insert(loads() && coupled()),
+        (false, _) => {
+            let loads_ok = match (rule.load_cases_constant, known.load_cases) {
+                (true, Some(v)) => v,
+                (true, None) => *known.load_cases.insert(loads()),
+                (false, _) => loads(),
+            };
+            loads_ok && coupled()
+        }
     };
     design_ok
         && cases_ok
@@ -464,6 +478,11 @@ mod tests {
         (table, d, dir)
     }
 
+    /// What a sweep that re-reads none of LOAD_CASES_READ takes from the last variant.
+    fn loads_json(a: &Analysis) -> String {
+        serde_json::to_string(&(&a.r0_m, &a.load_cases)).unwrap()
+    }
+
     /// What the sweep's audit takes once for a sweep that re-reads none of CASES_READ.
     fn cases_json(a: &Analysis) -> String {
         serde_json::to_string(&(&a.r0_m, &a.load_cases, &a.couplings, &a.devices)).unwrap()
@@ -475,7 +494,8 @@ mod tests {
         // CASES_READ, the load cases, R0, couplings and device torques are the base design's
         // to the byte; where it does, the change is seen (so the comparison can fail).
         let (table, base, dir) = read("ngw-study.toml");
-        let before = cases_json(&crate::analyse(base));
+        let a = crate::analyse(base);
+        let (before, loads_before) = (cases_json(&a), loads_json(&a));
         let edits: &[(&str, &str, toml::Value)] = &[
             ("design", "name", toml::Value::String("renamed".into())),
             ("vehicle", "mass_kg", toml::Value::Float(2300.0)),
@@ -509,11 +529,18 @@ mod tests {
                 s.as_table_mut().unwrap().insert(key.to_string(), value.clone());
             }
             let d = design::from_table("ngw-study.toml", &t, &dir).unwrap_or_else(|e| panic!("{section}.{key}: {e}"));
-            let after = cases_json(&crate::analyse(d));
+            let a = crate::analyse(d);
+            let (after, loads_after) = (cases_json(&a), loads_json(&a));
             if Reread::of(&[section]).any(crate::CASES_READ) {
                 assert!(after != before, "{section}: the edit changes nothing the test can see");
             } else {
                 assert!(after == before, "{section}.{key} changes the load cases or couplings");
+            }
+            // R0 and the load cases alone, against their part of the list.
+            if Reread::of(&[section]).any(crate::LOAD_CASES_READ) {
+                assert!(loads_after != loads_before, "{section}: the edit changes no load case");
+            } else {
+                assert!(loads_after == loads_before, "{section}.{key} changes R0 or the load cases");
             }
             seen.insert(*section);
         }
@@ -617,6 +644,19 @@ mod tests {
             assert!(!first_walk(&vehicle, &mut Known::default(), &b, None), "{path}");
             assert_eq!(named(&b).as_deref(), Some(path));
         }
+        // A ratio sweep: the load cases' verdict of the first variant stands in, the couplings
+        // are walked in each.
+        let ratio = Rule::new(&base, Reread::of(&["planetary"]));
+        assert!(ratio.load_cases_constant && !ratio.cases_constant);
+        let mut known = Known::default();
+        assert!(first_walk(&ratio, &mut known, &a, None));
+        let mut c = a.clone();
+        c.load_cases[0].yaw_inertia_moment_nm = f64::NAN;
+        assert!(!first_walk(&ratio, &mut Known::default(), &c, None));
+        assert!(first_walk(&ratio, &mut known, &c, None), "the first variant's verdict stands in");
+        let mut c = a.clone();
+        c.couplings[1].outer.sun_torque_nm = f64::NAN;
+        assert!(!first_walk(&ratio, &mut known, &c, None), "the couplings are walked");
         // A section the variant took from the base: the base's verdict.
         let mut b = a.clone();
         b.design.vehicle.mass_kg = f64::NAN;

@@ -845,8 +845,13 @@ impl<'a> Plan<'a> {
         // not moved out of the closure); `outcome` writes its reason with `format!`, the same
         // text quiet or not.
         // The last variant's load cases, couplings and device torques, when the sweep re-reads
-        // none of the sections they are computed from (`audit::Rule::cases_constant`).
-        let cases = scratch.cases.take().filter(|_| self.rule.cases_constant);
+        // none of the sections they are computed from (`audit::Rule::cases_constant`); its R0
+        // and load cases alone when it re-reads none of theirs (`load_cases_constant`).
+        let cases = match (self.rule.cases_constant, self.rule.load_cases_constant) {
+            (true, _) => scratch.cases.take(),
+            (false, true) => scratch.cases.take().map(crate::Cases::uncoupled),
+            (false, false) => None,
+        };
         crate::with_quiet(|| {
             let mut a = crate::analyse_staged_from(d, cases, |d, couplings| {
                 let key = (search, crate::sun_load(couplings).torque_nm.to_bits());
@@ -865,7 +870,7 @@ impl<'a> Plan<'a> {
             // The design is kept for the next variant: no stage changes a design whose load
             // cases come from the file (the simulation's add load cases to it).
             if a.design.load_cases_from == design::LoadCasesFrom::File {
-                if self.rule.cases_constant {
+                if self.rule.load_cases_constant {
                     scratch.cases = Some(crate::Cases::of(&mut a));
                 }
                 scratch.design = Some(a.design);
@@ -1035,8 +1040,10 @@ impl<'a> Plan<'a> {
 struct Scratch {
     table: Option<toml::Table>,
     design: Option<Design>,
-    /// The last variant's load cases, couplings and device torques, kept when the sweep's
-    /// rule says every variant has the base design's (`audit::Rule::cases_constant`).
+    /// The last variant's R0, load cases, couplings and device torques, kept when the sweep's
+    /// rule says every variant has the base design's load cases
+    /// (`audit::Rule::load_cases_constant`); the couplings are handed on only when it says so
+    /// of them too (`cases_constant`).
     cases: Option<crate::Cases>,
 }
 
@@ -1401,7 +1408,7 @@ mod tests {
             crate::rating::reuse::within(|| {
                 for &i in order {
                     let kept = plan.run_variant(i, &mut memos, &mut known, &mut scratch);
-                    assert_eq!(scratch.cases.is_some(), plan.rule.cases_constant);
+                    assert_eq!(scratch.cases.is_some(), plan.rule.load_cases_constant);
                     let alone = plan.run_variant(i, &mut Memos::default(), &mut known, &mut Scratch::default());
                     assert_eq!(serde_json::to_string(&kept).unwrap(), serde_json::to_string(&alone).unwrap());
                 }
@@ -1417,6 +1424,16 @@ mod tests {
         let wrong = crate::analyse_staged_from(d1.clone(), Some(crate::Cases::of(&mut a0)), fresh_stage);
         assert_ne!(json(&wrong), json(&analyse(d1)));
         same_outcomes(&plan, &[0, 1, 0]);
+        // A ratio sweep moves the couplings but not the load cases: R0 and the load cases are
+        // handed on, the couplings computed again.
+        let plan = study_plan(&base, &dir, &["planetary.target_ratio=5.2..5.6:0.2"]);
+        assert!(plan.rule.load_cases_constant && !plan.rule.cases_constant);
+        let (d0, d1) = (plan.design(0).2.unwrap(), plan.design(2).2.unwrap());
+        let mut a0 = analyse(d0);
+        let cases = crate::Cases::of(&mut a0).uncoupled();
+        let on_kept = crate::analyse_staged_from(d1.clone(), Some(cases), fresh_stage);
+        assert_eq!(json(&on_kept), json(&analyse(d1)));
+        same_outcomes(&plan, &[0, 1, 2, 1]);
     }
 
     #[test]
