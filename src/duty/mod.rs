@@ -457,8 +457,8 @@ impl ReadyBin<'_> {
 /// rounding at the curves' exponents of 5 and more), those inside summed as before: the
 /// result is the bisection's own, bit for bit, from 6 sums instead of 47 (the mean over the
 /// nine Miner sums of designs/ngw-study.toml; 15 over the test's 3000 random spectra).
-/// Where it can, the bracket is found first on logarithms ([`log_bracket`]: Newton's steps
-/// with one `exp` a bin, 3.7 of them a sum on the study) and only checked by two exact sums;
+/// Where it can, the bracket is found first on logarithms ([`log_bracket`]: Halley's steps
+/// with one `exp` a bin) and only checked by two exact sums;
 /// the exact Newton above runs where that check fails or the steps do not settle.
 pub fn equivalent_safety(bins: &[BinLoad]) -> Option<f64> {
     equivalent_safety_with(bins, &bin_preps(bins))
@@ -516,8 +516,8 @@ impl<'a> LogBin<'a> {
 }
 
 impl LogBin<'_> {
-    /// U and d U / d ln S at S = exp(`u`) (`s`), as [`ReadyBin::damage`] finds them but for the
-    /// rounding.
+    /// U at S = exp(`u`) (`s`), as [`ReadyBin::damage`] finds it but for the rounding, and the
+    /// exponent of S it is a power of there (d ln U / d ln S).
     fn damage(&self, s: f64, u: f64) -> (f64, f64) {
         let r = self.ready;
         let (b, c) = (r.bin, &r.bin.curve);
@@ -537,13 +537,13 @@ impl LogBin<'_> {
                 return (b.cycles, 0.0);
             }
             let x = (self.ln_cycles - ln_n).exp();
-            (x, x * self.k_limited)
+            (x, self.k_limited)
         } else if r.prep.beyond_slope <= 0.0 || sigma <= c.sigma_far_mpa {
             (0.0, 0.0)
         } else {
             let ln_n = self.ln_plateau_end + self.k_beyond * (self.ln_ratio - u);
             let x = (self.ln_cycles - ln_n).exp();
-            (x, x * self.k_beyond)
+            (x, self.k_beyond)
         }
     }
 
@@ -574,8 +574,8 @@ const LOG_STEPS: usize = 8;
 
 /// The bracket [a, b] of the equivalent safety, b/a − 1 of about 10^-14, found by Newton's
 /// method on the bins' damage on logarithms ([`LogBin`]: ln D(u) = 0 in u = ln S, from where
-/// the most damaging bin alone reaches U = 1, until a step is below 10^-8, after which the
-/// next would be below 10^-15) and checked by two exact sums, D(a) ≤ 1 < D(b). None when the
+/// the most damaging bin alone reaches U = 1, Halley's steps until one is below 10^-6, after
+/// which the next would be below 10^-16) and checked by two exact sums, D(a) ≤ 1 < D(b). None when the
 /// steps do not settle (D's pieces can make them cycle), the root is not strictly inside the
 /// bisection's range or the check fails (the logarithms' rounding put the root outside, a NaN,
 /// a step of D at a flat endurance limit): the caller then finds it on exact sums. Two exact
@@ -599,14 +599,26 @@ fn log_bracket(ready: &[ReadyBin]) -> Option<(f64, f64)> {
     let mut settled = false;
     for _ in 0..LOG_STEPS {
         let s = u.exp();
-        let (d, dd) = logs.iter().map(|l| l.damage(s, u)).fold((0.0, 0.0), |(d, dd), (x, dx)| (d + x, dd + dx));
+        // D and its first two derivatives in u (each U_i is a power of S on its piece).
+        let (d, d1, d2) = logs
+            .iter()
+            .map(|l| l.damage(s, u))
+            .fold((0.0, 0.0, 0.0), |(d, d1, d2), (x, k)| (d + x, d1 + x * k, d2 + x * k * k));
         if d <= 1.0 {
             lo = u;
         } else {
             hi = u;
         }
-        let newton = if d > 0.0 && dd > 0.0 { u - d.ln() * d / dd } else { f64::NAN };
-        if (newton - u).abs() < 1e-8 {
+        // Halley's step on f = ln D (cubic convergence; Newton's where every bin shares its
+        // exponent, f'' = 0, and then onto the root at once).
+        let newton = if d > 0.0 && d1 > 0.0 {
+            let (f, f1) = (d.ln(), d1 / d);
+            let f2 = d2 / d - f1 * f1;
+            u - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2)
+        } else {
+            f64::NAN
+        };
+        if (newton - u).abs() < 1e-6 {
             (u, settled) = (newton, true);
             break;
         }

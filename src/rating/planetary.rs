@@ -391,6 +391,12 @@ fn rate_with(
                     stage_id,
                     &loads,
                     || rate_prepared(meshes, &loads, r.planetary_k_v),
+                    // A kept rating of these loads at other cycles rated again at these (as
+                    // from a memo: the stage number holds the meshes and the K_v rule).
+                    |pr| {
+                        let sun_planet = meshes[0].rate_at_cycles(&pr[0], loads[0].load_cycles)?;
+                        Some([sun_planet, meshes[1].rate_at_cycles(&pr[1], loads[1].load_cycles)?])
+                    },
                     read,
                 ),
             }
@@ -922,6 +928,7 @@ mod tests {
         let fresh_base = rate_of(&base);
         let fresh: Vec<String> = others.iter().map(|(_, x, _)| rate_of(x)).collect();
         let hits = || crate::rating::reuse::POINT_HITS.with(|n| n.get());
+        let again = || crate::rating::reuse::AGAIN_HITS.with(|n| n.get());
         crate::rating::reuse::within(|| {
             crate::rating::reuse::clear();
             assert!(rate_of(&base) == fresh_base);
@@ -934,8 +941,15 @@ mod tests {
             assert!(points >= 12, "{points} load points taken");
             for ((what, x, some), want) in others.iter().zip(&fresh) {
                 assert!(*want != fresh_base, "{what} changes the rating");
-                let h = hits();
+                let (h, a) = (hits(), again());
                 assert!(rate_of(x) == *want, "{what}");
+                // The life's points are rated again from the first design's at other cycles
+                // (the cycles are the one load they differ in); another K_A, torque, mesh or
+                // K_v rule is another key, and its points are rated again only from a point of
+                // its own rating with the same loads (two cases of one torque and speed).
+                if *what == "the life" {
+                    assert!(again() - a >= 4, "{what}: {} rated again at other cycles", again() - a);
+                }
                 // Not every point is taken (the life leaves the peaks' zero cycles alone, so
                 // those points are; a load case's torque moves its own point only).
                 let (taken, rated) = (hits() - h, rate_kept(&x.0, g, &x.1).1.points.len());

@@ -559,6 +559,19 @@ thread_local! {
     static POINTS: RefCell<BitsMap<(u64, LoadBits), [super::PairRating; 2]>> = RefCell::new(BitsMap::default());
     /// Load points rated once and not kept.
     static POINTS_SEEN: RefCell<BitsMap<(u64, LoadBits), ()>> = RefCell::new(BitsMap::default());
+    /// A pair rating of recent load points at some cycles, by their stage's number and their
+    /// loads' bits less the cycles: rated again at other cycles by the caller (a sweep of the
+    /// life moves every point's cycles and nothing else of it).
+    static POINTS_AT_OTHER_CYCLES: RefCell<BitsMap<(u64, ForceBits), [super::PairRating; 2]>> =
+        RefCell::new(BitsMap::default());
+}
+
+/// A load point's loads as bits without their cycles (the force, the speed and K_A of both
+/// meshes).
+type ForceBits = [[u64; 3]; 2];
+
+fn force_bits(loads: &[super::PairLoad; 2]) -> ForceBits {
+    loads.map(|l| [l.f_t_n.to_bits(), l.n1_rpm.to_bits(), l.k_a.to_bits()])
 }
 
 /// The number under which a stage's load points are kept in a sweep: the same for every stage
@@ -589,10 +602,15 @@ pub(crate) fn stage_meshes(inputs: &[super::PairInput; 2], k_v: crate::design::P
 /// cycles included. A point is kept when it comes a second time: in a sweep of the life every
 /// point's cycles change and nothing is kept; in a ratio sweep the load points a neighbouring
 /// ratio did not move are taken.
+///
+/// A point not kept at its cycles is rated by `again` from a rating of the same stage number
+/// and loads at other cycles when one is kept (`again` returns None when it cannot rate that
+/// one again), else by `compute`, and the rating kept for other cycles.
 pub(crate) fn stage_point<R>(
     stage: Option<u64>,
     loads: &[super::PairLoad; 2],
     compute: impl FnOnce() -> [super::PairRating; 2],
+    again: impl FnOnce(&[super::PairRating; 2]) -> Option<[super::PairRating; 2]>,
     read: impl FnOnce(&[super::PairRating; 2]) -> R,
 ) -> R {
     let Some(id) = stage.filter(|_| on()) else { return read(&compute()) };
@@ -615,7 +633,25 @@ pub(crate) fn stage_point<R>(
         s.insert(key, ());
         false
     });
-    let v = compute();
+    let forces = (id, force_bits(loads));
+    let prior = POINTS_AT_OTHER_CYCLES.with_borrow(|s| s.get(&forces).and_then(again));
+    let v = match prior {
+        Some(v) => {
+            #[cfg(test)]
+            AGAIN_HITS.with(|n| n.set(n.get() + 1));
+            v
+        }
+        None => {
+            let v = compute();
+            POINTS_AT_OTHER_CYCLES.with_borrow_mut(|s| {
+                if s.len() >= POINTS_KEPT {
+                    s.clear();
+                }
+                s.insert(forces, v.clone());
+            });
+            v
+        }
+    };
     if !seen {
         return read(&v);
     }
@@ -631,6 +667,8 @@ pub(crate) fn stage_point<R>(
 thread_local! {
     /// How many load points were taken from the store (for tests).
     pub(crate) static POINT_HITS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+    /// How many load points were rated again from a kept rating at other cycles (for tests).
+    pub(crate) static AGAIN_HITS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
 }
 
 /// The inputs of a scuffing result kept on this thread (for tests that need a real mesh).
@@ -648,6 +686,7 @@ pub fn clear() {
     Recent::clear(&STAGE_MESHES);
     POINTS.with_borrow_mut(|s| s.clear());
     POINTS_SEEN.with_borrow_mut(|s| s.clear());
+    POINTS_AT_OTHER_CYCLES.with_borrow_mut(|s| s.clear());
     Recent::clear(&EFFICIENCY);
     EFFICIENCY_SEEN.with_borrow_mut(|s| s.clear());
 }
