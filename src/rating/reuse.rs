@@ -564,7 +564,14 @@ thread_local! {
     /// life moves every point's cycles and nothing else of it).
     static POINTS_AT_OTHER_CYCLES: RefCell<BitsMap<(u64, ForceBits), [super::PairRating; 2]>> =
         RefCell::new(BitsMap::default());
+    /// Loads less the cycles rated once and not kept for other cycles.
+    static FORCES_SEEN: RefCell<BitsMap<(u64, ForceBits), ()>> = RefCell::new(BitsMap::default());
 }
+
+/// How many load points a thread keeps for other cycles (and remembers as seen) before it
+/// forgets them all: a stage rating has a few dozen points, and a sweep of the life rates the
+/// same ones each variant.
+const FORCES_KEPT: usize = 64;
 
 /// A load point's loads as bits without their cycles (the force, the speed and K_A of both
 /// meshes).
@@ -605,7 +612,8 @@ pub(crate) fn stage_meshes(inputs: &[super::PairInput; 2], k_v: crate::design::P
 ///
 /// A point not kept at its cycles is rated by `again` from a rating of the same stage number
 /// and loads at other cycles when one is kept (`again` returns None when it cannot rate that
-/// one again), else by `compute`, and the rating kept for other cycles.
+/// one again), else by `compute`, and the rating kept for other cycles the second time its
+/// loads less the cycles come.
 pub(crate) fn stage_point<R>(
     stage: Option<u64>,
     loads: &[super::PairLoad; 2],
@@ -643,12 +651,26 @@ pub(crate) fn stage_point<R>(
         }
         None => {
             let v = compute();
-            POINTS_AT_OTHER_CYCLES.with_borrow_mut(|s| {
-                if s.len() >= POINTS_KEPT {
+            // Kept the second time its loads come (a ratio sweep moves the loads of the point
+            // it moves at all, and copies nothing).
+            let again = FORCES_SEEN.with_borrow_mut(|s| {
+                if s.remove(&forces).is_some() {
+                    return true;
+                }
+                if s.len() >= FORCES_KEPT {
                     s.clear();
                 }
-                s.insert(forces, v.clone());
+                s.insert(forces, ());
+                false
             });
+            if again {
+                POINTS_AT_OTHER_CYCLES.with_borrow_mut(|s| {
+                    if s.len() >= FORCES_KEPT {
+                        s.clear();
+                    }
+                    s.insert(forces, v.clone());
+                });
+            }
             v
         }
     };
@@ -687,6 +709,7 @@ pub fn clear() {
     POINTS.with_borrow_mut(|s| s.clear());
     POINTS_SEEN.with_borrow_mut(|s| s.clear());
     POINTS_AT_OTHER_CYCLES.with_borrow_mut(|s| s.clear());
+    FORCES_SEEN.with_borrow_mut(|s| s.clear());
     Recent::clear(&EFFICIENCY);
     EFFICIENCY_SEEN.with_borrow_mut(|s| s.clear());
 }
