@@ -466,6 +466,8 @@ pub fn equivalent_safety(bins: &[BinLoad]) -> Option<f64> {
 
 /// The bins ready for their sums, each with its [`BinPrep`].
 fn ready_bins<'a>(bins: &'a [BinLoad], preps: &'a [BinPrep]) -> Vec<ReadyBin<'a>> {
+    // One prep a bin: a shorter list would drop bins from every sum (review-17 F2).
+    debug_assert_eq!(bins.len(), preps.len(), "one BinPrep a bin");
     bins.iter().zip(preps).map(|(b, p)| ReadyBin { bin: b, prep: p }).collect()
 }
 
@@ -575,10 +577,14 @@ const LOG_STEPS: usize = 8;
 /// The bracket [a, b] of the equivalent safety, b/a − 1 of about 10^-14, found by Newton's
 /// method on the bins' damage on logarithms ([`LogBin`]: ln D(u) = 0 in u = ln S, from where
 /// the most damaging bin alone reaches U = 1, Halley's steps until one is below 10^-6, after
-/// which the next would be below 10^-16) and checked by two exact sums, D(a) ≤ 1 < D(b). None when the
-/// steps do not settle (D's pieces can make them cycle), the root is not strictly inside the
-/// bisection's range or the check fails (the logarithms' rounding put the root outside, a NaN,
-/// a step of D at a flat endurance limit): the caller then finds it on exact sums. Two exact
+/// which the next would be below 10^-16 on a smooth piece) and checked by two exact sums,
+/// D(a) ≤ 1 < D(b). Near a step of D or a change of piece the settled point can be much
+/// farther off (about 10^-12, or on the wrong side of a step: the steps can settle on the
+/// piece above a step whose own root lies below it, review-17 F1); the check is what makes the
+/// bracket sound. None when the steps do not settle (D's pieces can make them cycle), the root
+/// is not strictly inside the bisection's range or the check fails (the logarithms' rounding
+/// put the root outside, a NaN, a step of D at a flat endurance limit or at the knee): the
+/// caller then finds it on exact sums. Two exact
 /// sums and a few rounds of one `exp` a bin instead of about six sums of a `pow` a bin
 /// (issue 14).
 fn log_bracket(ready: &[ReadyBin]) -> Option<(f64, f64)> {
@@ -631,19 +637,22 @@ fn log_bracket(ready: &[ReadyBin]) -> Option<(f64, f64)> {
     let root = u.exp();
     let (a, b) = (root * (1.0 - LOG_ROOT_WIDTH), root * (1.0 + LOG_ROOT_WIDTH));
     if !(settled && a > S_LO_END && b < S_HI_END) {
+        #[cfg(test)]
+        LOG_BRACKETS.with(|n| n.set([n.get()[0], n.get()[1], n.get()[2] + 1]));
         return None;
     }
     let d = |s: f64| damage_and_slope(ready, s).0;
     let found = d(a) <= 1.0 && d(b) > 1.0;
     #[cfg(test)]
-    LOG_BRACKETS.with(|n| n.set([n.get()[0] + usize::from(found), n.get()[1] + 1]));
+    LOG_BRACKETS.with(|n| n.set([n.get()[0] + usize::from(found), n.get()[1] + usize::from(!found), n.get()[2]]));
     found.then_some((a, b))
 }
 
 #[cfg(test)]
 thread_local! {
-    /// How many brackets on logarithms held, of how many checked (for the tests).
-    static LOG_BRACKETS: std::cell::Cell<[usize; 2]> = const { std::cell::Cell::new([0, 0]) };
+    /// How many brackets on logarithms held their check, failed it, and were not checked (the
+    /// steps did not settle, or settled outside the bisection's range), for the tests.
+    static LOG_BRACKETS: std::cell::Cell<[usize; 3]> = const { std::cell::Cell::new([0, 0, 0]) };
 }
 
 /// The lower end of [`equivalent_safety`]'s bisection on S.
@@ -1220,8 +1229,11 @@ mod tests {
         // Spectra of 1 to 12 bins over every kind of curve: flat or descending beyond the knee,
         // the static limb flat or extended, the limited-pitting curve with its plateau;
         // stresses from far below the endurance limit to above the static strength, cycles
-        // from none to 10^11 (a fixed linear congruential sequence, so the cases are the same
-        // on every run).
+        // from none to 10^11, and one bin in ten just above its curve's knee or plateau end,
+        // N·(1 + 10^-(6..12)), where D has a step or a change of piece next to the root
+        // (review-17 F1: there the steps on logarithms can settle on the wrong piece and the
+        // check must send the case to the exact sums). A fixed linear congruential sequence, so
+        // the cases are the same on every run.
         let mut state = 0x2545_f491_4f6c_dd1du64;
         let mut uniform = || {
             state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
@@ -1246,7 +1258,15 @@ mod tests {
                 .map(|k| {
                     let curve = curves[(case + k * (case % 2)) % curves.len()];
                     let stress = curve.sigma_knee_mpa * 10f64.powf(-1.5 + 2.0 * uniform());
-                    let cycles = if uniform() < 0.1 { 0.0 } else { 10f64.powf(11.0 * uniform()) };
+                    let pick = uniform();
+                    let cycles = if pick < 0.1 {
+                        0.0
+                    } else if pick < 0.2 {
+                        let edge = if uniform() < 0.5 { curve.n_knee } else { curve.n_plateau_end };
+                        edge * (1.0 + 10f64.powf(-6.0 - 6.0 * uniform()))
+                    } else {
+                        10f64.powf(11.0 * uniform())
+                    };
                     bin(stress, cycles, curve)
                 })
                 .collect();
@@ -1263,12 +1283,41 @@ mod tests {
         }
         // Most cases have a safety strictly inside the bisection's range.
         assert!(some > 2000, "{some}");
-        // Most of those were found on logarithms, each checked by two exact sums and every
-        // check held (1870 of the 3000; the rest have their root at a step of D, a flat
-        // endurance limit or static limb that Newton's steps on logarithms do not settle on,
-        // or no root inside the range, and are found on exact sums).
-        let [held, tried] = LOG_BRACKETS.with(|n| n.get());
-        assert!(held == tried && held > 1800, "{held} of {tried}");
+        // Each of the three paths was taken: most safeties were found on logarithms and held
+        // their check; some settled on the wrong side of a step of D and failed it (the exact
+        // sums then found them, the same bits as the bisection above); the rest did not settle
+        // (a root at a step the steps cycle around, or none inside the range).
+        let [held, failed, unsettled] = LOG_BRACKETS.with(|n| n.get());
+        assert!(held > 1500 && failed > 0 && unsettled > 0, "held {held}, failed {failed}, unsettled {unsettled}");
+    }
+
+    #[test]
+    fn a_bracket_on_logarithms_that_fails_its_check_falls_back_to_the_exact_sums() {
+        // Review-17 F1's cases (found with a port of these sums, confirmed by the exact sums
+        // here): lives a hair above the knee, where D jumps from 0 to about 1 at σ_knee. The
+        // steps on logarithms settle on the piece above the step, whose root lies below it,
+        // where D is 0, so the two exact sums refuse the bracket; the result must still be the
+        // plain bisection's, bit for bit.
+        let cases = [
+            // One bin on the limited-pitting curve, flat beyond 10^9, at N_knee·(1 + 2.3·10^-11).
+            vec![bin(1935.3736801597138, 10000000.000231441, limited_pitting_points(BeyondEndurance::Flat, 1000.0))],
+            // Two bins on the case-hardened curve flat beyond its knee at 5·10^7.
+            vec![
+                bin(1374.8588382586493, 50000001.39859478, eh_contact(BeyondEndurance::Flat)),
+                bin(1027.0999360827702, 50000000.04022696, eh_contact(BeyondEndurance::Flat)),
+            ],
+        ];
+        for (i, bins) in cases.iter().enumerate() {
+            let preps = bin_preps(bins);
+            let ready = ready_bins(bins, &preps);
+            let [_, failed_before, _] = LOG_BRACKETS.with(|n| n.get());
+            assert_eq!(log_bracket(&ready), None, "case {i}: the bracket on logarithms is refused");
+            let [_, failed_after, _] = LOG_BRACKETS.with(|n| n.get());
+            assert_eq!(failed_after, failed_before + 1, "case {i}: refused by its check, not unsettled");
+            let (new, old) = (equivalent_safety(bins), bisection(bins));
+            assert!(old.is_some_and(|s| s > 1e-6 && s < 1e6), "case {i}: a root inside the range");
+            assert_eq!(new.map(f64::to_bits), old.map(f64::to_bits), "case {i}: {new:?} against {old:?}");
+        }
     }
 
     #[test]

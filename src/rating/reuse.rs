@@ -39,8 +39,11 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
     }
 
     /// The result for `key` from `store` when reuse is on and it was computed before, else
-    /// `compute()` (kept when reuse is on).
-    pub fn get_or(store: &'static LocalKey<RefCell<Recent<K, V>>>, key: K, compute: impl FnOnce() -> V) -> V {
+    /// `compute()` (kept when reuse is on). Only the store's own tests call it now (every
+    /// store of the pipeline takes [`Recent::get_or_by`] or a store of its own): it was made
+    /// public to keep the dead-code lint quiet, and is a test helper instead (review-16 F4).
+    #[cfg(test)]
+    fn get_or(store: &'static LocalKey<RefCell<Recent<K, V>>>, key: K, compute: impl FnOnce() -> V) -> V {
         if !on() {
             return compute();
         }

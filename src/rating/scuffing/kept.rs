@@ -29,28 +29,101 @@ type Key = (ScuffingMesh, Settings, bool);
 
 /// A fingerprint of `key`: equal keys have equal fingerprints (the bits of their numbers: only
 /// +0 and −0 are equal numbers of other bits, and they merely miss). It decides only where a
-/// result is looked for, never whether it is taken.
+/// result is looked for, never whether it is taken. It reads every field of the key (the
+/// destructuring is exhaustive, so a field added to the mesh or the settings must be added
+/// here): a fingerprint of part of the key gave two inputs that differ only in the rest the
+/// same slot of the index, so that a sweep alternating between them (`--vary
+/// scuffing.fzg_load_stage=10,12` beside a ratio) evicted one with the other and computed
+/// both again each variant (review-16 F1).
 fn fingerprint((m, s, quiet): &Key) -> u64 {
-    let words = [
-        m.f_t_n.to_bits(),
-        m.v_m_s.to_bits(),
-        m.teeth[0].to_bits(),
-        m.teeth[1].to_bits(),
-        m.center_distance_mm.to_bits(),
-        m.alpha_wt.to_bits(),
-        m.k[0].to_bits(),
-        m.k[1].to_bits(),
-        m.k[2].to_bits(),
-        m.k[3].to_bits(),
-        m.k[4].to_bits(),
-        m.face_width_mm.to_bits(),
-        m.e_r_mpa.to_bits(),
-        m.ra_um.to_bits(),
-        s.lubricant.nu40_mm2_s.to_bits(),
-        s.lubricant.oil_temperature_c.to_bits(),
-        u64::from(*quiet) | (u64::from(m.pinion_drives) << 1) | (u64::from(m.pinion_meshes) << 2),
+    let ScuffingMesh {
+        mesh,
+        teeth,
+        alpha_t,
+        alpha_wt,
+        beta,
+        beta_b,
+        center_distance_mm,
+        base_diameters_mm,
+        tip_diameters_mm,
+        face_width_mm,
+        eps_beta,
+        v_m_s,
+        f_t_n,
+        k,
+        c_gamma_alpha,
+        tip_relief_um,
+        e_r_mpa,
+        b_m,
+        ra_um,
+        rz_um,
+        pinion_drives,
+        pinion_meshes,
+    } = *m;
+    let Settings { edition, lubricant, x_s, x_w, x_w_rel, min_safety_flash, min_safety_integral } = *s;
+    let super::Lubricant {
+        nu40_mm2_s,
+        nu100_mm2_s,
+        density_15c_kg_m3,
+        oil_temperature_c,
+        fzg_load_stage,
+        base_factor_x_l,
+    } = lubricant;
+    let mesh = match mesh {
+        crate::ids::RatedMesh::Pair => 0u64,
+        crate::ids::RatedMesh::Stage(crate::ids::MeshId::SunPlanet) => 1,
+        crate::ids::RatedMesh::Stage(crate::ids::MeshId::PlanetRing) => 2,
+    };
+    let flags = u64::from(*quiet)
+        | (u64::from(pinion_drives) << 1)
+        | (mesh << 2)
+        | ((edition as u64) << 4)
+        | (u64::from(fzg_load_stage) << 8)
+        | (u64::from(pinion_meshes) << 32);
+    let numbers = [
+        f_t_n,
+        v_m_s,
+        teeth[0],
+        teeth[1],
+        alpha_t,
+        alpha_wt,
+        beta,
+        beta_b,
+        center_distance_mm,
+        base_diameters_mm[0],
+        base_diameters_mm[1],
+        tip_diameters_mm[0],
+        tip_diameters_mm[1],
+        face_width_mm,
+        eps_beta,
+        k[0],
+        k[1],
+        k[2],
+        k[3],
+        k[4],
+        c_gamma_alpha,
+        tip_relief_um,
+        e_r_mpa,
+        b_m[0],
+        b_m[1],
+        ra_um,
+        rz_um,
+        nu40_mm2_s,
+        nu100_mm2_s,
+        density_15c_kg_m3,
+        oil_temperature_c,
+        base_factor_x_l,
+        x_s,
+        x_w,
+        x_w_rel,
+        min_safety_flash,
+        min_safety_integral,
     ];
-    words.into_iter().fold(0x243f_6a88_85a3_08d3, |h, w| (h.rotate_left(23) ^ w).wrapping_mul(0x9e37_79b9_7f4a_7c15))
+    numbers
+        .into_iter()
+        .map(f64::to_bits)
+        .chain(std::iter::once(flags))
+        .fold(0x243f_6a88_85a3_08d3, |h, w| (h.rotate_left(23) ^ w).wrapping_mul(0x9e37_79b9_7f4a_7c15))
 }
 
 /// A hasher that passes a fingerprint through (the index's keys are already mixed).
@@ -135,7 +208,8 @@ pub(crate) fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
     r
 }
 
-/// The inputs of a result kept on this thread, the oldest (for tests that need a real mesh).
+/// The inputs of the result in the ring's first slot (the oldest until the ring wraps), for
+/// tests that need a real mesh.
 #[cfg(test)]
 pub(crate) fn a_key() -> Option<(ScuffingMesh, Settings)> {
     STORE.with_borrow(|st| st.ring.first().map(|(_, (m, s, _), _)| (*m, *s)))
@@ -229,6 +303,15 @@ mod tests {
                 assert_eq!(&text(&rate(m, s)), fresh, "{what}: taken");
             }
             assert_eq!(len(), 1 + others.len());
+            // Each is still found by the index, not only kept in the ring: a fingerprint of
+            // part of the key gave inputs that differ in the rest one slot of the index, the
+            // later evicting the earlier (review-16 F1).
+            STORE.with_borrow(|st| {
+                for (what, m, s) in std::iter::once(&("the base", m, s)).chain(&others) {
+                    let key = (*m, *s, false);
+                    assert!(st.find(fingerprint(&key), &key).is_some(), "{what}: found by the index");
+                }
+            });
             // Quiet: no notes, and the same numbers; a quiet result is not taken by a run that
             // is not quiet.
             let quiet = crate::with_quiet(|| rate(&m, &s));
