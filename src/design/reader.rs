@@ -150,7 +150,7 @@ impl Reader {
             Some(t) => (t.iter().map(|(k, v)| (k.as_str(), v)).collect(), Vec::with_capacity(32)),
             None => (Vec::new(), Vec::new()),
         };
-        Section { reader: self, prefix, table, index, known: RefCell::new(known) }
+        Section { reader: self, prefix, table, index, found: std::cell::Cell::new(0), known: RefCell::new(known) }
     }
 }
 
@@ -186,6 +186,9 @@ pub struct Section<'r, 't> {
     /// sweep's variant re-reads its sections, and most keys asked for are short and absent;
     /// the map's ordered search compared every key's bytes).
     index: Vec<(&'t str, &'t Value)>,
+    /// Which of the first 64 entries of `index` a read found: `finish` passes them without
+    /// comparing their keys with every key asked for.
+    found: std::cell::Cell<u64>,
     known: RefCell<Vec<&'static str>>,
 }
 
@@ -220,7 +223,11 @@ impl<'r, 't> Section<'r, 't> {
     fn get(&self, key: &'static str) -> Option<&'t Value> {
         self.table?;
         self.known.borrow_mut().push(key);
-        self.index.iter().find(|(k, _)| *k == key).map(|(_, v)| *v)
+        let at = self.index.iter().position(|(k, _)| *k == key)?;
+        if at < 64 {
+            self.found.set(self.found.get() | 1 << at);
+        }
+        Some(self.index[at].1)
     }
 
     /// The raw value of `key`, for messages about cross-field problems.
@@ -497,10 +504,14 @@ impl<'r, 't> Section<'r, 't> {
 
     /// Reports every key of the section that no read asked for, with the nearest known key.
     pub(crate) fn finish(&self) {
-        let Some(table) = self.table else { return };
+        if self.table.is_none() {
+            return;
+        }
         let known = self.known.borrow();
-        for (k, v) in table {
-            if known.iter().any(|n| n == k) {
+        let found = self.found.get();
+        // `index` holds the table's entries in its order.
+        for (at, &(k, v)) in self.index.iter().enumerate() {
+            if (at < 64 && found & (1 << at) != 0) || known.iter().any(|n| *n == k) {
                 continue;
             }
             if k.is_empty() || k.contains('.') {
@@ -610,6 +621,24 @@ mod tests {
             ("v.f", Other),
         ];
         assert_eq!(got, want.map(|(k, kind)| (k.to_string(), kind)));
+    }
+
+    #[test]
+    fn finish_reports_the_keys_no_read_found_in_a_table_of_any_size() {
+        // The first 64 entries found are marked by a bit, the rest compared by name: an
+        // unknown key is reported on either side of the 64th entry, and a key read is not.
+        let text: String = (0..80).map(|i| format!("k{i:02} = {i}\n")).collect();
+        let t: Table = toml::from_str(&text).unwrap();
+        const ASKED: [&str; 4] = ["k03", "k63", "k64", "k79"];
+        let r = Reader::default();
+        let s = r.section("v", Some(&t));
+        for k in ASKED {
+            assert!(s.f64_opt(k, Range::ge(0.0)).is_some());
+        }
+        s.finish();
+        let unknown: Vec<String> = r.into_parts().0.into_iter().map(|p| p.key).collect();
+        let want: Vec<String> = (0..80).map(|i| format!("v.k{i:02}")).filter(|k| !ASKED.contains(&&k[2..])).collect();
+        assert_eq!(unknown, want);
     }
 
     #[test]
