@@ -511,7 +511,7 @@ impl<'r, 't> Section<'r, 't> {
         let found = self.found.get();
         // `index` holds the table's entries in its order.
         for (at, &(k, v)) in self.index.iter().enumerate() {
-            if (at < 64 && found & (1 << at) != 0) || known.iter().any(|n| *n == k) {
+            if (at < 64 && found & (1 << at) != 0) || known.contains(&k) {
                 continue;
             }
             if k.is_empty() || k.contains('.') {
