@@ -164,7 +164,7 @@ pub struct DeviceResult {
     /// Which entry of a sweep's device store this result is a copy of ([`give_back`]); not
     /// part of the output.
     #[serde(skip)]
-    pub lent: Lent,
+    pub(crate) lent: Lent,
 }
 
 // A reused device result is walked by the audit only when its verdict does not say finite
@@ -408,8 +408,6 @@ struct DeviceStore {
     entries: std::collections::VecDeque<(DeviceKey, DeviceResult, u64)>,
     /// Results given back, by entry number; only of entries still kept.
     back: Vec<DeviceResult>,
-    /// The next entry's number (from 1: 0 is "not lent").
-    next: u64,
     seen: crate::rating::reuse::SeenOnce,
 }
 
@@ -420,7 +418,6 @@ impl DeviceStore {
         DeviceStore {
             entries: std::collections::VecDeque::new(),
             back: Vec::new(),
-            next: 1,
             seen: crate::rating::reuse::SeenOnce::new(),
         }
     }
@@ -443,8 +440,7 @@ impl DeviceStore {
         {
             self.back.retain(|b| b.lent.0 != old);
         }
-        r.lent = Lent(self.next);
-        self.next += 1;
+        r.lent = Lent(NEXT_ENTRY.fetch_add(1, std::sync::atomic::Ordering::Relaxed));
         self.entries.push_back((key, r.clone(), r.lent.0));
         r
     }
@@ -462,7 +458,13 @@ impl DeviceStore {
 /// Which entry of the sweep's device store a result is a copy of (0: none); not part of the
 /// output.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Lent(u64);
+pub(crate) struct Lent(u64);
+
+/// The next entry's number, shared by every thread and never reset (from 1: 0 is "not lent"):
+/// a number per store and reset by `clear_reuse` let a result lent before a clear, or by
+/// another thread's store, be given back as the copy of another entry that drew the same
+/// number, and handed out for that entry's inputs (review-16 F2).
+static NEXT_ENTRY: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 thread_local! {
     static DEVICES: std::cell::RefCell<DeviceStore> = const { std::cell::RefCell::new(DeviceStore::new()) };
@@ -512,7 +514,7 @@ pub fn reused(spec: &crate::design::DeviceSpec, duty: Duty, paper: (f64, f64, f6
 /// Gives a sweep variant's device results back to this thread's store when done with them,
 /// unchanged: a result the store lent is moved out again for the next variant that asks for
 /// its inputs ([`DeviceStore`]); the rest are dropped.
-pub fn give_back(r: DeviceResults) {
+pub(crate) fn give_back(r: DeviceResults) {
     if !crate::rating::reuse::on() {
         return;
     }
@@ -837,6 +839,21 @@ mod tests {
             give_back(others(a.clone()));
             give_back(others(a));
             assert_eq!(back(), 1);
+            clear_reuse();
+            // A result lent before the store was cleared is not taken back as the copy of an
+            // entry made after: with entry numbers per store, reset by the clear, the wider
+            // spec's new entry drew the number the old result carries, and its inputs were
+            // then handed the other spec's result (review-16 F2).
+            get(spec);
+            let stale = get(spec);
+            assert_ne!(stale.lent, Lent::default(), "kept the second time, so lent");
+            clear_reuse();
+            for _ in 0..2 {
+                get(&wider);
+            }
+            give_back(others(stale));
+            assert_eq!(back(), 0, "a result of an entry no longer kept is dropped");
+            assert_eq!(json(&get(&wider)), fresh_wider);
             clear_reuse();
         });
         // Outside a sweep nothing is kept.

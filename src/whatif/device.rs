@@ -101,7 +101,10 @@ pub fn run(spec: SweepSpec) -> Result<Sweep, crate::error::Error> {
         acc.add(o, objective, keep.max(1));
     }
     let mut failures = acc.failures;
-    for f in &mut failures {
+    // An invalid variant's reason (its design unread, its results not finite) is final, as
+    // in the drivetrain's sweep: analysed again it read "every check passes" or another
+    // check's failure in place of "invalid results: ..." (review-18b F4).
+    for f in failures.iter_mut().filter(|f| !f.invalid) {
         if let (_, Ok(d)) = variant(f.index) {
             f.reason = outcome(f.index, Vec::new(), &analyse_device(d)).reason;
         }

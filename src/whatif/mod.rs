@@ -978,41 +978,56 @@ impl<'a> Plan<'a> {
     /// 26 M instructions of the ratio sweep, and the first 20 failures ran one after another
     /// on one thread: a quarter of a 2 001-variant sweep's time). Each reason is its own
     /// variant's, so the order of the work changes nothing.
-    fn full_reasons(&self, failures: &mut [Outcome]) {
+    /// A panic in one of these analyses is caught as a worker's is and returned with its
+    /// variant (review-16 F3: uncaught, it surfaced as the scope's bare "a scoped thread
+    /// panicked", without the variant or the message).
+    fn full_reasons(&self, failures: &mut [Outcome]) -> Vec<(usize, String)> {
         let todo: Vec<&mut Outcome> = failures.iter_mut().filter(|f| !f.invalid).collect();
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(todo.len());
+        let panics = std::sync::Mutex::new(Vec::new());
+        let reason = |f: &mut Outcome| {
+            let i = f.index;
+            if let Err(payload) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.full_reason(f))) {
+                panics
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner)
+                    .push((i, panic_text(payload.as_ref())));
+            }
+        };
         if threads <= 1 {
-            for f in todo {
-                self.full_reason(f);
-            }
-            return;
+            todo.into_iter().for_each(reason);
+        } else {
+            let work = std::sync::Mutex::new(todo);
+            std::thread::scope(|scope| {
+                for _ in 0..threads {
+                    scope.spawn(|| {
+                        loop {
+                            let next = work.lock().unwrap_or_else(std::sync::PoisonError::into_inner).pop();
+                            let Some(f) = next else { break };
+                            reason(f);
+                        }
+                    });
+                }
+            });
         }
-        let work = std::sync::Mutex::new(todo);
-        std::thread::scope(|scope| {
-            for _ in 0..threads {
-                scope.spawn(|| {
-                    loop {
-                        let next = work.lock().unwrap_or_else(std::sync::PoisonError::into_inner).pop();
-                        let Some(f) = next else { break };
-                        self.full_reason(f);
-                    }
-                });
-            }
-        });
+        panics.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner)
     }
 
     /// A failure's reason from its variant's full analysis (unchanged when it does not read).
     fn full_reason(&self, f: &mut Outcome) {
+        #[cfg(test)]
+        if tests::PANIC_IN_REASON.load(Ordering::Relaxed) == f.index + 1 {
+            panic!("injected by the test");
+        }
         if let (_, _, Ok(d)) = self.design(f.index) {
             f.reason = outcome(f.index, Vec::new(), &analyse(d)).reason;
         }
     }
 
-    /// The sweep from what the workers kept: the failures run again, not quiet, for their
-    /// reasons in full ([`Plan::full_reasons`]).
+    /// The sweep from what the workers kept, the failures' reasons already found in full
+    /// ([`Plan::full_reasons`]).
     fn finish(self, acc: Acc, start: Instant) -> Sweep {
-        let mut failures = acc.failures;
-        self.full_reasons(&mut failures);
+        let failures = acc.failures;
         let mut front = acc.front;
         front.sort_by(|a, b| a.mass().total_cmp(&b.mass()).then(a.index.cmp(&b.index)));
         Sweep {
@@ -1093,6 +1108,12 @@ pub fn run(spec: SweepSpec) -> Result<Sweep, crate::error::Error> {
     let (acc, lost_workers) = plan.run_parallel(progress, start);
     if lost_workers > 0 || !acc.panics.is_empty() {
         return Err(plan.void(acc.panics, lost_workers));
+    }
+    // The failures run again, not quiet, for their reasons in full.
+    let mut acc = acc;
+    let panics = plan.full_reasons(&mut acc.failures);
+    if !panics.is_empty() {
+        return Err(plan.void(panics, 0));
     }
     Ok(plan.finish(acc, start))
 }
@@ -1256,6 +1277,9 @@ mod tests {
     /// Variant number (1-based) that panics in a test run; 0 for none.
     pub(super) static PANIC_AT: AtomicUsize = AtomicUsize::new(0);
 
+    /// Variant number (1-based) whose full analysis for its failure's reason panics; 0 for none.
+    pub(super) static PANIC_IN_REASON: AtomicUsize = AtomicUsize::new(0);
+
     /// Held by the tests that run sweeps, so that none runs while another injects a panic.
     static SWEEPS: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
@@ -1287,6 +1311,41 @@ mod tests {
         );
         // Without the injected panic the same sweep runs all five.
         assert_eq!(run(spec(&base)).unwrap().total, 5);
+    }
+
+    #[test]
+    fn a_panic_in_a_failures_full_analysis_fails_the_sweep_naming_the_variant() {
+        // The failures are analysed again after the workers, on every core (Plan::full_reasons):
+        // a panic there is a bug like a worker's, and must void the sweep with the variant and
+        // the message, not surface as the thread scope's bare "a scoped thread panicked"
+        // (review-16 F3). At 100 °C the study's stage fails the flash safety (S_B < 2), so
+        // variant 2 is a failure whose reason is found again.
+        let _one = SWEEPS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(root.join("designs/ngw-study.toml")).unwrap();
+        let base = design::parse_toml("ngw-study.toml", &text).unwrap();
+        let spec = |base| SweepSpec {
+            path: "ngw-study.toml",
+            base,
+            dir: root.join("designs").leak(),
+            variations: vec![parse_variation("scuffing.oil_temperature_c=60,100").unwrap()],
+            objective: Objective::MinMass,
+            keep: 3,
+            max_variants: 100,
+            progress: false,
+            shard: None,
+        };
+        let clean = run(spec(&base)).unwrap();
+        assert_eq!(clean.failures.iter().map(|f| f.index).collect::<Vec<_>>(), [1], "100 °C fails");
+        PANIC_IN_REASON.store(2, Ordering::Relaxed);
+        let r = run(spec(&base));
+        PANIC_IN_REASON.store(0, Ordering::Relaxed);
+        let e = r.expect_err("a panic in a failure's reason fails the sweep").to_string();
+        assert!(
+            e.starts_with("ngw-study.toml: variant 2 (scuffing.oil_temperature_c = 100")
+                && e.contains("panicked: injected by the test; 1 of 2 variants panicked"),
+            "{e}"
+        );
     }
 
     #[test]
