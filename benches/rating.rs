@@ -10,7 +10,7 @@
 //! 20 000 ratings each, on one core. Cases: `full-override`, `full-plain`,
 //! `further-override`, `further-plain` (`cargo bench --bench rating -- further` runs these two),
 //! and `cycles-override`, `cycles-plain`: the further load case at a quarter of its cycles from
-//! its rating (`PreparedMesh::rate_at_cycles`, library API the pipeline does not call), beside
+//! its rating (`PreparedMesh::rate_at_cycles`, which a sweep's stage point store calls), beside
 //! `fewer-plain`, the same load case at those cycles rated afresh; `stage-fresh` and
 //! `stage-again`: the designs/ngw-study.toml stage at 1.5 times its hours, rated afresh and from
 //! its rating at its own hours (`planetary::rate_at_life`; the stage afresh here prepares its
@@ -82,7 +82,13 @@ fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let args: Vec<String> = std::env::args().skip(1).filter(|a| a != "--bench").collect();
     // `--calls N CASE`: only CASE, N times, for callgrind.
-    let calls = args.iter().position(|a| a == "--calls").map(|i| args[i + 1].parse::<usize>().unwrap());
+    let calls = args.iter().position(|a| a == "--calls").map(|i| match args.get(i + 1).map(|n| n.parse::<usize>()) {
+        Some(Ok(n)) => n,
+        _ => {
+            eprintln!("usage: rating --calls N CASE (N a count of ratings)");
+            std::process::exit(2)
+        }
+    });
     let only: Option<&str> =
         args.iter().rfind(|a| !a.starts_with('-') && a.parse::<usize>().is_err()).map(|s| s.as_str());
     // Under `--calls` only the case of that name (`full-plain` is part of `into-full-plain`).

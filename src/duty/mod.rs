@@ -571,7 +571,7 @@ impl LogBin<'_> {
 /// 10^-15 times p, below 1 on every curve).
 const LOG_ROOT_WIDTH: f64 = 6e-15;
 
-/// Newton steps on logarithms before [`log_bracket`] gives up (the exact Newton then runs).
+/// Halley's steps on logarithms before [`log_bracket`] gives up (the exact Newton then runs).
 const LOG_STEPS: usize = 8;
 
 /// The bracket [a, b] of the equivalent safety, b/a − 1 of about 10^-14, found by Newton's

@@ -524,7 +524,11 @@ impl Runs {
         let p = &d.planetary;
         let i = p.target_ratio;
         let tol = p.ratio_tolerance_pct / 100.0;
-        if !(i.is_finite() && i > 0.0 && tol.is_finite() && f64::from(p.max_sun_teeth) * i < 1e9) {
+        // Every ring count below 10^9 and every sun below 10^9 (so that `hi + 1` and `zs + 6`
+        // cannot overflow a u32, review-18b F1: a design built in code may give any tolerance;
+        // a file is held to a ratio of 20 and 20 %); else the caller sorts the whole list.
+        let widest = f64::from(p.max_sun_teeth) * i * (1.0 + tol.abs());
+        if !(i.is_finite() && i > 0.0 && tol.is_finite() && widest < 1e9 && p.max_sun_teeth < 1_000_000_000) {
             return None;
         }
         let err = |zs: u32, zr: u32| ((1.0 + f64::from(zr) / f64::from(zs)) / i - 1.0) * 100.0;

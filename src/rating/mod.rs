@@ -462,9 +462,9 @@ impl PreparedMesh {
     /// for bit (factors, stresses, notes and their order), without rating the load again. The
     /// cycles change only the life factors (Z_NT, Y_NT) and the limited-life interpolation of
     /// ISO 6336-2:2006 and ISO 6336-3:2006 clause 10, hence the permissible stresses and the
-    /// safeties; the stresses, the load factors and the mesh's notes are the prior's. Library
-    /// API: the pipeline does not call it (a sweep already reuses the prepared meshes, and
-    /// re-rating saved about 300 of a load case's 2 779 instructions: README "Speed").
+    /// safeties; the stresses, the load factors and the mesh's notes are the prior's. A sweep
+    /// calls it through the stage's point store (`reuse::stage_point`): a load point whose loads
+    /// an earlier variant rated at other cycles (a sweep of the life) is rated again here.
     /// `None` when `prior`'s record of its parts says it is not such a rating: not made by
     /// [`PreparedMesh::rate`], rated by `gear_pair::rate` with its gears exchanged, or with
     /// fewer notes than it was made with. A caller that reorders a rating's public `gears` or

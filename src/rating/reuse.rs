@@ -610,8 +610,8 @@ pub(crate) fn stage_meshes(inputs: &[super::PairInput; 2], k_v: crate::design::P
 /// read in place by `read`; in a sweep taken from an earlier rating of the same point: the
 /// same stage number ([`stage_meshes`]: the same meshes and K_v rule) and the same loads,
 /// cycles included. A point is kept when it comes a second time: in a sweep of the life every
-/// point's cycles change and nothing is kept; in a ratio sweep the load points a neighbouring
-/// ratio did not move are taken.
+/// point's cycles change and nothing is kept at its cycles (its rating for other cycles is,
+/// below); in a ratio sweep the load points a neighbouring ratio did not move are taken.
 ///
 /// A point not kept at its cycles is rated by `again` from a rating of the same stage number
 /// and loads at other cycles when one is kept (`again` returns None when it cannot rate that
