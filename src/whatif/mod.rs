@@ -1283,23 +1283,34 @@ mod tests {
     /// Held by the tests that run sweeps, so that none runs while another injects a panic.
     static SWEEPS: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-    #[test]
-    fn item3_a_panicking_variant_fails_the_sweep() {
-        let _one = SWEEPS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    /// designs/ngw-study.toml as a sweep's base table.
+    fn study_table() -> toml::Table {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
         let text = std::fs::read_to_string(root.join("designs/ngw-study.toml")).unwrap();
-        let base = design::parse_toml("ngw-study.toml", &text).unwrap();
-        let spec = |base| SweepSpec {
+        design::parse_toml("ngw-study.toml", &text).unwrap()
+    }
+
+    /// A small sweep of `base` (the study) over `vary`, keeping three, ranked by mass.
+    fn study_sweep<'a>(base: &'a toml::Table, vary: &str) -> SweepSpec<'a> {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        SweepSpec {
             path: "ngw-study.toml",
             base,
             dir: root.join("designs").leak(),
-            variations: vec![parse_variation("rating.life_h=1000,2000,3000,4000,5000").unwrap()],
+            variations: vec![parse_variation(vary).unwrap()],
             objective: Objective::MinMass,
             keep: 3,
             max_variants: 100,
             progress: false,
             shard: None,
-        };
+        }
+    }
+
+    #[test]
+    fn item3_a_panicking_variant_fails_the_sweep() {
+        let _one = SWEEPS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let base = study_table();
+        let spec = |base| study_sweep(base, "rating.life_h=1000,2000,3000,4000,5000");
         PANIC_AT.store(3, Ordering::Relaxed);
         let r = run(spec(&base));
         PANIC_AT.store(0, Ordering::Relaxed);
@@ -1321,20 +1332,8 @@ mod tests {
         // (review-16 F3). At 100 °C the study's stage fails the flash safety (S_B < 2), so
         // variant 2 is a failure whose reason is found again.
         let _one = SWEEPS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-        let text = std::fs::read_to_string(root.join("designs/ngw-study.toml")).unwrap();
-        let base = design::parse_toml("ngw-study.toml", &text).unwrap();
-        let spec = |base| SweepSpec {
-            path: "ngw-study.toml",
-            base,
-            dir: root.join("designs").leak(),
-            variations: vec![parse_variation("scuffing.oil_temperature_c=60,100").unwrap()],
-            objective: Objective::MinMass,
-            keep: 3,
-            max_variants: 100,
-            progress: false,
-            shard: None,
-        };
+        let base = study_table();
+        let spec = |base| study_sweep(base, "scuffing.oil_temperature_c=60,100");
         let clean = run(spec(&base)).unwrap();
         assert_eq!(clean.failures.iter().map(|f| f.index).collect::<Vec<_>>(), [1], "100 °C fails");
         PANIC_IN_REASON.store(2, Ordering::Relaxed);
