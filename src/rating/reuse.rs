@@ -747,6 +747,51 @@ mod tests {
     }
 
     #[test]
+    fn a_point_is_rated_again_only_from_a_rating_of_the_same_forces_speed_and_k_a() {
+        // The store of ratings for other cycles is keyed by the stage and each mesh's F_t, n_1
+        // and K_A (the loads less the cycles): a point that differs in any one of them is
+        // computed, not rated again from the kept rating (review-18a F5: a sweep test showed
+        // F_t and K_A, no variant there changes only a speed). Each rating is tagged by its
+        // pinion's S_H so that the test sees which closure made it.
+        use crate::rating::{PairLoad, PairRating};
+        let tagged = |tag: f64| {
+            let mut r = [PairRating::default(), PairRating::default()];
+            r[0].gears[0].s_h = tag;
+            r
+        };
+        let load = |f_t_n: f64, n1_rpm: f64, k_a: f64, cycles: f64| {
+            let l = PairLoad { f_t_n, n1_rpm, k_a, load_cycles: [cycles, cycles / 3.0] };
+            [l, PairLoad { f_t_n: 2.0 * f_t_n, ..l }]
+        };
+        let stage = Some(u64::MAX - 1);
+        let again_hits = || AGAIN_HITS.with(|n| n.get());
+        let point = |loads: &[PairLoad; 2], fresh: f64| {
+            stage_point(stage, loads, || tagged(fresh), |_| Some(tagged(-1.0)), |r| r[0].gears[0].s_h)
+        };
+        within(|| {
+            clear();
+            // The same forces at two cycle counts: the second keeps its rating for other cycles.
+            assert_eq!(point(&load(1000.0, 1500.0, 1.25, 1e6), 1.0), 1.0);
+            assert_eq!(point(&load(1000.0, 1500.0, 1.25, 2e6), 2.0), 2.0);
+            // Another F_t, n_1 or K_A at new cycles: computed.
+            for (what, loads) in [
+                ("F_t", load(1001.0, 1500.0, 1.25, 3e6)),
+                ("n_1", load(1000.0, 1501.0, 1.25, 3e6)),
+                ("K_A", load(1000.0, 1500.0, 1.3, 3e6)),
+            ] {
+                let before = again_hits();
+                assert_eq!(point(&loads, 3.0), 3.0, "{what}: computed");
+                assert_eq!(again_hits(), before, "{what}: not rated again from the kept rating");
+            }
+            // The same forces, speed and K_A at new cycles: rated again from the kept rating.
+            let before = again_hits();
+            assert_eq!(point(&load(1000.0, 1500.0, 1.25, 4e6), 4.0), -1.0);
+            assert_eq!(again_hits(), before + 1);
+            clear();
+        });
+    }
+
+    #[test]
     fn computes_outside_a_sweep_and_reuses_inside() {
         let calls = Cell::new(0);
         let f = |k: u32| {
