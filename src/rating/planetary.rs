@@ -958,6 +958,27 @@ mod tests {
             }
             crate::rating::reuse::clear();
         });
+        // The other K_v rule: a life variant's points rated again from a rating made under it
+        // (with K_v,own and the "larger of the meshes" note after the mesh's) are still the
+        // fresh rating's, bit for bit (review-18a F5: only the memo's test covered this rule).
+        let mut other_rule = base.clone();
+        other_rule.0.rating.planetary_k_v = match base.0.rating.planetary_k_v {
+            PlanetaryKv::PerMesh => PlanetaryKv::LargerOfMeshes,
+            PlanetaryKv::LargerOfMeshes => PlanetaryKv::PerMesh,
+        };
+        let mut longer = other_rule.clone();
+        longer.0.rating.life_h *= 1.5;
+        let (fresh_rule, fresh_longer) = (rate_of(&other_rule), rate_of(&longer));
+        assert!(fresh_rule != fresh_longer && fresh_rule != fresh_base);
+        crate::rating::reuse::within(|| {
+            crate::rating::reuse::clear();
+            assert!(rate_of(&other_rule) == fresh_rule);
+            assert!(rate_of(&other_rule) == fresh_rule);
+            let a = again();
+            assert!(rate_of(&longer) == fresh_longer, "the other rule's life variant, rated again");
+            assert!(again() - a >= 4, "{} points rated again at other cycles", again() - a);
+            crate::rating::reuse::clear();
+        });
     }
 
     #[test]
