@@ -754,6 +754,14 @@ mod tests {
     use super::*;
     use crate::rating::ResonanceRange;
 
+    /// The K_v rule a design does not use.
+    fn the_other_rule(rule: PlanetaryKv) -> PlanetaryKv {
+        match rule {
+            PlanetaryKv::PerMesh => PlanetaryKv::LargerOfMeshes,
+            PlanetaryKv::LargerOfMeshes => PlanetaryKv::PerMesh,
+        }
+    }
+
     fn res(n: f64) -> Resonance {
         let range = if n <= 0.85 {
             ResonanceRange::Subcritical
@@ -865,10 +873,7 @@ mod tests {
         e.rating.accuracy_grades[1] += 1;
         others.push(("accuracy grade", e));
         let mut e = a.design.clone();
-        e.rating.planetary_k_v = match e.rating.planetary_k_v {
-            PlanetaryKv::PerMesh => PlanetaryKv::LargerOfMeshes,
-            PlanetaryKv::LargerOfMeshes => PlanetaryKv::PerMesh,
-        };
+        e.rating.planetary_k_v = the_other_rule(e.rating.planetary_k_v);
         others.push(("K_v rule", e));
         for (what, mut e) in others {
             e.rating.life_h = 4500.0;
@@ -914,10 +919,7 @@ mod tests {
         x.0.rating.lubricant_viscosity_40c_mm2_s *= 1.5;
         others.push(("ν40", x, false));
         let mut x = base.clone();
-        x.0.rating.planetary_k_v = match x.0.rating.planetary_k_v {
-            PlanetaryKv::PerMesh => PlanetaryKv::LargerOfMeshes,
-            PlanetaryKv::LargerOfMeshes => PlanetaryKv::PerMesh,
-        };
+        x.0.rating.planetary_k_v = the_other_rule(x.0.rating.planetary_k_v);
         others.push(("the K_v rule", x, false));
         // One load case's outer sun torque: that point only is rated again.
         let mut x = base.clone();
@@ -962,10 +964,7 @@ mod tests {
         // (with K_v,own and the "larger of the meshes" note after the mesh's) are still the
         // fresh rating's, bit for bit (review-18a F5: only the memo's test covered this rule).
         let mut other_rule = base.clone();
-        other_rule.0.rating.planetary_k_v = match base.0.rating.planetary_k_v {
-            PlanetaryKv::PerMesh => PlanetaryKv::LargerOfMeshes,
-            PlanetaryKv::LargerOfMeshes => PlanetaryKv::PerMesh,
-        };
+        other_rule.0.rating.planetary_k_v = the_other_rule(base.0.rating.planetary_k_v);
         let mut longer = other_rule.clone();
         longer.0.rating.life_h *= 1.5;
         let (fresh_rule, fresh_longer) = (rate_of(&other_rule), rate_of(&longer));

@@ -606,6 +606,20 @@ pub(crate) fn stage_meshes(inputs: &[super::PairInput; 2], k_v: crate::design::P
     ))
 }
 
+/// Whether `key` was seen before (and then forgotten, so that it counts once), else noted
+/// among at most `capacity` keys (all forgotten at once when full): the "kept the second time"
+/// rule of the point stores, by exact key.
+fn seen_again<K: std::hash::Hash + Eq>(seen: &mut BitsMap<K, ()>, key: K, capacity: usize) -> bool {
+    if seen.remove(&key).is_some() {
+        return true;
+    }
+    if seen.len() >= capacity {
+        seen.clear();
+    }
+    seen.insert(key, ());
+    false
+}
+
 /// A stage's load point rated (`compute`: both meshes at `loads` by the stage's K_v rule) and
 /// read in place by `read`; in a sweep taken from an earlier rating of the same point: the
 /// same stage number ([`stage_meshes`]: the same meshes and K_v rule) and the same loads,
@@ -634,16 +648,7 @@ pub(crate) fn stage_point<R>(
         return r;
     }
     let Some(read) = read else { unreachable!("`read` is taken only on a hit") };
-    let seen = POINTS_SEEN.with_borrow_mut(|s| {
-        if s.remove(&key).is_some() {
-            return true;
-        }
-        if s.len() >= POINTS_KEPT {
-            s.clear();
-        }
-        s.insert(key, ());
-        false
-    });
+    let seen = POINTS_SEEN.with_borrow_mut(|s| seen_again(s, key, POINTS_KEPT));
     let forces = (id, force_bits(loads));
     let prior = POINTS_AT_OTHER_CYCLES.with_borrow(|s| s.get(&forces).and_then(again));
     let v = match prior {
@@ -656,16 +661,7 @@ pub(crate) fn stage_point<R>(
             let v = compute();
             // Kept the second time its loads come (a ratio sweep moves the loads of the point
             // it moves at all, and copies nothing).
-            let again = FORCES_SEEN.with_borrow_mut(|s| {
-                if s.remove(&forces).is_some() {
-                    return true;
-                }
-                if s.len() >= FORCES_KEPT {
-                    s.clear();
-                }
-                s.insert(forces, ());
-                false
-            });
+            let again = FORCES_SEEN.with_borrow_mut(|s| seen_again(s, forces, FORCES_KEPT));
             if again {
                 POINTS_AT_OTHER_CYCLES.with_borrow_mut(|s| {
                     if s.len() >= FORCES_KEPT {
