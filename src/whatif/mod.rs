@@ -974,10 +974,9 @@ impl<'a> Plan<'a> {
     }
 
     /// The failures' reasons in full: each failure that computed is analysed again, not
-    /// quiet, on every core (issue 14: a full analysis searches the tooth counts afresh, about
-    /// 26 M instructions of the ratio sweep, and the first 20 failures ran one after another
-    /// on one thread: a quarter of a 2 001-variant sweep's time). Each reason is its own
-    /// variant's, so the order of the work changes nothing.
+    /// quiet ([`reason_analysis`]), on every core (issue 14: the first 20 failures' full
+    /// analyses ran one after another on one thread, a quarter of a 2 001-variant sweep's
+    /// time). Each reason is its own variant's, so the order of the work changes nothing.
     /// A panic in one of these analyses is caught as a worker's is and returned with its
     /// variant (review-16 F3: uncaught, it surfaced as the scope's bare "a scoped thread
     /// panicked", without the variant or the message).
@@ -1013,14 +1012,15 @@ impl<'a> Plan<'a> {
         panics.into_inner().unwrap_or_else(std::sync::PoisonError::into_inner)
     }
 
-    /// A failure's reason from its variant's full analysis (unchanged when it does not read).
+    /// A failure's reason from its variant's analysis, not quiet (unchanged when it does not
+    /// read): [`reason_analysis`].
     fn full_reason(&self, f: &mut Outcome) {
         #[cfg(test)]
         if tests::PANIC_IN_REASON.load(Ordering::Relaxed) == f.index + 1 {
             panic!("injected by the test");
         }
         if let (_, _, Ok(d)) = self.design(f.index) {
-            f.reason = outcome(f.index, Vec::new(), &analyse(d)).reason;
+            f.reason = outcome(f.index, Vec::new(), &reason_analysis(d)).reason;
         }
     }
 
@@ -1045,6 +1045,20 @@ impl<'a> Plan<'a> {
             device_sweep: false,
         }
     }
+}
+
+/// The analysis of a failure for its reason: [`analyse`]'s, not quiet, with the tooth-count
+/// search of a sweep (`crate::select_teeth_memo` on a search of its own): the best set only,
+/// the one [`analyse`]'s search chooses, where that search rates every candidate and writes
+/// each one's texts (issue 14: about 26 M instructions a failure, 19 % of a 2 001-variant ratio
+/// sweep, where the reason reads only the checks). Its checks are [`analyse`]'s: they read the
+/// chosen set and, when no set meets every condition, the full search's text, which the
+/// best-only search then runs (`teeth::select_memo`, not quiet). Run outside a worker, so no
+/// result of another variant is reused.
+fn reason_analysis(d: Design) -> Analysis {
+    crate::analyse_staged(d, |d, couplings| {
+        crate::select_teeth_memo(d, couplings, &mut crate::gears::teeth::Memo::new(d))
+    })
 }
 
 /// What a worker keeps of its last variant's inputs (issue 14: a variant cloned the base's
@@ -1437,6 +1451,41 @@ mod tests {
             shard: None,
         })
         .unwrap()
+    }
+
+    #[test]
+    fn a_failure_s_reason_analysis_has_the_full_analysis_checks() {
+        // The failures' reasons come from an analysis with the best-only search
+        // (`reason_analysis`), not `analyse`'s full one: every check (name, verdict, detail)
+        // must be the full analysis's, for failures of each kind the bundled sweeps show: the
+        // resonance and the bending (ratio), no feasible set (4 planets at 6.3 to 6.35, where
+        // the full search's text is the reason), scuffing (FZG stage 8), a device (service
+        // factor 1.0), and passing variants beside them. With the reason analysis run quiet
+        // (its texts empty) this fails, tried.
+        let base = study_table();
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs");
+        let mut failed = std::collections::BTreeSet::new();
+        for vary in [
+            &["planetary.target_ratio=5.06..5.1:0.01"][..],
+            &["planetary.target_ratio=5.9..5.92:0.01"],
+            &["planetary.planets=4", "planetary.target_ratio=6.25..6.35:0.05"],
+            &["scuffing.fzg_load_stage=8", "planetary.target_ratio=5.5..5.6:0.1"],
+            &["clutch_1.service_factor=1.0..1.001:0.001"],
+        ] {
+            let plan = study_plan(&base, &dir, vary);
+            for i in 0..plan.count() {
+                let (_, _, d) = plan.design(i);
+                let d = d.unwrap();
+                let full = analyse(d.clone());
+                let fast = reason_analysis(d);
+                assert_eq!(fast.checks, full.checks, "{vary:?} variant {i}");
+                if let Some(c) = full.checks.iter().find(|c| !c.pass) {
+                    failed.insert(c.name.split(':').next().unwrap_or_default().to_string());
+                }
+            }
+        }
+        let kinds: Vec<&str> = failed.iter().map(String::as_str).collect();
+        assert_eq!(kinds, ["EM clutch 1", "bending", "gear set", "resonance", "scuffing, flash temperature"]);
     }
 
     #[test]
