@@ -100,6 +100,12 @@ impl Verdict {
         Verdict { finite: walk_is_finite(value) }
     }
 
+    /// The verdict `finite` of a value's [`Finite`]-style check made without serde (its
+    /// caller's word that the check reads every number the value serialises).
+    pub fn from_finite(finite: bool) -> Verdict {
+        Verdict { finite }
+    }
+
     /// Whether the value was audited and every number in it was finite.
     pub fn finite(self) -> bool {
         self.finite

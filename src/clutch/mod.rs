@@ -171,8 +171,186 @@ pub struct DeviceResult {
 // (outside a sweep, or when it held a NaN or an infinity when it was made).
 impl crate::finite::Finite for DeviceResult {
     fn is_finite(&self) -> bool {
-        self.audit.finite() || crate::finite::walk_is_finite(self)
+        self.audit.finite() || self.numbers_finite()
     }
+}
+
+impl DeviceResult {
+    /// Whether every number the result serialises is finite, without a walk through serde
+    /// (issue 14: the serde walk was 6–8 k instructions of a ratio variant, whose devices are
+    /// rated afresh). Every field of every part is named, so that a field added fails to
+    /// compile until it is checked or said to hold no number (u32 counts and texts hold none).
+    fn numbers_finite(&self) -> bool {
+        let DeviceResult {
+            device: _,
+            duty,
+            service_factor,
+            required_dynamic_nm,
+            required_static_nm,
+            design,
+            engagement,
+            catalogue_choice,
+            checks,
+            pass: _,
+            paper,
+            audit: _,
+            lent: _,
+        } = self;
+        let Duty {
+            static_torque_nm,
+            dynamic_torque_nm,
+            load_torque_nm,
+            slip_speed_rpm,
+            max_speed_rpm,
+            driven_inertia_kgm2,
+            basis: _,
+            governing_load_case: _,
+        } = duty;
+        let numbers = [
+            *static_torque_nm,
+            *dynamic_torque_nm,
+            *load_torque_nm,
+            *slip_speed_rpm,
+            *max_speed_rpm,
+            *driven_inertia_kgm2,
+            *service_factor,
+            *required_dynamic_nm,
+            *required_static_nm,
+            paper.0,
+            paper.1,
+            paper.2,
+        ];
+        numbers.iter().all(|v| v.is_finite())
+            && design.as_ref().is_none_or(pack_finite)
+            && engagement.as_ref().is_none_or(engagement_finite)
+            && catalogue_choice.as_ref().is_none_or(catalogue_finite)
+            && crate::finite::Finite::is_finite(checks)
+    }
+}
+
+/// Whether every number of a pack design is finite (see [`DeviceResult::numbers_finite`]).
+fn pack_finite(p: &PackDesign) -> bool {
+    let PackDesign {
+        outer_diameter_mm,
+        inner_diameter_mm,
+        friction_surfaces: _,
+        discs: _,
+        axial_force_n,
+        max_pressure_mpa,
+        mean_pressure_mpa,
+        sliding_speed_m_s,
+        pv_mpa_m_s,
+        dynamic_capacity_nm,
+        static_capacity_nm,
+        magnet_force_n,
+        armature_area_mm2,
+        envelope_diameter_mm,
+        envelope_length_mm,
+        envelope_basis: _,
+        fits_diameter: _,
+        outer_discs: _,
+        inner_discs: _,
+        arrangement: _,
+        pressure_model,
+        groove_allowance_pct,
+        net_face_area_mm2,
+        force_at_max_pressure_n,
+        capacity_at_max_pressure_nm,
+        alternatives,
+    } = p;
+    // A choice of two, no number.
+    let (PressureModel::UniformWear | PressureModel::UniformPressure) = pressure_model;
+    [
+        outer_diameter_mm,
+        inner_diameter_mm,
+        axial_force_n,
+        max_pressure_mpa,
+        mean_pressure_mpa,
+        sliding_speed_m_s,
+        pv_mpa_m_s,
+        dynamic_capacity_nm,
+        static_capacity_nm,
+        magnet_force_n,
+        armature_area_mm2,
+        envelope_diameter_mm,
+        envelope_length_mm,
+        groove_allowance_pct,
+        net_face_area_mm2,
+        force_at_max_pressure_n,
+        capacity_at_max_pressure_nm,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
+        && alternatives.iter().all(|a| {
+            let pack::Alternative {
+                surfaces: _,
+                outer_diameter_mm,
+                inner_diameter_mm,
+                feasible: _,
+                chosen: _,
+                reason: _,
+            } = a;
+            outer_diameter_mm.is_finite() && inner_diameter_mm.is_finite()
+        })
+}
+
+/// Whether every number of an engagement is finite (see [`DeviceResult::numbers_finite`]).
+fn engagement_finite(e: &engagement::Engagement) -> bool {
+    let engagement::Engagement {
+        slip_time_s,
+        energy_j,
+        temperature_rise_k,
+        peak_temperature_c,
+        energy_per_area_j_mm2,
+        slip_power_w,
+        permissible_slip_power_w,
+        mean_power_w,
+        permissible_power_w,
+        wear_life_engagements,
+        model: _,
+    } = e;
+    [
+        slip_time_s,
+        energy_j,
+        temperature_rise_k,
+        peak_temperature_c,
+        energy_per_area_j_mm2,
+        slip_power_w,
+        permissible_slip_power_w,
+        mean_power_w,
+        permissible_power_w,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
+        && wear_life_engagements.is_none_or(f64::is_finite)
+}
+
+/// Whether every number of a catalogue choice is finite (see [`DeviceResult::numbers_finite`]).
+fn catalogue_finite(c: &catalogue::CatalogueChoiceResult) -> bool {
+    let catalogue::CatalogueChoiceResult { source: _, size, smaller_failed: _, why: _ } = c;
+    let crate::standards::catalogues::CatalogueSize {
+        size: _,
+        dynamic_torque_nm,
+        static_torque_nm,
+        outer_diameter_mm,
+        length_mm,
+        max_speed_rpm,
+        inertia_kgm2,
+        energy_per_engagement_j,
+        energy_per_hour_j,
+    } = size;
+    [
+        dynamic_torque_nm,
+        static_torque_nm,
+        outer_diameter_mm,
+        length_mm,
+        max_speed_rpm,
+        inertia_kgm2,
+        energy_per_engagement_j,
+        energy_per_hour_j,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
 }
 
 /// Results for the three devices.
@@ -504,7 +682,7 @@ pub fn reused(spec: &crate::design::DeviceSpec, duty: Duty, paper: (f64, f64, f6
     let print = device_fingerprint(quiet, spec, &duty, paper_bits);
     let seen = DEVICES.with_borrow_mut(|s| s.seen.again(print));
     let mut r = rate(spec, duty.clone(), paper);
-    r.audit = crate::finite::Verdict::of(&r);
+    r.audit = crate::finite::Verdict::from_finite(r.numbers_finite());
     if !seen {
         return r;
     }
@@ -859,6 +1037,123 @@ mod tests {
         // Outside a sweep nothing is kept.
         give_back(devices);
         assert_eq!(back(), 0);
+    }
+
+    #[test]
+    fn a_device_result_s_own_finiteness_check_is_the_serde_walk_s() {
+        // numbers_finite replaces the audit's serde walk of a device result: on the bundled
+        // drivetrains' results both say finite, and with a NaN put in any one number that the
+        // result serialises both say not (each part present in some result: the pack, its
+        // alternatives, the engagement and its wear life, a catalogue choice).
+        type Poke = fn(&mut DeviceResult) -> bool;
+        let pokes: &[Poke] = &[
+            |r| std::mem::replace(&mut r.duty.static_torque_nm, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.duty.dynamic_torque_nm, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.duty.load_torque_nm, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.duty.slip_speed_rpm, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.duty.max_speed_rpm, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.duty.driven_inertia_kgm2, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.service_factor, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.required_dynamic_nm, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.required_static_nm, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.paper.0, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.paper.1, f64::NAN).is_finite(),
+            |r| std::mem::replace(&mut r.paper.2, f64::INFINITY).is_finite(),
+        ];
+        let pack: &[fn(&mut PackDesign) -> &mut f64] = &[
+            |p| &mut p.outer_diameter_mm,
+            |p| &mut p.inner_diameter_mm,
+            |p| &mut p.axial_force_n,
+            |p| &mut p.max_pressure_mpa,
+            |p| &mut p.mean_pressure_mpa,
+            |p| &mut p.sliding_speed_m_s,
+            |p| &mut p.pv_mpa_m_s,
+            |p| &mut p.dynamic_capacity_nm,
+            |p| &mut p.static_capacity_nm,
+            |p| &mut p.magnet_force_n,
+            |p| &mut p.armature_area_mm2,
+            |p| &mut p.envelope_diameter_mm,
+            |p| &mut p.envelope_length_mm,
+            |p| &mut p.groove_allowance_pct,
+            |p| &mut p.net_face_area_mm2,
+            |p| &mut p.force_at_max_pressure_n,
+            |p| &mut p.capacity_at_max_pressure_nm,
+            |p| &mut p.alternatives[0].outer_diameter_mm,
+            |p| &mut p.alternatives[0].inner_diameter_mm,
+        ];
+        let engagement: &[fn(&mut engagement::Engagement) -> &mut f64] = &[
+            |e| &mut e.slip_time_s,
+            |e| &mut e.energy_j,
+            |e| &mut e.temperature_rise_k,
+            |e| &mut e.peak_temperature_c,
+            |e| &mut e.energy_per_area_j_mm2,
+            |e| &mut e.slip_power_w,
+            |e| &mut e.permissible_slip_power_w,
+            |e| &mut e.mean_power_w,
+            |e| &mut e.permissible_power_w,
+        ];
+        let size: &[fn(&mut crate::standards::catalogues::CatalogueSize) -> &mut f64] = &[
+            |s| &mut s.dynamic_torque_nm,
+            |s| &mut s.static_torque_nm,
+            |s| &mut s.outer_diameter_mm,
+            |s| &mut s.length_mm,
+            |s| &mut s.max_speed_rpm,
+            |s| &mut s.inertia_kgm2,
+            |s| &mut s.energy_per_engagement_j,
+            |s| &mut s.energy_per_hour_j,
+        ];
+        let both = |r: &DeviceResult| (r.numbers_finite(), crate::finite::walk_is_finite(r));
+        let mut seen = [0usize; 5];
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs");
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_none_or(|e| e != "toml") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).unwrap();
+            let Ok(d) = crate::design::parse(path.to_str().unwrap(), &text) else { continue };
+            let results = crate::analyse(d).device_results;
+            for r in [results.clutch_1, results.clutch_2, results.brake_1] {
+                assert_eq!(both(&r), (true, true), "{}", path.display());
+                for poke in pokes {
+                    let mut bad = r.clone();
+                    assert!(poke(&mut bad));
+                    assert_eq!(both(&bad), (false, false));
+                }
+                if let Some(p) = &r.design {
+                    seen[0] += 1;
+                    seen[1] += usize::from(!p.alternatives.is_empty());
+                    for field in pack.iter().take(if p.alternatives.is_empty() { 17 } else { pack.len() }) {
+                        let mut bad = r.clone();
+                        *field(bad.design.as_mut().unwrap()) = f64::NAN;
+                        assert_eq!(both(&bad), (false, false));
+                    }
+                }
+                if let Some(e) = &r.engagement {
+                    seen[2] += 1;
+                    for field in engagement {
+                        let mut bad = r.clone();
+                        *field(bad.engagement.as_mut().unwrap()) = f64::NAN;
+                        assert_eq!(both(&bad), (false, false));
+                    }
+                    if e.wear_life_engagements.is_some() {
+                        seen[3] += 1;
+                        let mut bad = r.clone();
+                        bad.engagement.as_mut().unwrap().wear_life_engagements = Some(f64::INFINITY);
+                        assert_eq!(both(&bad), (false, false));
+                    }
+                }
+                if r.catalogue_choice.is_some() {
+                    seen[4] += 1;
+                    for field in size {
+                        let mut bad = r.clone();
+                        *field(&mut bad.catalogue_choice.as_mut().unwrap().size) = f64::NAN;
+                        assert_eq!(both(&bad), (false, false));
+                    }
+                }
+            }
+        }
+        assert!(seen.iter().all(|n| *n > 0), "{seen:?}");
     }
 
     #[test]
