@@ -494,8 +494,15 @@ fn analyse_with(
         let devices = coupling::devices(&couplings);
         (couplings, devices)
     });
-    let mut notes: Vec<Note> = check::info_notes(&design.notes).collect();
-    notes.extend(drive_ratio_warning(&design));
+    // A quiet run (a sweep's variant) keeps no note: the sweep reads its verdicts and numbers,
+    // and names the failures it reports from a run that is not quiet (issue 14: the notes'
+    // copies and K_γ's note, formatted, were about 5 k instructions of a variant).
+    let loud = !quiet();
+    let mut notes: Vec<Note> = Vec::new();
+    if loud {
+        notes.extend(check::info_notes(&design.notes));
+        notes.extend(drive_ratio_warning(&design));
+    }
     let mut checks = Vec::new();
     traction_checks(&couplings, &mut checks, &mut notes);
     let (gear_stage, rated) = stage(&design, &couplings);
@@ -522,22 +529,22 @@ fn analyse_with(
     let life = gear_set.map(|g| duty::stage::life(&design, g, &couplings, &device_results));
     if let Some(l) = &life {
         checks.extend(duty::checks(l));
-        notes.extend(check::info_notes(&l.notes));
+        notes.extend(check::info_notes(&l.notes).filter(|_| loud));
     }
     let drawings = gear_set.map(|g| stage_drawings(&design, g));
     if let Some(d) = &drawings {
         checks.extend(named_checks(gears::measurement::checks(d)));
-        notes.extend(check::info_notes(&d.notes));
+        notes.extend(check::info_notes(&d.notes).filter(|_| loud));
     }
     let rated_set = gear_set.filter(|_| rating.is_some());
     let scuffing = rating.as_ref().zip(rated_set).map(|(r, g)| stage_scuffing(&design, r, g));
     if let Some(s) = &scuffing {
         checks.extend(named_checks(rating::scuffing::checks(s)));
-        notes.extend(s.notes.iter().cloned());
+        notes.extend(s.notes.iter().filter(|_| loud).cloned());
     }
     let efficiency =
         rated_set.map(|g| rating::efficiency::drivetrain_cases(&design, g, &couplings)).unwrap_or_default();
-    if let Some(e) = efficiency.first() {
+    if let Some(e) = efficiency.first().filter(|_| loud) {
         notes.extend(crate::check::info_notes(&e.efficiency.notes));
     }
     Analysis {
@@ -559,10 +566,12 @@ fn analyse_with(
     }
 }
 
-/// Whether each load case's traction demand is met, and the coupling's notes.
+/// Whether each load case's traction demand is met, and the coupling's notes (none in a quiet
+/// run).
 fn traction_checks(couplings: &[CaseCoupling], checks: &mut Vec<Check>, notes: &mut Vec<Note>) {
+    let loud = !quiet();
     for c in couplings {
-        notes.extend(check::info_notes(&c.notes));
+        notes.extend(check::info_notes(&c.notes).filter(|_| loud));
         let detail = if c.met() {
             detail!("met; outer coupling {}, inner {}", c.outer.mode.as_str(), c.inner.mode.as_str())
         } else {
@@ -578,7 +587,8 @@ fn traction_checks(couplings: &[CaseCoupling], checks: &mut Vec<Check>, notes: &
     }
 }
 
-/// Whether the tooth counts were found and the gear set built, with its conditions and notes.
+/// Whether the tooth counts were found and the gear set built, with its conditions and notes
+/// (none in a quiet run).
 fn gear_set_checks(gear_stage: &GearStage, checks: &mut Vec<Check>, notes: &mut Vec<Note>) {
     let Some(c) = &gear_stage.chosen else {
         checks.push(Check { name: "gear set: tooth counts".into(), pass: false, detail: gear_stage.choice.clone() });
@@ -599,18 +609,20 @@ fn gear_set_checks(gear_stage: &GearStage, checks: &mut Vec<Check>, notes: &mut 
     });
     if let Some(g) = &c.gear_set {
         checks.extend(g.conditions.iter().map(|cond| cond.within("gear set")));
-        notes.extend(check::info_notes(&g.notes));
+        notes.extend(check::info_notes(&g.notes).filter(|_| !quiet()));
     }
 }
 
 /// The stage rating's checks and notes: the governing safeties against their minimums, no load
 /// case in a mesh's main resonance range (ISO 6336-1:2006 6.5) and K_γ against the usual value
-/// of the planet count.
+/// of the planet count (the notes not in a quiet run).
 fn rating_findings(r: &rating::planetary::StageRating, checks: &mut Vec<Check>, notes: &mut Vec<Note>) {
     checks.extend(r.governing.iter().flat_map(|g| planetary_stage::governing_checks(g, r.min_safety, true)));
-    notes.extend(r.notes.iter().cloned());
     checks.extend(r.resonance.iter().map(|m| m.check()));
-    notes.extend(r.k_gamma_note.as_ref().map(|k| k.note()));
+    if !quiet() {
+        notes.extend(r.notes.iter().cloned());
+        notes.extend(r.k_gamma_note.as_ref().map(|k| k.note()));
+    }
 }
 
 /// Each device's checks, named after the device.
@@ -1059,6 +1071,20 @@ mod tests {
     fn ngw() -> Design {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw.toml");
         design::parse("designs/ngw.toml", &std::fs::read_to_string(path).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn a_quiet_analysis_keeps_no_note_and_the_same_verdicts() {
+        // A sweep's variants run quiet and read no note (issue 14): none is made, while every
+        // check is judged as in the loud run; the paper's design has notes of every source
+        // (the design's motors, the rating, K_γ, the life, the drawings, the scuffing).
+        let d = ngw();
+        let loud = analyse(d.clone());
+        let quiet = with_quiet(|| analyse(d));
+        assert!(loud.notes.len() > 10, "{}", loud.notes.len());
+        assert!(quiet.notes.is_empty(), "{:?}", quiet.notes);
+        let verdicts = |a: &Analysis| a.checks.iter().map(|c| c.pass).collect::<Vec<_>>();
+        assert_eq!(verdicts(&quiet), verdicts(&loud));
     }
 
     #[test]
