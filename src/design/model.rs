@@ -467,6 +467,24 @@ impl PlanetarySpec {
         self.search_size_at(self.ratio_tolerance_pct, self.planets_max.saturating_sub(self.planets) + 1)
     }
 
+    /// A bound that [`Self::search_size`] never exceeds, in closed form (no walk over the sun
+    /// counts): for sun count z_s the ring counts lie in an interval of length z_s·i·2·tol, so
+    /// there are at most z_s·i·2·tol + 1 of them, and the odd differences add at most half as
+    /// many again plus one: 3·z_s·i·tol + 2 sets a planet count; summed over z_s, with one set
+    /// more a sun count for the rounding of the interval's ends. NaN or infinity when the
+    /// inputs are not finite.
+    pub(crate) fn search_size_bound(&self) -> f64 {
+        if self.max_sun_teeth < self.min_sun_teeth {
+            return 0.0;
+        }
+        let (lo, hi) = (f64::from(self.min_sun_teeth), f64::from(self.max_sun_teeth));
+        let suns = hi - lo + 1.0;
+        let sum_suns = suns * (lo + hi) / 2.0;
+        let tol = self.ratio_tolerance_pct / 100.0;
+        let counts = f64::from(self.planets_max.saturating_sub(self.planets) + 1);
+        (3.0 * self.target_ratio * tol * sum_suns + 3.0 * suns) * counts
+    }
+
     /// k = z_ring / z_sun of the fixed teeth, else target_ratio - 1.
     pub fn k(&self) -> f64 {
         match self.teeth {
@@ -933,6 +951,35 @@ pub struct FrictionInputs {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_search_size_bound_is_never_below_the_count() {
+        // read_planetary counts the search only when search_size_bound does not show it within
+        // MAX_SEARCH_CANDIDATES: the bound must hold for every ratio, tolerance, sun range and
+        // planet range the reader accepts (a grid over them, with the largest tolerance and the
+        // widest sun range), and it is tight enough to skip the count for the bundled study.
+        let text = include_str!("../../designs/ngw-study.toml");
+        let base = crate::design::parse("designs/ngw-study.toml", text).unwrap().planetary;
+        assert!(base.search_size_bound() < MAX_SEARCH_CANDIDATES as f64 / 10.0);
+        let mut worst: f64 = 0.0;
+        for ratio in [2.0001, 2.5, 3.3, 4.75, 6.35, 7.123, 9.99, 13.7, 20.0] {
+            for tol in [1e-6, 0.01, 0.3, 1.0, 2.5, 7.0, 19.99, 20.0] {
+                for (min, max) in [(3, 3), (3, 500), (12, 60), (17, 60), (59, 61), (100, 400), (499, 500), (7, 5)] {
+                    for (planets, planets_max) in [(1, 1), (3, 3), (2, 8), (1, 12)] {
+                        let mut p = base.clone();
+                        (p.target_ratio, p.ratio_tolerance_pct) = (ratio, tol);
+                        (p.min_sun_teeth, p.max_sun_teeth, p.planets, p.planets_max) = (min, max, planets, planets_max);
+                        let (count, bound) = (p.search_size() as f64, p.search_size_bound());
+                        assert!(count <= bound, "i = {ratio} ± {tol} %, z_s {min}..{max}: {count} > {bound}");
+                        if count > 0.0 {
+                            worst = worst.max(count / bound);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(worst > 0.3, "the bound is loose: {worst}");
+    }
 
     #[test]
     fn every_kind_is_read_from_its_text() {

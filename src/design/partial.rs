@@ -276,6 +276,166 @@ fn reread(root: &Section, again: &Reread, d: &mut Design) -> bool {
     ok
 }
 
+// The sections a sweep varies most, checked without the serde walk (issue 14: the walk of
+// [rating], [duty] and [materials] was 3 k instructions of a `rating.life_h` × `materials.sun`
+// variant): every field named, so that a field added fails to compile until it is checked or
+// said to hold no number (counts, texts and choices hold none).
+
+/// [planetary]: every number.
+fn planetary_finite(p: &PlanetarySpec) -> bool {
+    let PlanetarySpec {
+        target_ratio,
+        ratio_tolerance_pct,
+        planets: _,
+        planets_max: _,
+        teeth: _,
+        min_sun_teeth: _,
+        max_sun_teeth: _,
+        max_ring_reference_diameter_mm,
+        min_planet_tip_gap_mm,
+        normal_module_mm,
+        module_series: _,
+        helix_angle_deg,
+        center_distance_mm,
+        max_helix_angle_deg,
+        normal_pressure_angle_deg,
+        profile_shift_sun,
+        profile_shift_planet,
+        profile_shift_ring,
+        max_profile_shift,
+        face_width_sun_mm,
+        face_width_planet_mm,
+        face_width_ring_mm,
+        ring_tip: _,
+        ring_cutter_teeth: _,
+        ring_cutter_shift,
+        ring_cutter_tip_radius_coefficient,
+        ring_tooth_form_rack: _,
+        min_tip_thickness_modules,
+        spacing: _,
+        concentricity_tolerance_mm,
+        search_objective: _,
+        phasing_preference: _,
+        ring_diameter_target,
+    } = p;
+    let given = [
+        *max_ring_reference_diameter_mm,
+        *normal_module_mm,
+        *helix_angle_deg,
+        *center_distance_mm,
+        *profile_shift_sun,
+        *profile_shift_ring,
+        *face_width_sun_mm,
+        *face_width_planet_mm,
+        *face_width_ring_mm,
+        *ring_cutter_tip_radius_coefficient,
+        ring_diameter_target.map(|t| {
+            let RingDiameterTarget { diameter_mm, kind: _ } = t;
+            diameter_mm
+        }),
+    ];
+    [
+        target_ratio,
+        ratio_tolerance_pct,
+        min_planet_tip_gap_mm,
+        max_helix_angle_deg,
+        normal_pressure_angle_deg,
+        profile_shift_planet,
+        max_profile_shift,
+        ring_cutter_shift,
+        min_tip_thickness_modules,
+        concentricity_tolerance_mm,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
+        && given.iter().all(|v| v.is_none_or(f64::is_finite))
+}
+
+/// [materials]: the three materials' numbers.
+fn materials_finite(m: &MaterialChoice) -> bool {
+    let MaterialChoice { sun, planet, ring, quality: _ } = m;
+    [sun, planet, ring].iter().all(|m| {
+        let crate::standards::gear_materials::Material {
+            name: _,
+            treatment: _,
+            iso_class: _,
+            hardness: _,
+            surface_hardness_hv,
+            core_hardness_hb,
+            yield_strength_mpa,
+            sigma_hlim_mpa,
+            sigma_flim_mpa,
+            young_modulus_mpa,
+            poisson_ratio,
+            density_kg_m3,
+            source: _,
+        } = m;
+        [
+            *surface_hardness_hv,
+            *core_hardness_hb,
+            *yield_strength_mpa,
+            *young_modulus_mpa,
+            *poisson_ratio,
+            *density_kg_m3,
+        ]
+        .iter()
+        .chain(sigma_hlim_mpa)
+        .chain(sigma_flim_mpa)
+        .all(|v| v.is_finite())
+    })
+}
+
+/// [rating]: every number, the overrides' values among them.
+fn rating_finite(r: &RatingSettings) -> bool {
+    let RatingSettings {
+        life_h,
+        application_factor,
+        load_sharing_factor,
+        min_safety_contact,
+        min_safety_bending,
+        lubricant_viscosity_40c_mm2_s,
+        flank_roughness_rz_um,
+        root_roughness_rz_um,
+        accuracy_grades: _,
+        tip_relief_um,
+        misalignment_um,
+        beyond_endurance: _,
+        idler_bending_factor,
+        planetary_k_v: _,
+        overrides,
+    } = r;
+    [
+        life_h,
+        application_factor,
+        load_sharing_factor,
+        min_safety_contact,
+        min_safety_bending,
+        lubricant_viscosity_40c_mm2_s,
+        flank_roughness_rz_um,
+        root_roughness_rz_um,
+        idler_bending_factor,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
+        && tip_relief_um.is_none_or(f64::is_finite)
+        && misalignment_um.is_none_or(f64::is_finite)
+        && overrides.values().all(|o| o.values().all(|v| v.is_finite()))
+}
+
+/// [duty]: its settings' numbers and every share's hours.
+fn duty_finite(d: &super::duty::StageDuty) -> bool {
+    let super::duty::StageDuty { settings, shares, unloaded_h, from_life_shares: _ } = d;
+    let super::duty::DutySettings { life_h, application_factor, sn_curve: _, beyond_endurance: _, pitting: _ } =
+        settings;
+    life_h.is_finite()
+        && application_factor.is_finite()
+        && unloaded_h.is_finite()
+        && shares.iter().all(|s| {
+            let super::duty::DutyShare { load_case: _, of: _, hours, given_as: _ } = s;
+            hours.is_finite()
+        })
+}
+
 /// Whether every number of the sections `again` re-reads is finite in `d`, a design that
 /// [`from_table_partial`] made from a base (issue 14: the sweep's audit walks the base once and,
 /// for each variant, only what the variant re-read). Each section names the fields [`reread`]
@@ -319,11 +479,11 @@ pub fn reread_is_finite(d: &Design, again: &Reread) -> bool {
         "load_cases" => walk(load_cases),
         // A choice of two, no number (the field is named `load_cases_from: _` above).
         "load_cases_from" => true,
-        "planetary" => walk(planetary),
+        "planetary" => planetary_finite(planetary),
         "basic_rack" => walk(basic_rack),
         "module_sizing" => walk(module_sizing),
-        "materials" => walk(materials),
-        "rating" => walk(rating),
+        "materials" => materials_finite(materials),
+        "rating" => rating_finite(rating),
         "clutch_1" => walk(clutch_1),
         "clutch_2" => walk(clutch_2),
         "brake_1" => walk(brake_1),
@@ -331,7 +491,7 @@ pub fn reread_is_finite(d: &Design, again: &Reread) -> bool {
         "manufacturing" => walk(manufacturing),
         "scuffing" => walk(scuffing),
         "efficiency" => walk(efficiency),
-        "duty" => walk(duty),
+        "duty" => duty_finite(duty),
         // A section added to TOP_SECTIONS and not placed here is walked whole.
         _ => walk(d),
     })
@@ -340,6 +500,92 @@ pub fn reread_is_finite(d: &Design, again: &Reread) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_section_s_own_finiteness_check_is_the_serde_walk_s() {
+        // planetary_finite, materials_finite, rating_finite and duty_finite replace the serde
+        // walk of their sections in the sweep's audit: on the study's design both say finite,
+        // and with a NaN or an infinity put in any one number both say not.
+        use crate::finite::walk_is_finite as walk;
+        let text = include_str!("../../designs/ngw-study.toml");
+        let d = crate::design::parse("designs/ngw-study.toml", text).unwrap();
+        type Poke = fn(&mut Design);
+        const NAN: f64 = f64::NAN;
+        let pokes: &[(&str, Poke)] = &[
+            ("planetary", |d| d.planetary.target_ratio = NAN),
+            ("planetary", |d| d.planetary.ratio_tolerance_pct = NAN),
+            ("planetary", |d| d.planetary.max_ring_reference_diameter_mm = Some(NAN)),
+            ("planetary", |d| d.planetary.min_planet_tip_gap_mm = NAN),
+            ("planetary", |d| d.planetary.normal_module_mm = Some(NAN)),
+            ("planetary", |d| d.planetary.helix_angle_deg = Some(f64::INFINITY)),
+            ("planetary", |d| d.planetary.center_distance_mm = Some(NAN)),
+            ("planetary", |d| d.planetary.max_helix_angle_deg = NAN),
+            ("planetary", |d| d.planetary.normal_pressure_angle_deg = NAN),
+            ("planetary", |d| d.planetary.profile_shift_sun = Some(NAN)),
+            ("planetary", |d| d.planetary.profile_shift_planet = NAN),
+            ("planetary", |d| d.planetary.profile_shift_ring = Some(NAN)),
+            ("planetary", |d| d.planetary.max_profile_shift = NAN),
+            ("planetary", |d| d.planetary.face_width_sun_mm = Some(NAN)),
+            ("planetary", |d| d.planetary.face_width_planet_mm = Some(NAN)),
+            ("planetary", |d| d.planetary.face_width_ring_mm = Some(NAN)),
+            ("planetary", |d| d.planetary.ring_cutter_shift = NAN),
+            ("planetary", |d| d.planetary.ring_cutter_tip_radius_coefficient = Some(NAN)),
+            ("planetary", |d| d.planetary.min_tip_thickness_modules = NAN),
+            ("planetary", |d| d.planetary.concentricity_tolerance_mm = NAN),
+            ("planetary", |d| {
+                d.planetary.ring_diameter_target =
+                    Some(RingDiameterTarget { diameter_mm: NAN, kind: RingDiameterKind::Root })
+            }),
+            ("materials", |d| d.materials.sun.surface_hardness_hv = NAN),
+            ("materials", |d| d.materials.planet.core_hardness_hb = NAN),
+            ("materials", |d| d.materials.ring.yield_strength_mpa = NAN),
+            ("materials", |d| d.materials.sun.sigma_hlim_mpa[2] = NAN),
+            ("materials", |d| d.materials.ring.sigma_flim_mpa[1] = NAN),
+            ("materials", |d| d.materials.planet.young_modulus_mpa = NAN),
+            ("materials", |d| d.materials.sun.poisson_ratio = NAN),
+            ("materials", |d| d.materials.ring.density_kg_m3 = f64::NEG_INFINITY),
+            ("rating", |d| d.rating.life_h = NAN),
+            ("rating", |d| d.rating.application_factor = NAN),
+            ("rating", |d| d.rating.load_sharing_factor = NAN),
+            ("rating", |d| d.rating.min_safety_contact = NAN),
+            ("rating", |d| d.rating.min_safety_bending = NAN),
+            ("rating", |d| d.rating.lubricant_viscosity_40c_mm2_s = NAN),
+            ("rating", |d| d.rating.flank_roughness_rz_um = NAN),
+            ("rating", |d| d.rating.root_roughness_rz_um = NAN),
+            ("rating", |d| d.rating.tip_relief_um = Some(NAN)),
+            ("rating", |d| d.rating.misalignment_um = Some(NAN)),
+            ("rating", |d| d.rating.idler_bending_factor = NAN),
+            ("rating", |d| {
+                let scope = StageScope::ALL[1];
+                d.rating.overrides.entry(scope).or_default().insert(scope.allowed()[0], NAN);
+            }),
+            ("duty", |d| d.duty.settings.life_h = NAN),
+            ("duty", |d| d.duty.settings.application_factor = NAN),
+            ("duty", |d| d.duty.unloaded_h = NAN),
+            ("duty", |d| d.duty.shares[1].hours = NAN),
+        ];
+        let own = |d: &Design, section: &str| match section {
+            "planetary" => planetary_finite(&d.planetary),
+            "materials" => materials_finite(&d.materials),
+            "rating" => rating_finite(&d.rating),
+            _ => duty_finite(&d.duty),
+        };
+        let serde = |d: &Design, section: &str| match section {
+            "planetary" => walk(&d.planetary),
+            "materials" => walk(&d.materials),
+            "rating" => walk(&d.rating),
+            _ => walk(&d.duty),
+        };
+        for section in ["planetary", "materials", "rating", "duty"] {
+            assert_eq!((own(&d, section), serde(&d, section)), (true, true), "{section}");
+        }
+        for (section, poke) in pokes {
+            let mut bad = d.clone();
+            poke(&mut bad);
+            assert_eq!((own(&bad, section), serde(&bad, section)), (false, false), "{section}");
+            assert!(!reread_is_finite(&bad, &Reread::of(&[*section])), "{section}");
+        }
+    }
 
     fn names(r: &Reread) -> Vec<&'static str> {
         r.sections().collect()

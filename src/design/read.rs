@@ -600,9 +600,14 @@ pub(crate) fn read_planetary(s: &Section) -> Option<PlanetarySpec> {
         phasing_preference,
         ring_diameter_target: ring_target,
     };
-    let size = spec.search_size();
-    if size > MAX_SEARCH_CANDIDATES {
-        s.reader().problem(s.key("max_sun_teeth"), s.raw("max_sun_teeth"), search_too_large(&spec, size));
+    // The count walks every sun count (issue 14: 4 k instructions of a ratio sweep's variant):
+    // only when its closed-form bound does not show it within the limit.
+    let surely_within = spec.search_size_bound() * (1.0 + 1e-9) < MAX_SEARCH_CANDIDATES as f64;
+    if !surely_within {
+        let size = spec.search_size();
+        if size > MAX_SEARCH_CANDIDATES {
+            s.reader().problem(s.key("max_sun_teeth"), s.raw("max_sun_teeth"), search_too_large(&spec, size));
+        }
     }
     Some(spec)
 }

@@ -253,6 +253,18 @@ pub fn variant_table(base: &toml::Table, changed: &[String]) -> toml::Table {
 
 /// Sets a dotted key (with `[i]` indices) in a TOML table, creating tables on the way.
 pub fn set_key(table: &mut toml::Table, key: &str, value: Value) -> Result<(), KeyError> {
+    // A key the table holds already (a sweep worker's variant table holds every varied key,
+    // set by the last variant) is assigned in place: no part list, no key string made (issue
+    // 14). The walk below gives the same table: it would replace the same value.
+    if let Some(slot) = existing_mut(table, key) {
+        *slot = value;
+        return Ok(());
+    }
+    set_key_walk(table, key, value)
+}
+
+/// [`set_key`] by walking the path, creating tables on the way.
+fn set_key_walk(table: &mut toml::Table, key: &str, value: Value) -> Result<(), KeyError> {
     let parts: Vec<&str> = key.split('.').collect();
     let mut cur: &mut toml::Table = table;
     for (n, part) in parts.iter().enumerate() {
@@ -292,6 +304,30 @@ pub fn set_key(table: &mut toml::Table, key: &str, value: Value) -> Result<(), K
         }
     }
     Ok(())
+}
+
+/// The value at dotted `key` (with `[i]` indices) when every part of it exists, each but the
+/// last a table (an element `[i]` of an array), and every index is written `[digits]`; None
+/// otherwise, and [`set_key`] then walks and creates the path, or names what is wrong with it.
+fn existing_mut<'t>(table: &'t mut toml::Table, key: &str) -> Option<&'t mut Value> {
+    let element = |t: &'t mut toml::Table, part: &str| -> Option<&'t mut Value> {
+        match part.split_once('[') {
+            None => t.get_mut(part),
+            Some((name, rest)) => {
+                let digits = rest.strip_suffix(']')?;
+                if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+                    return None;
+                }
+                t.get_mut(name)?.as_array_mut()?.get_mut(digits.parse::<usize>().ok()?)
+            }
+        }
+    };
+    let mut parts = key.split('.');
+    let mut cur = element(table, parts.next()?)?;
+    for part in parts {
+        cur = element(cur.as_table_mut()?, part)?;
+    }
+    Some(cur)
 }
 
 /// What to rank by.
@@ -1604,6 +1640,35 @@ mod tests {
         assert!(parse_variation("x=1..2").is_err());
         assert!(parse_variation("x=2..1:0.1").is_err());
         assert!(parse_variation("nokey").is_err());
+    }
+
+    #[test]
+    fn a_key_set_in_place_gives_the_table_of_the_walk() {
+        // set_key assigns a key the table holds in place (existing_mut); the walk that
+        // creates the path (set_key_walk) must give the same table, for a top-level section's
+        // key, a string, and an array element's key, at a new value and at the same one. A path
+        // that does not exist, or whose index is not plain digits, is left to the walk and its
+        // errors (keys_are_set_in_nested_tables_and_arrays).
+        let base = study_table();
+        for (key, value) in [
+            ("rating.life_h", Value::Float(1234.5)),
+            ("materials.sun", Value::String("16MnCr5".into())),
+            ("planetary.target_ratio", Value::Float(6.0)),
+            ("load_cases[1].life_share_pct", Value::Float(12.0)),
+            ("load_cases[3].name", Value::String("x".into())),
+        ] {
+            let mut in_place = base.clone();
+            assert!(existing_mut(&mut in_place, key).is_some(), "{key}");
+            set_key(&mut in_place, key, value.clone()).unwrap();
+            let mut walked = base.clone();
+            set_key_walk(&mut walked, key, value.clone()).unwrap();
+            assert_eq!(in_place, walked, "{key}");
+            assert_ne!(in_place, base, "{key}");
+        }
+        let mut t = base.clone();
+        for key in ["load_cases[x].name", "load_cases[1x].name", "load_cases[99].name", "rating.life_h.x", "nope.x"] {
+            assert!(existing_mut(&mut t, key).is_none(), "{key}");
+        }
     }
 
     #[test]
