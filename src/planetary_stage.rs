@@ -507,8 +507,10 @@ mod tests {
         // Quiet, a summary is kept without its notes: taken, its numbers are the fresh ones
         // (every case, the governing cases), and a run that is not quiet is not given it.
         let summary = |x: &Inputs| stage_scuffing(&x.0, &x.1, g, &x.2, x.3, x.4, d.rating.flank_roughness_rz_um);
+        // Quiet, the governing cases carry no label either (a quiet run reads none).
         let numbers = |mut s: crate::rating::scuffing::ScuffingSummary| {
             s.notes.clear();
+            s.governing.iter_mut().for_each(|g| (g.s_b_case, g.s_int_case) = (String::new(), String::new()));
             s.cases.iter_mut().for_each(|c| c.result.notes.clear());
             serde_json::to_string(&s).unwrap()
         };

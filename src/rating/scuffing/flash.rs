@@ -7,7 +7,7 @@
 
 use serde::Serialize;
 
-use super::{Common, Edition, ScuffingMesh, Settings};
+use super::{Common, Edition, MeshConstants, ScuffingMesh, Settings};
 use crate::check::Note;
 
 /// One point of the path of contact.
@@ -90,7 +90,8 @@ struct Path {
 }
 
 impl Path {
-    fn new(m: &ScuffingMesh, c: &Common, c_eff_um: f64) -> Self {
+    /// `sin_beta_b`: sin β_b of the mesh.
+    fn new(m: &ScuffingMesh, c: &Common, c_eff_um: f64, sin_beta_b: f64) -> Self {
         let [ga, ge] = c.gamma_a_e;
         let eb = m.eps_beta;
         Path {
@@ -101,7 +102,7 @@ impl Path {
             eps_alpha: c.eps_alpha,
             eps_beta: eb,
             x_but_end: if eb >= 1.0 { 1.3 } else { 1.0 + 0.3 * eb },
-            ramp_width: 0.2 * m.beta_b.sin(),
+            ramp_width: 0.2 * sin_beta_b,
             pinion_drives: m.pinion_drives,
             relief: (c_eff_um - m.tip_relief_um) / 50.0,
             shape: super::Shape::of(c),
@@ -194,18 +195,19 @@ pub(crate) fn roughness_factor_tr(m: &ScuffingMesh) -> f64 {
     3.8 * (m.ra_um / d1).powf(0.25)
 }
 
-/// X_L, X_R and μ_m of the mesh (with the TS edition's note on μ_m).
-fn friction(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -> (f64, f64, f64) {
+/// X_L, X_R and μ_m of the mesh (with the TS edition's note on μ_m), with η_oil^−0.05 and X_R
+/// from the mesh's constants `k`.
+fn friction(s: &Settings, c: &Common, k: &MeshConstants, notes: &mut Vec<Note>) -> (f64, f64, f64) {
     let lub = &s.lubricant;
     // X_L = X_L,base η_oil^−0.05 (ISO/TR 13989-1:2000 Eq. (27)): the report's X_L = 0.843 for its
     // mineral oil is η_oil^−0.05 at 30.09 mPa·s (0.8437).
-    let x_l = lub.base_factor_x_l * c.eta_oil_mpa_s.powf(-0.05);
+    let x_l = lub.base_factor_x_l * k.eta_oil_pow;
     // ISO/TR 13989-1:2000 Eq. (25): μ_m = 0.060 (w_Bt / (v_ΣC ρ_redC))^0.2 X_L X_R, X_R of Eq. (28),
     // in both editions. ISO/TS 6336-20:2017's own μ_m could not be verified (docs/validation.md:
     // the two implementations of the flash method found both write this 0.060 form, none the
     // integral method's μ_mC that the TS edition took before); the TR's is the conservative
     // choice (above μ_mC: 0.0412 against 0.0297 on the KISSsoft reference) and is said in a note.
-    let x_r = roughness_factor_tr(m);
+    let x_r = k.flash_x_r;
     let mu_m = 0.060 * (c.w_bt_n_mm / (c.v_sum_c_m_s * c.rho_red_c_mm)).powf(0.2) * x_l * x_r;
     if s.edition == Edition::Ts2017 {
         // A formula not verified against its document: a warning.
@@ -219,29 +221,31 @@ struct FlashAlong<'a> {
     path: &'a Path,
     /// μ_m X_M v^0.5 / a^0.25 of Eq. (A.5).
     scale: f64,
-    common: &'a Common,
     load_power: LoadPower,
 }
 
 impl FlashAlong<'_> {
     /// (X_Γ, X_J, X_G, θ_fl) at Γ: θ_fl = μ_m X_M X_J X_G (X_Γ w_Bt)^0.75 v^0.5 / a^0.25
-    /// (ISO/TR 13989-1:2000 Eq. (A.5)).
-    fn at(&mut self, g: f64) -> (f64, f64, f64, f64) {
+    /// (ISO/TR 13989-1:2000 Eq. (A.5)): every factor at the point, as the scan and the named
+    /// points were computed before the path's geometry was kept (the tests' reference).
+    #[cfg(test)]
+    fn at(&mut self, c: &Common, g: f64) -> (f64, f64, f64, f64) {
         let xg = self.path.load_sharing(g);
         let xj = self.path.approach_factor(g);
-        let x_geo = self.common.x_alpha_beta * self.path.shape.at(g);
+        let x_geo = c.x_alpha_beta * self.path.shape.at(g);
         (xg, xj, x_geo, self.scale * xj * x_geo * self.load_power.at(xg))
     }
 
     /// The sum of θ_fl over the [`STEPS`] midpoints from Γ_A to Γ_E, and θ_fl's maximum with its
-    /// Γ over the midpoints and the ends themselves (the maximum is often at A or E). X_Γ, X_G,
+    /// point's index in `points` over the midpoints and the ends themselves (the maximum is often at A or E). X_Γ, X_G,
     /// the side of the pitch point and |Γ|/(Γ_E − Γ_A) at each point depend on the mesh's
     /// geometry only and come from [`Geometric`], made once per mesh; θ_fl is the product of
-    /// [`FlashAlong::at`] in the same order, so the same bits. (X_Γ w_Bt)^0.75 is computed again
+    /// `FlashAlong::at` (the tests' reference) in the same order, so the same bits. (X_Γ w_Bt)^0.75 is computed again
     /// only where X_Γ differs from the point before, as [`LoadPower`] would.
-    fn scan(&self, points: &[AlongPoint]) -> (f64, f64, f64) {
+    fn scan(&self, points: &[AlongPoint]) -> (f64, f64, usize) {
         let mut sum = 0.0;
-        let (mut max_t, mut max_g) = (f64::NEG_INFINITY, self.path.ge);
+        // Γ_E (the last point) where no θ_fl exceeds −∞.
+        let (mut max_t, mut max_at) = (f64::NEG_INFINITY, points.len() - 1);
         let (mid, ends) = points.split_at(STEPS);
         let w_bt = self.load_power.w_bt;
         // X_J's approach side: Γ < 0 when the pinion drives, Γ > 0 when the wheel drives; no
@@ -260,20 +264,20 @@ impl FlashAlong<'_> {
             let xj = if approach { (1.0 + relief * p.r * p.r * p.r).max(1.0) } else { 1.0 };
             scale * xj * p.x_geo * load
         };
-        for p in mid {
+        for (i, p) in mid.iter().enumerate() {
             let t = theta(p);
             sum += t;
             if t > max_t {
-                (max_t, max_g) = (t, p.gamma);
+                (max_t, max_at) = (t, i);
             }
         }
-        for p in ends {
+        for (i, p) in ends.iter().enumerate() {
             let t = theta(p);
             if t > max_t {
-                (max_t, max_g) = (t, p.gamma);
+                (max_t, max_at) = (t, STEPS + i);
             }
         }
-        (sum, max_t, max_g)
+        (sum, max_t, max_at)
     }
 }
 
@@ -301,6 +305,9 @@ struct AlongPoint {
 struct Geometric {
     key: [u64; 12],
     points: Vec<AlongPoint>,
+    /// The named points A, B, C, D, E of [`named_points`] (B and D where single contact exists,
+    /// C where the pitch point lies on the path), with their X_Γ and X_G.
+    named: Vec<AlongPoint>,
 }
 
 impl Geometric {
@@ -342,7 +349,8 @@ impl Geometric {
         for i in 1..points.len() {
             points[i].same_x_gamma = points[i].x_gamma.to_bits() == points[i - 1].x_gamma.to_bits();
         }
-        Geometric { key: Self::key(path, c), points }
+        let named = named_points(c, path.p_bt).into_iter().map(point).collect();
+        Geometric { key: Self::key(path, c), points, named }
     }
 }
 
@@ -374,8 +382,8 @@ fn with_geometric<T>(path: &Path, c: &Common, f: impl FnOnce(&Geometric) -> T) -
 }
 
 /// Γ of the named points A, B, C, D, E (B and D where single contact exists, C where the pitch
-/// point lies on the path) and of the maximum `max_g`, in that order.
-fn named_points(c: &Common, p_bt: f64, max_g: f64) -> Vec<f64> {
+/// point lies on the path), in that order (the output adds the maximum's).
+fn named_points(c: &Common, p_bt: f64) -> Vec<f64> {
     let [ga, ge] = c.gamma_a_e;
     let mut named = vec![ga];
     if c.eps_alpha > 1.0 && c.eps_alpha < 2.0 {
@@ -388,14 +396,18 @@ fn named_points(c: &Common, p_bt: f64, max_g: f64) -> Vec<f64> {
         named.push(ga + p_bt / c.rho_c1_mm); // D
     }
     named.push(ge);
-    named.push(max_g);
     named
 }
 
 /// Rates the mesh by the flash temperature method.
 pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -> Flash {
+    rate_with(m, s, c, &MeshConstants::of(m, s), notes)
+}
+
+/// [`rate`] with the constants `k` of `m`'s mesh ([`MeshConstants::of`] for `m` and `s`).
+pub(crate) fn rate_with(m: &ScuffingMesh, s: &Settings, c: &Common, k: &MeshConstants, notes: &mut Vec<Note>) -> Flash {
     let lub = &s.lubricant;
-    let (x_l, x_r, mu_m) = friction(m, s, c, notes);
+    let (x_l, x_r, mu_m) = friction(s, c, k, notes);
     let [k_a, ..] = m.k;
     let c_eff = k_a * m.f_t_n / (m.face_width_mm * m.c_gamma_alpha);
     notes.push(Note::info(crate::detail!(
@@ -404,35 +416,42 @@ pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -
     )));
     // X_mp = (1 + n_p)/2 for a pinion meshing with n_p gears at once (Eq. (23)).
     let x_mp = 0.5 * (1.0 + f64::from(m.pinion_meshes.max(1)));
-    let scale = mu_m * c.x_m * m.v_m_s.sqrt() / m.center_distance_mm.powf(0.25);
-    let path = Path::new(m, c, c_eff);
-    let (sum, max_t, max_g) = with_geometric(&path, c, |geo| {
-        let along =
-            FlashAlong { path: &path, scale, common: c, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
-        along.scan(&geo.points)
-    });
-    let mut along =
-        FlashAlong { path: &path, scale, common: c, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
-    // θ_flm, the mean over the path (Eq. (24)); θ_M = θ_oil + X_S 0.47 X_mp θ_flm (Eq. (22)).
-    let theta_flm = sum / STEPS as f64;
-    let theta_m = lub.oil_temperature_c + s.x_s * 0.47 * x_mp * theta_flm;
-    let theta_b_max = theta_m + max_t;
+    let scale = mu_m * c.x_m * m.v_m_s.sqrt() / k.center_distance_quarter;
+    let path = Path::new(m, c, c_eff, k.sin_beta_b);
     let stage = f64::from(lub.fzg_load_stage);
-    // θ_S = 80 + (0.85 + 1.4 X_W) X_L S_FZG² (Eq. (99)); S_B (Eq. (100)).
+    // θ_S = 80 + (0.85 + 1.4 X_W) X_L S_FZG² (Eq. (99)).
     let theta_s = 80.0 + (0.85 + 1.4 * s.x_w) * x_l * stage * stage;
+    // The scan and the named points take X_Γ and X_G from the mesh's kept geometry; θ_fl at a
+    // point is FlashAlong::at's product, in its order ((X_Γ w_Bt)^0.75 computed again only where
+    // X_Γ differs from the point before, as LoadPower does).
+    let (theta_flm, theta_m, max_t, max_g, points) = with_geometric(&path, c, |geo| {
+        let along = FlashAlong { path: &path, scale, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
+        let (sum, max_t, max_at) = along.scan(&geo.points);
+        // θ_flm, the mean over the path (Eq. (24)); θ_M = θ_oil + X_S 0.47 X_mp θ_flm (Eq. (22)).
+        let theta_flm = sum / STEPS as f64;
+        let theta_m = lub.oil_temperature_c + s.x_s * 0.47 * x_mp * theta_flm;
+        let mut load_power = LoadPower { w_bt: c.w_bt_n_mm, last: None };
+        let points = geo
+            .named
+            .iter()
+            .chain(std::iter::once(&geo.points[max_at]))
+            .map(|p| {
+                let (xg, x_geo) = (p.x_gamma, p.x_geo);
+                let xj = path.approach_factor(p.gamma);
+                let t = scale * xj * x_geo * load_power.at(xg);
+                PathPoint { gamma: p.gamma, x_gamma: xg, x_j: xj, x_g: x_geo, theta_fl_c: t, theta_b_c: theta_m + t }
+            })
+            .collect::<Vec<_>>();
+        (theta_flm, theta_m, max_t, geo.points[max_at].gamma, points)
+    });
+    let theta_b_max = theta_m + max_t;
+    // S_B (Eq. (100)).
     let s_b = (theta_s - lub.oil_temperature_c) / (theta_b_max - lub.oil_temperature_c);
-    let points = named_points(c, along.path.p_bt, max_g)
-        .into_iter()
-        .map(|g| {
-            let (xg, xj, x_geo, t) = along.at(g);
-            PathPoint { gamma: g, x_gamma: xg, x_j: xj, x_g: x_geo, theta_fl_c: t, theta_b_c: theta_m + t }
-        })
-        .collect();
     Flash {
         mu_m,
         x_r,
         x_l,
-        x_j: along.path.approach_factor(max_g),
+        x_j: path.approach_factor(max_g),
         c_eff_um: c_eff,
         x_mp,
         theta_flm_k: theta_flm,
@@ -498,34 +517,103 @@ mod tests {
         }
     }
 
-    /// The scan as it was before the path's geometry was kept: every factor computed at each
-    /// point by [`FlashAlong::at`]. Returns (θ_flm, θ_fl max, Γ of max).
-    fn direct(m: &ScuffingMesh, s: &Settings) -> (f64, f64, f64) {
+    /// The scan as it was before the path's geometry and the mesh's constants were kept: every
+    /// factor computed at each point by [`FlashAlong::at`], the constants afresh. Returns
+    /// (θ_flm, θ_fl max, Γ of max, θ_fl at the named points and the maximum).
+    fn direct(m: &ScuffingMesh, s: &Settings) -> (f64, f64, f64, Vec<f64>) {
         let c = common(m, s);
-        let (_, _, mu_m) = friction(m, s, &c, &mut Vec::new());
+        let (_, _, mu_m) = friction(s, &c, &MeshConstants::of(m, s), &mut Vec::new());
         let c_eff = m.k[0] * m.f_t_n / (m.face_width_mm * m.c_gamma_alpha);
         let scale = mu_m * c.x_m * m.v_m_s.sqrt() / m.center_distance_mm.powf(0.25);
-        let path = Path::new(m, &c, c_eff);
-        let mut along =
-            FlashAlong { path: &path, scale, common: &c, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
+        let path = Path::new(m, &c, c_eff, m.beta_b.sin());
+        let mut along = FlashAlong { path: &path, scale, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
         let [ga, ge] = c.gamma_a_e;
         let mut sum = 0.0;
         let (mut max_t, mut max_g) = (f64::NEG_INFINITY, ge);
         for i in 0..STEPS {
             let g = ga + (ge - ga) * (i as f64 + 0.5) / STEPS as f64;
-            let t = along.at(g).3;
+            let t = along.at(&c, g).3;
             sum += t;
             if t > max_t {
                 (max_t, max_g) = (t, g);
             }
         }
         for g in [ga, ge] {
-            let t = along.at(g).3;
+            let t = along.at(&c, g).3;
             if t > max_t {
                 (max_t, max_g) = (t, g);
             }
         }
-        (sum / STEPS as f64, max_t, max_g)
+        let mut named = named_points(&c, path.p_bt);
+        named.push(max_g);
+        let named = named.into_iter().map(|g| along.at(&c, g).3).collect();
+        (sum / STEPS as f64, max_t, max_g, named)
+    }
+
+    #[test]
+    fn kept_mesh_constants_give_the_fresh_result_bit_for_bit() {
+        // Meshes and oils that differ from the base in one input each of the mesh's constants
+        // (each a part of MeshConstants::key), and load cases of the base mesh (which take its
+        // constants), rated in turn twice, more than CONSTANTS_KEPT hold: each result through
+        // the kept constants is the one with its constants computed afresh (the named source),
+        // to the bit (serde: every number's shortest round-trip form). With a key part left out,
+        // a mesh differing in it takes another's constants and fails here (tried: R_a).
+        use crate::rating::scuffing::{MeshConstants, rate_with};
+        let base = mesh();
+        let s0 = settings();
+        let mut cases: Vec<(ScuffingMesh, Settings)> = Vec::new();
+        let m = |f: &dyn Fn(&mut ScuffingMesh)| {
+            let mut x = base;
+            f(&mut x);
+            (x, s0)
+        };
+        cases.push((base, s0));
+        cases.push(m(&|x| x.teeth[0] = 25.0));
+        cases.push(m(&|x| x.teeth[1] = 96.0));
+        cases.push(m(&|x| x.alpha_t = 20.5f64.to_radians()));
+        cases.push(m(&|x| x.alpha_wt = 23.5f64.to_radians()));
+        cases.push(m(&|x| x.beta_b = 12f64.to_radians()));
+        cases.push(m(&|x| x.center_distance_mm = 865.0));
+        cases.push(m(&|x| x.base_diameters_mm[0] = 321.0));
+        cases.push(m(&|x| x.base_diameters_mm[1] = 1268.0));
+        cases.push(m(&|x| x.tip_diameters_mm[0] = 382.0));
+        cases.push(m(&|x| x.tip_diameters_mm[1] = 1397.0));
+        cases.push(m(&|x| x.eps_beta = 0.6));
+        cases.push(m(&|x| x.e_r_mpa = 210000.0));
+        cases.push(m(&|x| x.b_m[0] = 14.5));
+        cases.push(m(&|x| x.b_m[1] = 14.5));
+        cases.push(m(&|x| x.ra_um = 0.8));
+        let oil = |f: &dyn Fn(&mut Lubricant)| {
+            let mut s = s0;
+            f(&mut s.lubricant);
+            (base, s)
+        };
+        cases.push(oil(&|l| l.nu40_mm2_s = 320.0));
+        cases.push(oil(&|l| l.nu100_mm2_s = 24.0));
+        cases.push(oil(&|l| l.density_15c_kg_m3 = 900.0));
+        cases.push(oil(&|l| l.oil_temperature_c = 90.0));
+        // Load cases of the base mesh: its constants kept, the case's own inputs read afresh.
+        cases.push(m(&|x| {
+            x.f_t_n = 150000.0;
+            x.k = [1.0, 1.0, 1.05, 1.2, 1.1];
+            x.v_m_s = 12.0;
+        }));
+        cases.push(m(&|x| x.tip_relief_um = 90.0));
+        cases.push(oil(&|l| l.fzg_load_stage = 10));
+        let text = |r: &crate::rating::scuffing::ScuffingResult| serde_json::to_string(r).unwrap();
+        let fresh: Vec<String> = cases.iter().map(|(m, s)| text(&rate_with(m, s, &MeshConstants::of(m, s)))).collect();
+        for (k, f) in fresh.iter().enumerate().skip(1) {
+            assert_ne!(*f, fresh[0], "case {k} changes the result");
+        }
+        // Each right after the base, whose constants are then kept: a key that missed the
+        // input a case changes would hand it the base's.
+        let rate = |k: usize| text(&crate::rating::scuffing::rate(&cases[k].0, &cases[k].1));
+        for round in 0..2 {
+            for k in 0..cases.len() {
+                assert_eq!(rate(0), fresh[0], "round {round}, the base before case {k}");
+                assert_eq!(rate(k), fresh[k], "round {round}, case {k}");
+            }
+        }
     }
 
     #[test]
@@ -550,8 +638,10 @@ mod tests {
             for (k, m) in meshes.iter().enumerate() {
                 let c = common(m, &s);
                 let f = rate(m, &s, &c, &mut Vec::new());
-                let (flm, max_t, max_g) = direct(m, &s);
+                let (flm, max_t, max_g, named) = direct(m, &s);
                 let what = format!("round {round}, mesh {k}");
+                let got: Vec<u64> = f.points.iter().map(|p| p.theta_fl_c.to_bits()).collect();
+                assert_eq!(got, named.iter().map(|t| t.to_bits()).collect::<Vec<_>>(), "{what}: named points");
                 assert_eq!(f.theta_flm_k.to_bits(), flm.to_bits(), "{what}: θ_flm {} against {flm}", f.theta_flm_k);
                 assert_eq!(f.gamma_of_max.to_bits(), max_g.to_bits(), "{what}: Γ of max");
                 assert_eq!(f.theta_b_max_c.to_bits(), (f.theta_m_c + max_t).to_bits(), "{what}: θ_Bmax");

@@ -7,7 +7,7 @@
 
 use serde::Serialize;
 
-use super::{Common, ScuffingMesh, Settings, geometry_shape};
+use super::{Common, MeshConstants, ScuffingMesh, Settings};
 use crate::check::Note;
 
 /// Weighting factor C_1 of the bulk temperature (0.70, the report's printed θ_M formula).
@@ -57,11 +57,12 @@ pub struct Integral {
 /// μ_mC = 0.045 (w_Bt K_Bγ / (v_ΣC ρ_redC))^0.2 η_oil^−0.05 X_R X_L (ISO/TR 13989-2:2000
 /// Eq. (1); matches the report's 0.030).
 pub fn mu_mc(c: &Common, x_l: f64) -> f64 {
-    0.045
-        * (c.w_bt_n_mm * c.k_b_gamma / (c.v_sum_c_m_s * c.rho_red_c_mm)).powf(0.2)
-        * c.eta_oil_mpa_s.powf(-0.05)
-        * c.x_r
-        * x_l
+    mu_mc_with(c, c.eta_oil_mpa_s.powf(-0.05), x_l)
+}
+
+/// [`mu_mc`] with η_oil^−0.05 given.
+fn mu_mc_with(c: &Common, eta_oil_pow: f64, x_l: f64) -> f64 {
+    0.045 * (c.w_bt_n_mm * c.k_b_gamma / (c.v_sum_c_m_s * c.rho_red_c_mm)).powf(0.2) * eta_oil_pow * c.x_r * x_l
 }
 
 /// X_ε from the addendum contact ratios ε_1 (pinion) and ε_2 (ISO/TR 13989-2:2000 Eqs. (39) to
@@ -108,16 +109,29 @@ pub fn x_q(eps_approach: f64, eps_recess: f64) -> f64 {
 
 /// Rates the mesh by the integral temperature method.
 pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -> Integral {
+    rate_with(m, s, c, &MeshConstants::of(m, s), notes)
+}
+
+/// [`rate`] with the constants `k` of `m`'s mesh ([`MeshConstants::of`] for `m` and `s`).
+pub(crate) fn rate_with(
+    m: &ScuffingMesh,
+    s: &Settings,
+    c: &Common,
+    k: &MeshConstants,
+    notes: &mut Vec<Note>,
+) -> Integral {
     let lub = &s.lubricant;
     let x_l = lub.base_factor_x_l;
-    let mu = mu_mc(c, x_l);
+    let mu = mu_mc_with(c, k.eta_oil_pow, x_l);
     let [e1, e2] = c.eps;
-    let x_be = geometry_shape(c, c.gamma_a_e[1]);
+    // X_BE at E: geometry_shape(c, Γ_E).
+    let x_be = k.x_be;
     let xe = x_eps(e1, e2);
     if c.eps_alpha >= 3.0 {
-        notes.push(Note::info(format!(
+        notes.push(Note::info(crate::detail!(
             "scuffing ({}): ε_α = {:.3} >= 3 lies beyond X_ε's forms (ε_α < 3); the 2 <= ε_α < 3 form is used",
-            m.mesh, c.eps_alpha
+            m.mesh,
+            c.eps_alpha
         )));
     }
     let [k_a, ..] = m.k;
@@ -125,7 +139,7 @@ pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -
     let c_eff = k_a * m.f_t_n / (m.face_width_mm * m.c_gamma_alpha);
     let mut ratio = m.tip_relief_um / c_eff;
     if ratio > 1.0 {
-        notes.push(Note::info(format!(
+        notes.push(Note::info(crate::detail!(
             "scuffing ({}): tip relief C_a = {:.1} µm exceeds C_eff = K_A F_t / (b c_γα) where the load is light; X_Ca is then taken at C_a = C_eff (the form's limit)",
             m.mesh, m.tip_relief_um
         )));
@@ -140,7 +154,7 @@ pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -
     // (ISO/TR 13989-2:2000 Eq. (19)); θ_flaint = θ_flaE X_ε (Eq. (18)); θ_M = θ_oil + X_S C_1
     // θ_flaint (Eq. (20)); θ_int = θ_M + C_2 θ_flaint (Eq. (17)).
     let theta_fla_e = mu * c.x_m * x_be * c.x_alpha_beta * (c.k_b_gamma * c.w_bt_n_mm).powf(0.75) * m.v_m_s.sqrt()
-        / m.center_distance_mm.powf(0.25)
+        / k.center_distance_quarter
         * x_e
         / (xq * xca);
     let theta_flaint = theta_fla_e * xe;
@@ -152,7 +166,7 @@ pub fn rate(m: &ScuffingMesh, s: &Settings, c: &Common, notes: &mut Vec<Note>) -
     // θ_intS = θ_MT + X_WrelT C_2 θ_flaintT (Eq. (94)); S_int = θ_intS/θ_int (Eq. (14)), S_SL
     // (Eq. (15)) (ISO/TR 13989-2:2000, test A/8.3/90).
     let theta_mt = 80.0 + 0.23 * t_1t * x_l;
-    let theta_flaint_t = 0.2 * t_1t * (100.0 / lub.nu40_mm2_s).powf(0.02) * x_l;
+    let theta_flaint_t = 0.2 * t_1t * k.viscosity_term * x_l;
     let theta_int_s = theta_mt + s.x_w_rel * C_2 * theta_flaint_t;
     let t_oil = lub.oil_temperature_c;
     Integral {

@@ -203,9 +203,124 @@ pub(crate) fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
     if key.2 {
         r.notes = Vec::new();
     }
-    r.audit = crate::finite::Verdict::of(&r);
+    // The audit's first walk of `r` through serde, as one number: finite exactly when every
+    // number of `r` is ([`all_finite`], tested against the walk number by number).
+    r.audit = crate::finite::Verdict::of(&if all_finite(&r) { 0.0 } else { f64::NAN });
     STORE.with_borrow_mut(|st| st.keep(print, key, r.clone()));
     r
+}
+
+/// Whether every number of `r` is finite, as the audit's walk of its serde form finds it
+/// (every field named, so that a field added to a result fails to compile here until it is
+/// checked or said to hold no number): the walk through serde was a third of a new result's
+/// cost to the store beyond the methods themselves.
+fn all_finite(r: &ScuffingResult) -> bool {
+    let ScuffingResult { mesh: _, edition: _, common, flash, integral, notes, audit: _ } = r;
+    let super::Common {
+        u,
+        rho_c1_mm,
+        rho_red_c_mm,
+        eps,
+        eps_alpha,
+        gamma_a_e,
+        w_bt_n_mm,
+        k_b_gamma,
+        x_m,
+        x_alpha_beta,
+        v_sum_c_m_s,
+        x_r,
+        eta_oil_mpa_s,
+        internal: _,
+    } = common;
+    let super::flash::Flash {
+        mu_m,
+        x_r: flash_x_r,
+        x_l,
+        x_j,
+        c_eff_um,
+        x_mp,
+        theta_flm_k,
+        theta_m_c,
+        theta_b_max_c,
+        gamma_of_max,
+        theta_s_c,
+        s_b,
+        s_b_min,
+        points,
+    } = flash;
+    let super::integral::Integral {
+        mu_mc,
+        x_l: integral_x_l,
+        x_be,
+        x_eps,
+        x_ca,
+        c_eff_um: integral_c_eff_um,
+        x_q,
+        x_e,
+        theta_fla_e_k,
+        theta_flaint_k,
+        theta_m_c: integral_theta_m_c,
+        theta_int_c,
+        t_1t_nm,
+        theta_int_s_c,
+        s_int,
+        s_sl,
+        s_int_min,
+    } = integral;
+    let numbers = [
+        u,
+        rho_c1_mm,
+        rho_red_c_mm,
+        &eps[0],
+        &eps[1],
+        eps_alpha,
+        &gamma_a_e[0],
+        &gamma_a_e[1],
+        w_bt_n_mm,
+        k_b_gamma,
+        x_m,
+        x_alpha_beta,
+        v_sum_c_m_s,
+        x_r,
+        eta_oil_mpa_s,
+        mu_m,
+        flash_x_r,
+        x_l,
+        x_j,
+        c_eff_um,
+        x_mp,
+        theta_flm_k,
+        theta_m_c,
+        theta_b_max_c,
+        gamma_of_max,
+        theta_s_c,
+        s_b,
+        s_b_min,
+        mu_mc,
+        integral_x_l,
+        x_be,
+        x_eps,
+        x_ca,
+        integral_c_eff_um,
+        x_q,
+        x_e,
+        theta_fla_e_k,
+        theta_flaint_k,
+        integral_theta_m_c,
+        theta_int_c,
+        t_1t_nm,
+        theta_int_s_c,
+        s_int,
+        s_sl,
+        s_int_min,
+    ];
+    let point_finite = |p: &super::flash::PathPoint| {
+        let super::flash::PathPoint { gamma, x_gamma, x_j, x_g, theta_fl_c, theta_b_c } = p;
+        [gamma, x_gamma, x_j, x_g, theta_fl_c, theta_b_c].iter().all(|v| v.is_finite())
+    };
+    numbers.iter().all(|v| v.is_finite())
+        && points.iter().all(point_finite)
+        && crate::finite::Finite::is_finite(notes.as_slice())
 }
 
 /// The inputs of the result in the ring's first slot (the oldest until the ring wraps), for
@@ -322,6 +437,106 @@ mod tests {
             assert_eq!(text(&rate(&m, &s)), base);
             clear();
         });
+    }
+
+    /// Every number of `r`, each once (a field forgotten here leaves a number of the serde
+    /// form unmarked, which the test below finds).
+    fn numbers_mut(r: &mut ScuffingResult) -> Vec<&mut f64> {
+        let c = &mut r.common;
+        let mut v: Vec<&mut f64> = vec![&mut c.u, &mut c.rho_c1_mm, &mut c.rho_red_c_mm, &mut c.eps_alpha];
+        v.extend(c.eps.iter_mut().chain(c.gamma_a_e.iter_mut()));
+        v.extend([
+            &mut c.w_bt_n_mm,
+            &mut c.k_b_gamma,
+            &mut c.x_m,
+            &mut c.x_alpha_beta,
+            &mut c.v_sum_c_m_s,
+            &mut c.x_r,
+            &mut c.eta_oil_mpa_s,
+        ]);
+        let f = &mut r.flash;
+        v.extend([
+            &mut f.mu_m,
+            &mut f.x_r,
+            &mut f.x_l,
+            &mut f.x_j,
+            &mut f.c_eff_um,
+            &mut f.x_mp,
+            &mut f.theta_flm_k,
+            &mut f.theta_m_c,
+            &mut f.theta_b_max_c,
+            &mut f.gamma_of_max,
+            &mut f.theta_s_c,
+            &mut f.s_b,
+            &mut f.s_b_min,
+        ]);
+        for p in &mut f.points {
+            v.extend([&mut p.gamma, &mut p.x_gamma, &mut p.x_j, &mut p.x_g, &mut p.theta_fl_c, &mut p.theta_b_c]);
+        }
+        let i = &mut r.integral;
+        v.extend([
+            &mut i.mu_mc,
+            &mut i.x_l,
+            &mut i.x_be,
+            &mut i.x_eps,
+            &mut i.x_ca,
+            &mut i.c_eff_um,
+            &mut i.x_q,
+            &mut i.x_e,
+            &mut i.theta_fla_e_k,
+            &mut i.theta_flaint_k,
+            &mut i.theta_m_c,
+            &mut i.theta_int_c,
+            &mut i.t_1t_nm,
+            &mut i.theta_int_s_c,
+            &mut i.s_int,
+            &mut i.s_sl,
+            &mut i.s_int_min,
+        ]);
+        v
+    }
+
+    /// Every number of a JSON value.
+    fn json_numbers(v: &serde_json::Value, out: &mut Vec<f64>) {
+        match v {
+            serde_json::Value::Number(n) => out.push(n.as_f64().unwrap()),
+            serde_json::Value::Array(a) => a.iter().for_each(|x| json_numbers(x, out)),
+            serde_json::Value::Object(o) => o.values().for_each(|x| json_numbers(x, out)),
+            _ => {}
+        }
+    }
+
+    #[test]
+    fn a_result_s_verdict_is_the_audit_walk_s_number_by_number() {
+        // The store's verdict of a new result (`all_finite`) against the audit's own walk
+        // through serde (`finite::walk_is_finite`, the named source): first every number of
+        // the serde form marked by its own value, to show `numbers_mut` holds each once; then
+        // each in turn NaN or infinite, which both must call not finite. With a field left
+        // out of `all_finite`, the result with that field NaN is called finite (tried).
+        let (m, s) = a_case();
+        let base = super::super::rate(&m, &s);
+        assert!(all_finite(&base) && crate::finite::walk_is_finite(&base));
+        let mut marked = base.clone();
+        let n = {
+            let v = numbers_mut(&mut marked);
+            let n = v.len();
+            for (k, x) in v.into_iter().enumerate() {
+                *x = k as f64 + 0.5;
+            }
+            n
+        };
+        let mut seen = Vec::new();
+        json_numbers(&serde_json::to_value(&marked).unwrap(), &mut seen);
+        seen.sort_by(f64::total_cmp);
+        assert_eq!(seen, (0..n).map(|k| k as f64 + 0.5).collect::<Vec<_>>(), "every number once");
+        for k in 0..n {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut r = base.clone();
+                *numbers_mut(&mut r).swap_remove(k) = bad;
+                assert!(!crate::finite::walk_is_finite(&r), "number {k} is one the walk reads");
+                assert!(!all_finite(&r), "number {k} = {bad}");
+            }
+        }
     }
 
     #[test]

@@ -208,72 +208,213 @@ const SQRT_MM_PER_M: f64 = 31.622_776_601_683_793;
 
 /// The geometry and load shared by both methods.
 pub fn common(m: &ScuffingMesh, s: &Settings) -> Common {
-    let internal = m.teeth[1] < 0.0;
-    let u = m.teeth[1] / m.teeth[0];
-    let ua = u.abs();
-    let t1t2 = m.center_distance_mm * m.alpha_wt.sin(); // length T1T2 of the line of action
-    // ρ_C1 from T1T2 = ρ_C1 (|u| ± 1): external + , internal −.
-    let rho_c1 = if internal { t1t2 / (ua - 1.0) } else { t1t2 / (ua + 1.0) };
-    let rho_c2 = ua * rho_c1;
-    let rho_rel_t = if internal { rho_c1 * rho_c2 / (rho_c2 - rho_c1) } else { rho_c1 * rho_c2 / (rho_c1 + rho_c2) };
-    let rho_red_c = rho_rel_t / m.beta_b.cos();
-    let ra = |k: usize| {
-        let (da, db) = (m.tip_diameters_mm[k], m.base_diameters_mm[k]);
-        0.5 * (da * da - db * db).max(0.0).sqrt()
-    };
-    let p_bt = std::f64::consts::PI * m.base_diameters_mm[0] / m.teeth[0];
-    let (rho_e1, rho_a2) = (ra(0), ra(1));
-    let e1 = (rho_e1 - rho_c1) / p_bt;
-    // The wheel's tip at A: external ρ_A2 = ρ_a2 measured from T2; internal from T2 outward.
-    let e2 = if internal { (rho_c2 - rho_a2) / p_bt } else { (rho_a2 - rho_c2) / p_bt };
-    // Γ_E, Γ_A (ISO/TR 13989-1:2000 Eqs. (33), (30)).
-    let gamma_e = rho_e1 / rho_c1 - 1.0;
-    let gamma_a = if internal { rho_a2 / rho_c1 - ua } else { ua - rho_a2 / rho_c1 };
+    common_at(m, &MeshConstants::of(m, s))
+}
+
+/// [`Common`] at the load case of `m` from its mesh's constants `k` ([`MeshConstants::of`]
+/// for `m`'s mesh and the settings): the unit load and the sum of speeds.
+pub(crate) fn common_at(m: &ScuffingMesh, k: &MeshConstants) -> Common {
     let [k_a, k_gamma, k_v, k_hb, k_ha] = m.k;
     // w_Bt = K_A K_γ K_v K_Bβ K_Bα F_t / b (ISO/TR 13989-1:2000 Eq. (11), -2 Eq. (4)).
     let w_bt = k_a * k_gamma * k_v * k_hb * k_ha * m.f_t_n / m.face_width_mm;
-    let eps_gamma = e1 + e2 + m.eps_beta;
-    // K_Bγ (ISO/TR 13989-2:2000 Eq. (5), helical load factor): 1 up to ε_γ = 2, 1.3 from 3.5.
-    let k_b_gamma = if eps_gamma <= 2.0 {
-        1.0
-    } else if eps_gamma < 3.5 {
-        1.0 + 0.2 * ((eps_gamma - 2.0) * (5.0 - eps_gamma)).sqrt()
-    } else {
-        1.3
-    };
-    // X_M = √1000 E_r^0.25 / B_M with v in m/s (ISO/TR 13989-1:2000 Eq. (A.13), -2 Eq. (11);
-    // matches the report: 50.058 for E_r = 226 374 N/mm², B_M = 13.78); unequal materials take the
-    // mean B_M (an approximation, noted by the caller).
-    let b_m = 0.5 * (m.b_m[0] + m.b_m[1]);
-    let x_m = SQRT_MM_PER_M * m.e_r_mpa.powf(0.25) / b_m;
-    // X_αβ = 1.22 sin^0.25 α_wt cos^0.25 β_b / (cos^0.25 α_t cos^0.5 α_wt): ISO/TR 13989-2:2000
-    // Eq. (13), 1.22 sin^0.25 α_wt cos^0.25 α_n cos^0.25 β / (cos^0.5 α_wt cos^0.5 α_t), written
-    // with cos α_n cos β = cos α_t cos β_b. It reproduces the report's 1.016 (1.01608) and gives
-    // 0.978 for a 20° spur pair. TR 13989-1's abbreviated Eq. (A.8) drops the α_t term (0.997
-    // here); the report uses the full form in both methods, and so do we.
-    let x_ab = 1.22 * m.alpha_wt.sin().powf(0.25) * m.beta_b.cos().powf(0.25)
-        / (m.alpha_t.cos().powf(0.25) * m.alpha_wt.cos().sqrt());
     // v_ΣC = 2 v tan α_wt cos α_t (ISO/TR 13989-2:2000 Eq. (2)): the sum ω_1 ρ_C1 + ω_2 ρ_C2 of
     // the flanks' tangential speeds at the pitch point, 2 v_w sin α_wt with v_w = v cos α_t / cos α_wt
     // the speed at the working pitch circle (v is at the reference circle).
-    let v_sum = 2.0 * m.v_m_s * m.alpha_wt.tan() * m.alpha_t.cos();
-    // X_R = 2.2 (R_a / ρ_redC)^0.25 (ISO/TR 13989-2:2000 Eq. (7)).
-    let x_r = 2.2 * (m.ra_um / rho_red_c).powf(0.25);
-    Common {
-        u,
-        rho_c1_mm: rho_c1,
-        rho_red_c_mm: rho_red_c,
-        eps: [e1, e2],
-        eps_alpha: e1 + e2,
-        gamma_a_e: [gamma_a, gamma_e],
-        w_bt_n_mm: w_bt,
-        k_b_gamma,
-        x_m,
-        x_alpha_beta: x_ab,
-        v_sum_c_m_s: v_sum,
-        x_r,
-        eta_oil_mpa_s: s.lubricant.eta_oil_mpa_s(),
-        internal,
+    let v_sum = 2.0 * m.v_m_s * k.tan_alpha_wt * k.cos_alpha_t;
+    Common { w_bt_n_mm: w_bt, v_sum_c_m_s: v_sum, ..k.common }
+}
+
+/// What both methods take from a mesh's geometry, its materials and flanks and the oil alone:
+/// the same at every load case of the mesh (a stage's load cases rate its two meshes again and
+/// again), computed once per mesh instead of at each case, by the same operations in the same
+/// order, so the same bits. Found again by the exact bits of everything it is computed from
+/// ([`MeshConstants::key`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct MeshConstants {
+    key: [u64; 19],
+    /// [`Common`] but for its load-case fields (w_Bt and v_ΣC, [`common_at`]).
+    pub common: Common,
+    /// tan α_wt and cos α_t of v_ΣC.
+    tan_alpha_wt: f64,
+    cos_alpha_t: f64,
+    /// a^0.25 of both methods' flash temperatures.
+    pub center_distance_quarter: f64,
+    /// η_oil^−0.05 of X_L (flash) and μ_mC (integral).
+    pub eta_oil_pow: f64,
+    /// The flash method's X_R ([`flash::roughness_factor_tr`]).
+    pub flash_x_r: f64,
+    /// sin β_b of the flash method's buttressing ramp.
+    pub sin_beta_b: f64,
+    /// The integral method's X_BE at E.
+    pub x_be: f64,
+    /// (100/ν40)^0.02 of the integral method's θ_flaintT.
+    pub viscosity_term: f64,
+}
+
+/// How many meshes' [`MeshConstants`] a thread keeps (a stage has two meshes, a pair one).
+const CONSTANTS_KEPT: usize = 4;
+
+thread_local! {
+    /// The [`MeshConstants`] of the last few meshes rated on this thread, newest last.
+    static CONSTANTS: std::cell::RefCell<Vec<MeshConstants>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+impl MeshConstants {
+    /// The bits of everything [`MeshConstants::of`] reads: the mesh's fields but its load case's
+    /// (every field named, so that a field added to the mesh fails to compile here until it is
+    /// in the key or said to be the load case's), and the oil's viscosities, density and
+    /// temperature (its FZG stage and X_L of its base are read at each case).
+    fn key(m: &ScuffingMesh, s: &Settings) -> [u64; 19] {
+        let ScuffingMesh {
+            mesh: _,
+            teeth,
+            alpha_t,
+            alpha_wt,
+            beta: _,
+            beta_b,
+            center_distance_mm,
+            base_diameters_mm,
+            tip_diameters_mm,
+            face_width_mm: _,
+            eps_beta,
+            v_m_s: _,
+            f_t_n: _,
+            k: _,
+            c_gamma_alpha: _,
+            tip_relief_um: _,
+            e_r_mpa,
+            b_m,
+            ra_um,
+            rz_um: _,
+            pinion_drives: _,
+            pinion_meshes: _,
+        } = *m;
+        let Lubricant {
+            nu40_mm2_s,
+            nu100_mm2_s,
+            density_15c_kg_m3,
+            oil_temperature_c,
+            fzg_load_stage: _,
+            base_factor_x_l: _,
+        } = s.lubricant;
+        let b = f64::to_bits;
+        [
+            b(teeth[0]),
+            b(teeth[1]),
+            b(alpha_t),
+            b(alpha_wt),
+            b(beta_b),
+            b(center_distance_mm),
+            b(base_diameters_mm[0]),
+            b(base_diameters_mm[1]),
+            b(tip_diameters_mm[0]),
+            b(tip_diameters_mm[1]),
+            b(eps_beta),
+            b(e_r_mpa),
+            b(b_m[0]),
+            b(b_m[1]),
+            b(ra_um),
+            b(nu40_mm2_s),
+            b(nu100_mm2_s),
+            b(density_15c_kg_m3),
+            b(oil_temperature_c),
+        ]
+    }
+
+    /// The constants of `m`'s mesh with the oil of `s`, computed now.
+    pub(crate) fn of(m: &ScuffingMesh, s: &Settings) -> MeshConstants {
+        let internal = m.teeth[1] < 0.0;
+        let u = m.teeth[1] / m.teeth[0];
+        let ua = u.abs();
+        let t1t2 = m.center_distance_mm * m.alpha_wt.sin(); // length T1T2 of the line of action
+        // ρ_C1 from T1T2 = ρ_C1 (|u| ± 1): external + , internal −.
+        let rho_c1 = if internal { t1t2 / (ua - 1.0) } else { t1t2 / (ua + 1.0) };
+        let rho_c2 = ua * rho_c1;
+        let rho_rel_t =
+            if internal { rho_c1 * rho_c2 / (rho_c2 - rho_c1) } else { rho_c1 * rho_c2 / (rho_c1 + rho_c2) };
+        let rho_red_c = rho_rel_t / m.beta_b.cos();
+        let ra = |k: usize| {
+            let (da, db) = (m.tip_diameters_mm[k], m.base_diameters_mm[k]);
+            0.5 * (da * da - db * db).max(0.0).sqrt()
+        };
+        let p_bt = std::f64::consts::PI * m.base_diameters_mm[0] / m.teeth[0];
+        let (rho_e1, rho_a2) = (ra(0), ra(1));
+        let e1 = (rho_e1 - rho_c1) / p_bt;
+        // The wheel's tip at A: external ρ_A2 = ρ_a2 measured from T2; internal from T2 outward.
+        let e2 = if internal { (rho_c2 - rho_a2) / p_bt } else { (rho_a2 - rho_c2) / p_bt };
+        // Γ_E, Γ_A (ISO/TR 13989-1:2000 Eqs. (33), (30)).
+        let gamma_e = rho_e1 / rho_c1 - 1.0;
+        let gamma_a = if internal { rho_a2 / rho_c1 - ua } else { ua - rho_a2 / rho_c1 };
+        let eps_gamma = e1 + e2 + m.eps_beta;
+        // K_Bγ (ISO/TR 13989-2:2000 Eq. (5), helical load factor): 1 up to ε_γ = 2, 1.3 from 3.5.
+        let k_b_gamma = if eps_gamma <= 2.0 {
+            1.0
+        } else if eps_gamma < 3.5 {
+            1.0 + 0.2 * ((eps_gamma - 2.0) * (5.0 - eps_gamma)).sqrt()
+        } else {
+            1.3
+        };
+        // X_M = √1000 E_r^0.25 / B_M with v in m/s (ISO/TR 13989-1:2000 Eq. (A.13), -2 Eq. (11);
+        // matches the report: 50.058 for E_r = 226 374 N/mm², B_M = 13.78); unequal materials take the
+        // mean B_M (an approximation, noted by the caller).
+        let b_m = 0.5 * (m.b_m[0] + m.b_m[1]);
+        let x_m = SQRT_MM_PER_M * m.e_r_mpa.powf(0.25) / b_m;
+        // X_αβ = 1.22 sin^0.25 α_wt cos^0.25 β_b / (cos^0.25 α_t cos^0.5 α_wt): ISO/TR 13989-2:2000
+        // Eq. (13), 1.22 sin^0.25 α_wt cos^0.25 α_n cos^0.25 β / (cos^0.5 α_wt cos^0.5 α_t), written
+        // with cos α_n cos β = cos α_t cos β_b. It reproduces the report's 1.016 (1.01608) and gives
+        // 0.978 for a 20° spur pair. TR 13989-1's abbreviated Eq. (A.8) drops the α_t term (0.997
+        // here); the report uses the full form in both methods, and so do we.
+        let x_ab = 1.22 * m.alpha_wt.sin().powf(0.25) * m.beta_b.cos().powf(0.25)
+            / (m.alpha_t.cos().powf(0.25) * m.alpha_wt.cos().sqrt());
+        // X_R = 2.2 (R_a / ρ_redC)^0.25 (ISO/TR 13989-2:2000 Eq. (7)).
+        let x_r = 2.2 * (m.ra_um / rho_red_c).powf(0.25);
+        let eta_oil = s.lubricant.eta_oil_mpa_s();
+        let common = Common {
+            u,
+            rho_c1_mm: rho_c1,
+            rho_red_c_mm: rho_red_c,
+            eps: [e1, e2],
+            eps_alpha: e1 + e2,
+            gamma_a_e: [gamma_a, gamma_e],
+            // The load case's, set by `common_at`.
+            w_bt_n_mm: 0.0,
+            k_b_gamma,
+            x_m,
+            x_alpha_beta: x_ab,
+            v_sum_c_m_s: 0.0,
+            x_r,
+            eta_oil_mpa_s: eta_oil,
+            internal,
+        };
+        MeshConstants {
+            key: MeshConstants::key(m, s),
+            x_be: geometry_shape(&common, gamma_e),
+            common,
+            tan_alpha_wt: m.alpha_wt.tan(),
+            cos_alpha_t: m.alpha_t.cos(),
+            center_distance_quarter: m.center_distance_mm.powf(0.25),
+            eta_oil_pow: eta_oil.powf(-0.05),
+            flash_x_r: flash::roughness_factor_tr(m),
+            sin_beta_b: m.beta_b.sin(),
+            viscosity_term: (100.0 / s.lubricant.nu40_mm2_s).powf(0.02),
+        }
+    }
+
+    /// [`MeshConstants::of`], the one kept on this thread when its key is `m`'s and `s`'s, else
+    /// computed (and kept, the oldest dropped beyond [`CONSTANTS_KEPT`]).
+    pub(crate) fn kept(m: &ScuffingMesh, s: &Settings) -> MeshConstants {
+        let key = Self::key(m, s);
+        CONSTANTS.with_borrow_mut(|kept| {
+            if let Some(k) = kept.iter().find(|k| k.key == key) {
+                return *k;
+            }
+            let k = Self::of(m, s);
+            if kept.len() >= CONSTANTS_KEPT {
+                kept.remove(0);
+            }
+            kept.push(k);
+            k
+        })
     }
 }
 
@@ -338,7 +479,12 @@ pub struct ScuffingResult {
 
 /// Rates `m` by both methods.
 pub fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
-    let c = common(m, s);
+    rate_with(m, s, &MeshConstants::kept(m, s))
+}
+
+/// [`rate`] with the constants `k` of `m`'s mesh ([`MeshConstants::of`] for `m` and `s`).
+pub(crate) fn rate_with(m: &ScuffingMesh, s: &Settings, k: &MeshConstants) -> ScuffingResult {
+    let c = common_at(m, k);
     let mut notes = Vec::new();
     if c.internal {
         // A method outside its documents' scope: a warning.
@@ -356,8 +502,8 @@ pub fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
             m.b_m[1]
         )));
     }
-    let fl = flash::rate(m, s, &c, &mut notes);
-    let int = integral::rate(m, s, &c, &mut notes);
+    let fl = flash::rate_with(m, s, &c, k, &mut notes);
+    let int = integral::rate_with(m, s, &c, k, &mut notes);
     ScuffingResult {
         mesh: m.mesh,
         edition: s.edition,
@@ -593,7 +739,10 @@ pub(crate) fn summarise(edition: Edition, cases: Vec<CaseScuffing>) -> ScuffingS
             governing_cases[at][1] = Some(k);
         }
     }
-    for (g, [b, i]) in governing.iter_mut().zip(governing_cases) {
+    // A quiet run reads no label (the checks' details are not written, `crate::detail!`), and
+    // a quiet summary is kept and taken only by quiet runs (`rating::reuse::stage_scuffing`).
+    let labelled = if crate::quiet() { Vec::new() } else { governing_cases };
+    for (g, [b, i]) in governing.iter_mut().zip(labelled) {
         if let Some(b) = b {
             g.s_b_case = cases[b].label();
         }
@@ -699,7 +848,7 @@ pub(crate) fn stage_cases(inputs: &[StageInput], settings: &Settings) -> (Vec<Ca
     for i in inputs {
         match i.input {
             // No rolling, no flash temperature: the methods divide by the sum velocity.
-            Some(m) if m.v_m_s < MIN_SPEED_M_S => notes.push(Note::info(format!(
+            Some(m) if m.v_m_s < MIN_SPEED_M_S => notes.push(Note::info(crate::detail!(
                 "scuffing ({}): not computed at {} ({}): the mesh does not roll relative to the carrier (v = {:.3} m/s)",
                 m.mesh, i.load_case, crate::ids::side_text(i.side), m.v_m_s
             ))),
