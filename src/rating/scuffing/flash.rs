@@ -237,16 +237,16 @@ impl FlashAlong<'_> {
     }
 
     /// The sum of θ_fl over the [`STEPS`] midpoints from Γ_A to Γ_E, and θ_fl's maximum with its
-    /// point's index in `points` over the midpoints and the ends themselves (the maximum is often at A or E). X_Γ, X_G,
+    /// point over the midpoints and the ends themselves (the maximum is often at A or E). X_Γ, X_G,
     /// the side of the pitch point and |Γ|/(Γ_E − Γ_A) at each point depend on the mesh's
     /// geometry only and come from [`Geometric`], made once per mesh; θ_fl is the product of
     /// `FlashAlong::at` (the tests' reference) in the same order, so the same bits. (X_Γ w_Bt)^0.75 is computed again
     /// only where X_Γ differs from the point before, as [`LoadPower`] would.
-    fn scan(&self, points: &[AlongPoint]) -> (f64, f64, usize) {
+    fn scan<'p>(&self, points: &'p [AlongPoint]) -> (f64, f64, &'p AlongPoint) {
         let mut sum = 0.0;
-        // Γ_E (the last point) where no θ_fl exceeds −∞.
-        let (mut max_t, mut max_at) = (f64::NEG_INFINITY, points.len() - 1);
         let (mid, ends) = points.split_at(STEPS);
+        // Γ_E (the last point) where no θ_fl exceeds −∞.
+        let (mut max_t, mut max_p) = (f64::NEG_INFINITY, &ends[1]);
         let w_bt = self.load_power.w_bt;
         // X_J's approach side: Γ < 0 when the pinion drives, Γ > 0 when the wheel drives; no
         // approach term where Γ_E <= Γ_A (Path::approach_factor: so a NaN keeps the term).
@@ -264,20 +264,20 @@ impl FlashAlong<'_> {
             let xj = if approach { (1.0 + relief * p.r * p.r * p.r).max(1.0) } else { 1.0 };
             scale * xj * p.x_geo * load
         };
-        for (i, p) in mid.iter().enumerate() {
+        for p in mid {
             let t = theta(p);
             sum += t;
             if t > max_t {
-                (max_t, max_at) = (t, i);
+                (max_t, max_p) = (t, p);
             }
         }
-        for (i, p) in ends.iter().enumerate() {
+        for p in ends {
             let t = theta(p);
             if t > max_t {
-                (max_t, max_at) = (t, STEPS + i);
+                (max_t, max_p) = (t, p);
             }
         }
-        (sum, max_t, max_at)
+        (sum, max_t, max_p)
     }
 }
 
@@ -426,7 +426,7 @@ pub(crate) fn rate_with(m: &ScuffingMesh, s: &Settings, c: &Common, k: &MeshCons
     // X_Γ differs from the point before, as LoadPower does).
     let (theta_flm, theta_m, max_t, max_g, points) = with_geometric(&path, c, |geo| {
         let along = FlashAlong { path: &path, scale, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
-        let (sum, max_t, max_at) = along.scan(&geo.points);
+        let (sum, max_t, max_p) = along.scan(&geo.points);
         // θ_flm, the mean over the path (Eq. (24)); θ_M = θ_oil + X_S 0.47 X_mp θ_flm (Eq. (22)).
         let theta_flm = sum / STEPS as f64;
         let theta_m = lub.oil_temperature_c + s.x_s * 0.47 * x_mp * theta_flm;
@@ -434,7 +434,7 @@ pub(crate) fn rate_with(m: &ScuffingMesh, s: &Settings, c: &Common, k: &MeshCons
         let points = geo
             .named
             .iter()
-            .chain(std::iter::once(&geo.points[max_at]))
+            .chain(std::iter::once(max_p))
             .map(|p| {
                 let (xg, x_geo) = (p.x_gamma, p.x_geo);
                 let xj = path.approach_factor(p.gamma);
@@ -442,7 +442,7 @@ pub(crate) fn rate_with(m: &ScuffingMesh, s: &Settings, c: &Common, k: &MeshCons
                 PathPoint { gamma: p.gamma, x_gamma: xg, x_j: xj, x_g: x_geo, theta_fl_c: t, theta_b_c: theta_m + t }
             })
             .collect::<Vec<_>>();
-        (theta_flm, theta_m, max_t, geo.points[max_at].gamma, points)
+        (theta_flm, theta_m, max_t, max_p.gamma, points)
     });
     let theta_b_max = theta_m + max_t;
     // S_B (Eq. (100)).
