@@ -686,10 +686,17 @@ pub const READS: &[&str] = &["planetary", "basic_rack", "module_sizing"];
 impl Memo {
     /// The search of `d` (its planets range), nothing evaluated yet.
     pub fn new(d: &Design) -> Self {
+        Self::walked(d, true)
+    }
+
+    /// [`Memo::new`]; with `walk` false, the ratio-error objective's sets are ranked by the
+    /// heap of all their keys ([`Pending::Sets`]) as every other objective's, the fallback
+    /// where [`Runs::of`] refuses a search (and the tests' way to take it).
+    fn walked(d: &Design, walk: bool) -> Self {
         let p = &d.planetary;
         let objective = p.search_objective;
         let planets = p.planets..=p.planets_max;
-        let runs = if objective == SearchObjective::RatioError { Runs::of(d, planets.clone()) } else { None };
+        let runs = if walk && objective == SearchObjective::RatioError { Runs::of(d, planets.clone()) } else { None };
         let (pending, order, count) = match runs {
             Some((runs, count)) => (Pending::Runs(runs), Vec::with_capacity(16), count),
             None => {
@@ -771,7 +778,7 @@ impl Memo {
         // The best so far, with the part of its rating that gave its smallest margin.
         let mut best: Option<(RankKey, Candidate, Option<usize>)> = None;
         let mut used = 0;
-        let mut key: Option<Vec<u64>> = None;
+        let mut key = SearchKey::default();
         let mut k = 0;
         let bounded = d.planetary.search_objective != SearchObjective::Strength;
         let Last { set: last, part: mut hint, mut decider } = match self.last {
@@ -876,7 +883,7 @@ impl Memo {
             let id = (c.teeth.sun, c.teeth.planet, c.teeth.ring, c.planets);
             let last = Last { set: Some(id), part: point, decider };
             self.last = Some(last);
-            keep_best(last, key.as_deref());
+            keep_best(last, key.words.as_deref());
         }
         (best, used)
     }
@@ -932,13 +939,43 @@ const EVALUATIONS_KEPT: usize = 256;
 #[derive(Default)]
 struct Evaluations {
     key: Vec<u64>,
-    sets: std::collections::HashMap<SetId, Eval>,
+    sets: std::collections::HashMap<SetId, Eval, std::hash::BuildHasherDefault<SetHasher>>,
     /// What this thread's last search of these inputs kept for the next.
     best: Option<Last>,
 }
 
 thread_local! {
     static EVALUATIONS: std::cell::RefCell<Evaluations> = std::cell::RefCell::new(Evaluations::default());
+}
+
+/// A search's [`evaluation_key`], made when first needed, and whether this thread's
+/// [`Evaluations`] were found (or made) to be the key's in this search.
+#[derive(Default)]
+struct SearchKey {
+    words: Option<Vec<u64>>,
+    matched: bool,
+}
+
+/// The hasher of [`Evaluations`]' sets: their identity is four small integers, and the
+/// default hasher (SipHash, made against adversarial keys) cost more than the search's
+/// look-up itself. Only where a set is looked for depends on it, never what is found.
+#[derive(Default)]
+struct SetHasher(u64);
+
+impl std::hash::Hasher for SetHasher {
+    fn finish(&self) -> u64 {
+        self.0 ^ (self.0 >> 29)
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.write_u32(u32::from(*b));
+        }
+    }
+
+    fn write_u32(&mut self, x: u32) {
+        self.0 = (self.0.rotate_left(23) ^ u64::from(x)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
 }
 
 /// Everything the evaluation of a set reads, but the ratio's target and tolerance, as words:
@@ -1039,23 +1076,20 @@ fn evaluation_key(d: &Design, sun: &SunLoad) -> Vec<u64> {
 
 /// The evaluation of `slot` for `d` (not rated): this thread's earlier one for the same
 /// [`evaluation_key`] retargeted, else made (and kept); the second value says whether the set
-/// was built for this call. `key` is the evaluation key, made when first needed.
-fn evaluation(
-    d: &Design,
-    slot: Slot,
-    sun: &SunLoad,
-    smallest_module_mm: f64,
-    key: &mut Option<Vec<u64>>,
-) -> (Eval, bool) {
+/// was built for this call. `key` is the search's evaluation key, made when first needed.
+fn evaluation(d: &Design, slot: Slot, sun: &SunLoad, smallest_module_mm: f64, key: &mut SearchKey) -> (Eval, bool) {
     // Kept only within a sweep's worker, as every store of `rating::reuse`: outside it (every
     // `check`, every test's fresh side) each set is evaluated afresh.
     if !crate::quiet::reuse_on() {
         return evaluate_fresh(d, slot, sun, smallest_module_mm);
     }
-    let key = key.get_or_insert_with(|| evaluation_key(d, sun));
+    // The store is compared with the key at a search's first set only: nothing else changes
+    // it during the search (no search runs inside one).
+    let matched = std::mem::replace(&mut key.matched, true);
+    let key = key.words.get_or_insert_with(|| evaluation_key(d, sun));
     let id = set_id(&slot);
     let kept = EVALUATIONS.with_borrow_mut(|ev| {
-        if ev.key != *key {
+        if !matched && ev.key != *key {
             ev.key.clone_from(key);
             ev.sets.clear();
             ev.best = None;
@@ -1090,11 +1124,11 @@ fn fails_whatever_the_ratio(c: &Candidate) -> bool {
 
 /// The set chosen by this thread's last search whose inputs less the ratio are those of `d`
 /// and `sun` (within a sweep's reuse only); `key` is the evaluation key, made when first needed.
-fn kept_best(d: &Design, sun: &SunLoad, key: &mut Option<Vec<u64>>) -> Option<Last> {
+fn kept_best(d: &Design, sun: &SunLoad, key: &mut SearchKey) -> Option<Last> {
     if !crate::quiet::reuse_on() {
         return None;
     }
-    let key = key.get_or_insert_with(|| evaluation_key(d, sun));
+    let key = key.words.get_or_insert_with(|| evaluation_key(d, sun));
     EVALUATIONS.with_borrow(|ev| if ev.key == *key { ev.best } else { None })
 }
 
@@ -1610,6 +1644,54 @@ mod tests {
         }
         assert!(whole_exact < whole_none, "{whole_exact} rated whole with the bound, {whole_none} without");
         assert!(differs > 0);
+    }
+
+    #[test]
+    fn the_ratio_error_walk_s_fallback_ranks_and_chooses_as_the_walk() {
+        // review-18b F2: where `Runs::of` refuses a search (a target or tolerance that is not
+        // finite, a ratio of 0 or below, a band reaching 10^9 rings), the memo ranks the
+        // ratio-error sets by the heap of all their keys. Runs::of refuses exactly those; and
+        // the fallback (taken here on the study's searches, which the walk accepts) pops the
+        // sets in the walk's order, each with its numbers to the bit, and chooses the walk's set.
+        let base = study();
+        let sun = sun();
+        let refused = |f: &dyn Fn(&mut Design)| {
+            let mut d = base.clone();
+            f(&mut d);
+            Runs::of(&d, d.planetary.planets..=d.planetary.planets_max).is_none()
+        };
+        assert!(!refused(&|_| {}), "the study's search is walked");
+        assert!(refused(&|d| d.planetary.target_ratio = f64::NAN));
+        assert!(refused(&|d| d.planetary.target_ratio = 0.0));
+        assert!(refused(&|d| d.planetary.target_ratio = -6.0));
+        assert!(refused(&|d| d.planetary.ratio_tolerance_pct = f64::INFINITY));
+        // max z_sun · i · (1 + tol) reaches 10^9: 2·10^8 · 5 · 1.01.
+        assert!(refused(&|d| (d.planetary.max_sun_teeth, d.planetary.target_ratio) = (200_000_000, 5.0)));
+        // A sun of 10^9 teeth whose band stays below 10^9 rings (i (1 + tol) < 1): the u32 guard.
+        assert!(refused(&|d| (d.planetary.max_sun_teeth, d.planetary.target_ratio) = (1_000_000_000, 0.5)));
+        for (target, tol, planets, planets_max) in
+            [(5.3, 1.0, 3, 3), (6.0, 2.0, 3, 5), (6.35, 1.0, 3, 3), (7.77, 5.0, 2, 4)]
+        {
+            let mut d = base.clone();
+            d.planetary.search_objective = SearchObjective::RatioError;
+            d.planetary.target_ratio = target;
+            d.planetary.ratio_tolerance_pct = tol;
+            (d.planetary.planets, d.planetary.planets_max) = (planets, planets_max);
+            let mut walk = Memo::walked(&d, true);
+            let mut sorted = Memo::walked(&d, false);
+            assert!(matches!(walk.pending, Pending::Runs(_)) && matches!(sorted.pending, Pending::Sets { .. }));
+            assert_eq!(walk.len(), sorted.len(), "{target}");
+            assert!(walk.len() > 20, "{target}");
+            let bits = |(seq, s, g): (usize, Slot, (f64, f64))| {
+                (seq, s.teeth, s.planets, s.ratio_error_pct.to_bits(), g.0.to_bits(), g.1.to_bits())
+            };
+            for k in 0..walk.len() {
+                assert_eq!(walk.ranked(k).map(bits), sorted.ranked(k).map(bits), "{target}: set {k}");
+            }
+            assert!(walk.ranked(walk.len()).is_none() && sorted.ranked(sorted.len()).is_none());
+            let chosen = |mut m: Memo| format!("{:?}", m.best(&d, &sun, None));
+            assert_eq!(chosen(Memo::walked(&d, false)), chosen(Memo::walked(&d, true)), "{target}");
+        }
     }
 
     #[test]
