@@ -248,7 +248,7 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
 /// the load, as the sweep's reuse keys a prepared mesh) and the K_v rule the ratings took.
 #[derive(Debug, Clone, Default)]
 pub struct StageMemo {
-    meshes: Option<[PreparedMesh; 2]>,
+    meshes: Option<std::rc::Rc<[PreparedMesh; 2]>>,
     keys: Option<[crate::rating::reuse::PairKey; 2]>,
     k_v: PlanetaryKv,
     points: Vec<([PairLoad; 2], [PairRating; 2])>,
@@ -299,7 +299,7 @@ fn rate_with(
     // The memo, once its meshes are known to be this design's (at the first load point).
     let mut from = from;
     let mut checked = false;
-    let mut prepared: Option<[PreparedMesh; 2]> = None;
+    let mut prepared: Option<std::rc::Rc<[PreparedMesh; 2]>> = None;
     let mut prepared_keys: Option<[crate::rating::reuse::PairKey; 2]> = None;
     // In a sweep, the number the meshes' load points are kept under (rating::reuse).
     let mut stage_id: Option<u64> = None;
@@ -309,6 +309,8 @@ fn rate_with(
     let mut resonance: [Option<MeshResonance>; 2] = [None, None];
     let mut rows: Vec<RatingRow> = Vec::with_capacity(8 * couplings.len());
     let mut notes: Vec<(MeshId, Note)> = Vec::new();
+    // Each load point rated into this buffer (its notes' storage kept from point to point).
+    let mut scratch: [PairRating; 2] = Default::default();
     for (case, spec) in couplings.iter().zip(&d.load_cases) {
         let hours = r.life_h * spec.life_share_pct / 100.0 / 2.0;
         for (side, s) in [(Side::Outer, &case.outer), (Side::Inner, &case.inner)] {
@@ -349,7 +351,7 @@ fn rate_with(
                 checked = true;
                 from = from.filter(|m| m.fits(&inputs(), r.planetary_k_v));
             }
-            let meshes = match from.and_then(|m| m.meshes.as_ref()) {
+            let meshes: &[PreparedMesh; 2] = match from.and_then(|m| m.meshes.as_ref()) {
                 // Read where they are (a prepared mesh is a few kB).
                 Some(m) => m,
                 None => prepared.get_or_insert_with(|| {
@@ -358,9 +360,12 @@ fn rate_with(
                         prepared_keys =
                             Some(ins.each_ref().map(|p| crate::rating::reuse::PairKey::of(Method::default(), p)));
                     }
-                    stage_id = crate::rating::reuse::stage_meshes(&ins, r.planetary_k_v);
-                    let [sp_in, pr_in] = ins;
-                    [Method::default().prepare(&sp_in), Method::default().prepare(&pr_in)]
+                    // In a sweep, the meshes of an earlier stage rating of these inputs, shared.
+                    let (id, meshes) = crate::rating::reuse::stage_meshes(&ins, r.planetary_k_v, || {
+                        [Method::default().prepare(&ins[0]), Method::default().prepare(&ins[1])]
+                    });
+                    stage_id = id;
+                    meshes
                 }),
             };
             // The memo's rating of this point at the new cycles, when its loads are these.
@@ -390,13 +395,8 @@ fn rate_with(
                 None => crate::rating::reuse::stage_point(
                     stage_id,
                     &loads,
-                    || rate_prepared(meshes, &loads, r.planetary_k_v),
-                    // A kept rating of these loads at other cycles rated again at these (as
-                    // from a memo: the stage number holds the meshes and the K_v rule).
-                    |pr| {
-                        let sun_planet = meshes[0].rate_at_cycles(&pr[0], loads[0].load_cycles)?;
-                        Some([sun_planet, meshes[1].rate_at_cycles(&pr[1], loads[1].load_cycles)?])
-                    },
+                    &mut scratch,
+                    |out| rate_prepared_into(meshes, &loads, r.planetary_k_v, out),
                     read,
                 ),
             }
@@ -646,9 +646,24 @@ pub(crate) fn rate_prepared(
     loads: &[PairLoad; 2],
     variant: PlanetaryKv,
 ) -> [PairRating; 2] {
-    let mut out = [meshes[0].rate(&loads[0]), meshes[1].rate(&loads[1])];
+    let mut out: [PairRating; 2] = Default::default();
+    rate_prepared_into(meshes, loads, variant, &mut out);
+    out
+}
+
+/// [`rate_prepared`] into `out`, a caller's buffer holding any earlier ratings (each mesh
+/// rated by [`PreparedMesh::rate_into`]: `out` becomes what [`rate_prepared`] returns, and the
+/// storage of its notes is kept).
+pub(crate) fn rate_prepared_into(
+    meshes: &[PreparedMesh; 2],
+    loads: &[PairLoad; 2],
+    variant: PlanetaryKv,
+    out: &mut [PairRating; 2],
+) {
+    meshes[0].rate_into(&loads[0], &mut out[0]);
+    meshes[1].rate_into(&loads[1], &mut out[1]);
     if variant == PlanetaryKv::PerMesh {
-        return out;
+        return;
     }
     let kv = [out[0].mesh_factors[Symbol::KV], out[1].mesh_factors[Symbol::KV]];
     let larger = kv[0].max(kv[1]);
@@ -664,7 +679,6 @@ pub(crate) fn rate_prepared(
         }
         out[i] = r;
     }
-    out
 }
 
 #[cfg(test)]
@@ -930,7 +944,6 @@ mod tests {
         let fresh_base = rate_of(&base);
         let fresh: Vec<String> = others.iter().map(|(_, x, _)| rate_of(x)).collect();
         let hits = || crate::rating::reuse::POINT_HITS.with(|n| n.get());
-        let again = || crate::rating::reuse::AGAIN_HITS.with(|n| n.get());
         crate::rating::reuse::within(|| {
             crate::rating::reuse::clear();
             assert!(rate_of(&base) == fresh_base);
@@ -943,15 +956,12 @@ mod tests {
             assert!(points >= 12, "{points} load points taken");
             for ((what, x, some), want) in others.iter().zip(&fresh) {
                 assert!(*want != fresh_base, "{what} changes the rating");
-                let (h, a) = (hits(), again());
+                let h = hits();
+                // The life's points are rated afresh on the first design's meshes (the same
+                // inputs less the load: shared, not prepared again); another K_A, torque, mesh
+                // or K_v rule is another key, and its points are taken only from a point of its
+                // own rating with the same loads (two cases of one torque and speed).
                 assert!(rate_of(x) == *want, "{what}");
-                // The life's points are rated again from the first design's at other cycles
-                // (the cycles are the one load they differ in); another K_A, torque, mesh or
-                // K_v rule is another key, and its points are rated again only from a point of
-                // its own rating with the same loads (two cases of one torque and speed).
-                if *what == "the life" {
-                    assert!(again() - a >= 4, "{what}: {} rated again at other cycles", again() - a);
-                }
                 // Not every point is taken (the life leaves the peaks' zero cycles alone, so
                 // those points are; a load case's torque moves its own point only).
                 let (taken, rated) = (hits() - h, rate_kept(&x.0, g, &x.1).1.points.len());
@@ -960,9 +970,10 @@ mod tests {
             }
             crate::rating::reuse::clear();
         });
-        // The other K_v rule: a life variant's points rated again from a rating made under it
-        // (with K_v,own and the "larger of the meshes" note after the mesh's) are still the
-        // fresh rating's, bit for bit (review-18a F5: only the memo's test covered this rule).
+        // The other K_v rule: a life variant's points rated into the stage's buffer on the
+        // meshes shared from a rating made under it (a lifted mesh's K_v,own and its "larger of
+        // the meshes" note written over the buffer) are still the fresh rating's, bit for bit
+        // (review-18a F5: only the memo's test covered this rule).
         let mut other_rule = base.clone();
         other_rule.0.rating.planetary_k_v = the_other_rule(base.0.rating.planetary_k_v);
         let mut longer = other_rule.clone();
@@ -973,9 +984,8 @@ mod tests {
             crate::rating::reuse::clear();
             assert!(rate_of(&other_rule) == fresh_rule);
             assert!(rate_of(&other_rule) == fresh_rule);
-            let a = again();
-            assert!(rate_of(&longer) == fresh_longer, "the other rule's life variant, rated again");
-            assert!(again() - a >= 4, "{} points rated again at other cycles", again() - a);
+            assert!(rate_of(&longer) == fresh_longer, "the other rule's life variant");
+            assert!(rate_of(&other_rule) == fresh_rule, "the first again, into a buffer of the other");
             crate::rating::reuse::clear();
         });
     }

@@ -549,96 +549,139 @@ impl std::hash::Hasher for BitsHasher {
 
 type BitsMap<K, V> = std::collections::HashMap<K, V, std::hash::BuildHasherDefault<BitsHasher>>;
 
-/// How many load points a thread keeps (and remembers as seen) before it forgets them all.
+/// How many load points a thread keeps (and remembers as seen): the last half to three halves
+/// of this many (see [`Generations`]).
 const POINTS_KEPT: usize = 256;
+
+/// A map of recent keys in two generations, so that it forgets its oldest keys and not all
+/// at once: a key goes into the newer one, and when that holds `half` keys it becomes the
+/// older one and the older one is let go. A key inserted within the last `half` insertions
+/// is always found (review-18a F4: a store cleared whole when full forgot every load point of
+/// a sweep with more points a variant than it held, and kept nothing).
+pub(crate) struct Generations<K, V> {
+    newer: BitsMap<K, V>,
+    older: BitsMap<K, V>,
+    half: usize,
+}
+
+impl<K: std::hash::Hash + Eq, V> Generations<K, V> {
+    /// Empty, turning over every `half` keys.
+    pub(crate) fn new(half: usize) -> Self {
+        Generations { newer: BitsMap::default(), older: BitsMap::default(), half: half.max(1) }
+    }
+
+    /// The value of `key`, in either generation.
+    pub(crate) fn get(&self, key: &K) -> Option<&V> {
+        self.newer.get(key).or_else(|| self.older.get(key))
+    }
+
+    /// Takes `key` out of both generations, with its value if it was there.
+    pub(crate) fn remove(&mut self, key: &K) -> Option<V> {
+        let newer = self.newer.remove(key);
+        let older = self.older.remove(key);
+        newer.or(older)
+    }
+
+    /// Puts `key` into the newer generation (turning the generations over first when it is
+    /// full) and returns its value there.
+    pub(crate) fn insert(&mut self, key: K, value: V) -> &V {
+        if self.newer.len() >= self.half {
+            self.older = std::mem::take(&mut self.newer);
+        }
+        self.newer.entry(key).or_insert(value)
+    }
+
+    /// Forgets every key.
+    pub(crate) fn clear(&mut self) {
+        self.newer.clear();
+        self.older.clear();
+    }
+
+    /// How many keys are held (for tests).
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
+        self.newer.len() + self.older.len()
+    }
+}
+
+/// The stage meshes' store's value: the number a stage's load points are kept under and the
+/// two meshes prepared.
+type StageMeshes = (u64, std::rc::Rc<[super::PreparedMesh; 2]>);
 
 thread_local! {
     /// The stages' two meshes, by their inputs less the load and the K_v rule, each with the
-    /// number its load points are kept under (never given twice on a thread).
-    static STAGE_MESHES: RefCell<Recent<([PairKey; 2], crate::design::PlanetaryKv), u64>> =
+    /// number its load points are kept under (never given twice on a thread) and the meshes
+    /// prepared from those inputs (shared, so that a stage rating takes them without a copy).
+    static STAGE_MESHES: RefCell<Recent<([PairKey; 2], crate::design::PlanetaryKv), StageMeshes>> =
         const { RefCell::new(Recent::new(8)) };
     static NEXT_STAGE: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
     /// The pair ratings of recent load points, by their stage's number and their loads' bits.
-    static POINTS: RefCell<BitsMap<(u64, LoadBits), [super::PairRating; 2]>> = RefCell::new(BitsMap::default());
+    static POINTS: RefCell<Generations<(u64, LoadBits), [super::PairRating; 2]>> =
+        RefCell::new(Generations::new(POINTS_KEPT / 2));
     /// Load points rated once and not kept.
-    static POINTS_SEEN: RefCell<BitsMap<(u64, LoadBits), ()>> = RefCell::new(BitsMap::default());
-    /// A pair rating of recent load points at some cycles, by their stage's number and their
-    /// loads' bits less the cycles: rated again at other cycles by the caller (a sweep of the
-    /// life moves every point's cycles and nothing else of it).
-    static POINTS_AT_OTHER_CYCLES: RefCell<BitsMap<(u64, ForceBits), [super::PairRating; 2]>> =
-        RefCell::new(BitsMap::default());
-    /// Loads less the cycles rated once and not kept for other cycles.
-    static FORCES_SEEN: RefCell<BitsMap<(u64, ForceBits), ()>> = RefCell::new(BitsMap::default());
+    static POINTS_SEEN: RefCell<Generations<(u64, LoadBits), ()>> = RefCell::new(Generations::new(POINTS_KEPT / 2));
 }
 
-/// How many load points a thread keeps for other cycles (and remembers as seen) before it
-/// forgets them all: a stage rating has a few dozen points, and a sweep of the life rates the
-/// same ones each variant.
-const FORCES_KEPT: usize = 64;
-
-/// A load point's loads as bits without their cycles (the force, the speed and K_A of both
-/// meshes).
-type ForceBits = [[u64; 3]; 2];
-
-fn force_bits(loads: &[super::PairLoad; 2]) -> ForceBits {
-    loads.map(|l| [l.f_t_n.to_bits(), l.n1_rpm.to_bits(), l.k_a.to_bits()])
-}
-
-/// The number under which a stage's load points are kept in a sweep: the same for every stage
-/// rating whose two meshes' inputs less the load ([`PairKey`]) and K_v rule are the same (None
-/// outside a sweep). A stage rating asks once, at its first load point.
-pub(crate) fn stage_meshes(inputs: &[super::PairInput; 2], k_v: crate::design::PlanetaryKv) -> Option<u64> {
+/// A stage's two meshes prepared from `inputs` (`prepare`), with the number under which the
+/// stage's load points are kept in a sweep (None outside one). In a sweep both are those of
+/// an earlier stage rating whose two meshes' inputs less the load ([`PairKey`], what
+/// [`super::Method::prepare`] reads and its own store is keyed by) and K_v rule are these: the
+/// same number, and the meshes shared, not prepared or copied again. A stage rating asks
+/// once, at its first load point.
+pub(crate) fn stage_meshes(
+    inputs: &[super::PairInput; 2],
+    k_v: crate::design::PlanetaryKv,
+    prepare: impl FnOnce() -> [super::PreparedMesh; 2],
+) -> (Option<u64>, std::rc::Rc<[super::PreparedMesh; 2]>) {
     if !on() {
-        return None;
+        return (None, std::rc::Rc::new(prepare()));
     }
     let method = super::Method::default();
-    Some(Recent::get_or_by(
+    let (id, meshes) = Recent::get_or_by(
         &STAGE_MESHES,
         |(k, rule)| *rule == k_v && k[0].matches(method, &inputs[0]) && k[1].matches(method, &inputs[1]),
         || ([PairKey::of(method, &inputs[0]), PairKey::of(method, &inputs[1])], k_v),
         || {
-            NEXT_STAGE.with(|n| {
+            let id = NEXT_STAGE.with(|n| {
                 let id = n.get();
                 n.set(id + 1);
                 id
-            })
+            });
+            (id, std::rc::Rc::new(prepare()))
         },
-    ))
+    );
+    (Some(id), meshes)
 }
 
 /// Whether `key` was seen before (and then forgotten, so that it counts once), else noted
-/// among at most `capacity` keys (all forgotten at once when full): the "kept the second time"
-/// rule of the point stores, by exact key.
-fn seen_again<K: std::hash::Hash + Eq>(seen: &mut BitsMap<K, ()>, key: K, capacity: usize) -> bool {
+/// among the recent keys: the "kept the second time" rule of the point store, by exact key.
+fn seen_again<K: std::hash::Hash + Eq>(seen: &mut Generations<K, ()>, key: K) -> bool {
     if seen.remove(&key).is_some() {
         return true;
-    }
-    if seen.len() >= capacity {
-        seen.clear();
     }
     seen.insert(key, ());
     false
 }
 
-/// A stage's load point rated (`compute`: both meshes at `loads` by the stage's K_v rule) and
-/// read in place by `read`; in a sweep taken from an earlier rating of the same point: the
-/// same stage number ([`stage_meshes`]: the same meshes and K_v rule) and the same loads,
-/// cycles included. A point is kept when it comes a second time: in a sweep of the life every
-/// point's cycles change and nothing is kept at its cycles (its rating for other cycles is,
-/// below); in a ratio sweep the load points a neighbouring ratio did not move are taken.
-///
-/// A point not kept at its cycles is rated by `again` from a rating of the same stage number
-/// and loads at other cycles when one is kept (`again` returns None when it cannot rate that
-/// one again), else by `compute`, and the rating kept for other cycles the second time its
-/// loads less the cycles come.
+/// A stage's load point rated (`rate`: both meshes at `loads` by the stage's K_v rule, into
+/// `scratch`, a caller's buffer whose notes' storage is kept from point to point) and read in
+/// place by `read`; in a sweep taken from an earlier rating of the same point: the same stage
+/// number ([`stage_meshes`]: the same meshes and K_v rule) and the same loads, cycles
+/// included. A point is kept when it comes a second time: in a ratio sweep the load points a
+/// neighbouring ratio did not move are taken; in a sweep of the life every point's cycles
+/// change, nothing is kept, and each point is rated afresh into the buffer (cheaper than
+/// rating a kept rating again at other cycles, which copies the whole rating: issue 14).
 pub(crate) fn stage_point<R>(
     stage: Option<u64>,
     loads: &[super::PairLoad; 2],
-    compute: impl FnOnce() -> [super::PairRating; 2],
-    again: impl FnOnce(&[super::PairRating; 2]) -> Option<[super::PairRating; 2]>,
+    scratch: &mut [super::PairRating; 2],
+    rate: impl FnOnce(&mut [super::PairRating; 2]),
     read: impl FnOnce(&[super::PairRating; 2]) -> R,
 ) -> R {
-    let Some(id) = stage.filter(|_| on()) else { return read(&compute()) };
+    let Some(id) = stage.filter(|_| on()) else {
+        rate(scratch);
+        return read(scratch);
+    };
     let key = (id, load_bits(loads));
     let mut read = Some(read);
     let kept = POINTS.with_borrow(|s| s.get(&key).and_then(|v| read.take().map(|f| f(v))));
@@ -648,48 +691,19 @@ pub(crate) fn stage_point<R>(
         return r;
     }
     let Some(read) = read else { unreachable!("`read` is taken only on a hit") };
-    let seen = POINTS_SEEN.with_borrow_mut(|s| seen_again(s, key, POINTS_KEPT));
-    let forces = (id, force_bits(loads));
-    let prior = POINTS_AT_OTHER_CYCLES.with_borrow(|s| s.get(&forces).and_then(again));
-    let v = match prior {
-        Some(v) => {
-            #[cfg(test)]
-            AGAIN_HITS.with(|n| n.set(n.get() + 1));
-            v
-        }
-        None => {
-            let v = compute();
-            // Kept the second time its loads come (a ratio sweep moves the loads of the point
-            // it moves at all, and copies nothing).
-            let again = FORCES_SEEN.with_borrow_mut(|s| seen_again(s, forces, FORCES_KEPT));
-            if again {
-                POINTS_AT_OTHER_CYCLES.with_borrow_mut(|s| {
-                    if s.len() >= FORCES_KEPT {
-                        s.clear();
-                    }
-                    s.insert(forces, v.clone());
-                });
-            }
-            v
-        }
-    };
-    if !seen {
-        return read(&v);
+    rate(scratch);
+    if POINTS_SEEN.with_borrow_mut(|s| seen_again(s, key)) {
+        POINTS.with_borrow_mut(|s| {
+            s.insert(key, scratch.clone());
+        });
     }
-    POINTS.with_borrow_mut(|s| {
-        if s.len() >= POINTS_KEPT {
-            s.clear();
-        }
-        read(s.entry(key).or_insert(v))
-    })
+    read(scratch)
 }
 
 #[cfg(test)]
 thread_local! {
     /// How many load points were taken from the store (for tests).
     pub(crate) static POINT_HITS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
-    /// How many load points were rated again from a kept rating at other cycles (for tests).
-    pub(crate) static AGAIN_HITS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
 }
 
 /// The inputs of a scuffing result kept on this thread (for tests that need a real mesh).
@@ -707,8 +721,6 @@ pub fn clear() {
     Recent::clear(&STAGE_MESHES);
     POINTS.with_borrow_mut(|s| s.clear());
     POINTS_SEEN.with_borrow_mut(|s| s.clear());
-    POINTS_AT_OTHER_CYCLES.with_borrow_mut(|s| s.clear());
-    FORCES_SEEN.with_borrow_mut(|s| s.clear());
     Recent::clear(&EFFICIENCY);
     EFFICIENCY_SEEN.with_borrow_mut(|s| s.clear());
 }
@@ -743,48 +755,36 @@ mod tests {
     }
 
     #[test]
-    fn a_point_is_rated_again_only_from_a_rating_of_the_same_forces_speed_and_k_a() {
-        // The store of ratings for other cycles is keyed by the stage and each mesh's F_t, n_1
-        // and K_A (the loads less the cycles): a point that differs in any one of them is
-        // computed, not rated again from the kept rating (review-18a F5: a sweep test showed
-        // F_t and K_A, no variant there changes only a speed). Each rating is tagged by its
-        // pinion's S_H so that the test sees which closure made it.
-        use crate::rating::{PairLoad, PairRating};
-        let tagged = |tag: f64| {
-            let mut r = [PairRating::default(), PairRating::default()];
-            r[0].gears[0].s_h = tag;
-            r
-        };
-        let load = |f_t_n: f64, n1_rpm: f64, k_a: f64, cycles: f64| {
-            let l = PairLoad { f_t_n, n1_rpm, k_a, load_cycles: [cycles, cycles / 3.0] };
-            [l, PairLoad { f_t_n: 2.0 * f_t_n, ..l }]
-        };
-        let stage = Some(u64::MAX - 1);
-        let again_hits = || AGAIN_HITS.with(|n| n.get());
-        let point = |loads: &[PairLoad; 2], fresh: f64| {
-            stage_point(stage, loads, || tagged(fresh), |_| Some(tagged(-1.0)), |r| r[0].gears[0].s_h)
-        };
-        within(|| {
-            clear();
-            // The same forces at two cycle counts: the second keeps its rating for other cycles.
-            assert_eq!(point(&load(1000.0, 1500.0, 1.25, 1e6), 1.0), 1.0);
-            assert_eq!(point(&load(1000.0, 1500.0, 1.25, 2e6), 2.0), 2.0);
-            // Another F_t, n_1 or K_A at new cycles: computed.
-            for (what, loads) in [
-                ("F_t", load(1001.0, 1500.0, 1.25, 3e6)),
-                ("n_1", load(1000.0, 1501.0, 1.25, 3e6)),
-                ("K_A", load(1000.0, 1500.0, 1.3, 3e6)),
-            ] {
-                let before = again_hits();
-                assert_eq!(point(&loads, 3.0), 3.0, "{what}: computed");
-                assert_eq!(again_hits(), before, "{what}: not rated again from the kept rating");
-            }
-            // The same forces, speed and K_A at new cycles: rated again from the kept rating.
-            let before = again_hits();
-            assert_eq!(point(&load(1000.0, 1500.0, 1.25, 4e6), 4.0), -1.0);
-            assert_eq!(again_hits(), before + 1);
-            clear();
-        });
+    fn the_seen_points_forget_their_oldest_not_all_at_once() {
+        // Two generations of `half` keys: a key inserted within the last `half` insertions is
+        // found; older ones go a generation at a time. A store cleared whole when full
+        // (review-18a F4) forgot the key inserted just before its clear: here key `half - 1`
+        // survives the turnover that the next insertion makes.
+        let half = 4;
+        let mut g: Generations<u64, u64> = Generations::new(half);
+        for k in 0..half as u64 {
+            g.insert(k, 10 * k);
+        }
+        g.insert(100, 1000);
+        for k in 0..half as u64 {
+            assert_eq!(g.get(&k), Some(&(10 * k)), "{k}: within the last generation");
+        }
+        assert_eq!(g.get(&100), Some(&1000));
+        // Another `half` keys turn the generations over again: 0..half are let go.
+        for k in 200..200 + half as u64 - 1 {
+            g.insert(k, k);
+        }
+        g.insert(300, 300);
+        assert!((0..half as u64).all(|k| g.get(&k).is_none()), "the oldest generation let go");
+        assert_eq!(g.get(&100), Some(&1000), "the generation before kept");
+        assert!(g.len() <= 2 * half);
+        // The "seen again" rule: a key counts once.
+        let mut seen: Generations<u64, ()> = Generations::new(half);
+        assert!(!seen_again(&mut seen, 7));
+        assert!(seen_again(&mut seen, 7));
+        assert!(!seen_again(&mut seen, 7), "taken the second time, so new again");
+        g.clear();
+        assert_eq!(g.len(), 0);
     }
 
     #[test]
