@@ -474,12 +474,89 @@ fn ready_bins<'a>(bins: &'a [BinLoad], preps: &'a [BinPrep]) -> Vec<ReadyBin<'a>
 /// [`equivalent_safety`] with each bin's [`BinPrep`] given.
 fn equivalent_safety_with(bins: &[BinLoad], preps: &[BinPrep]) -> Option<f64> {
     let ready = ready_bins(bins, preps);
+    // In a sweep, the steps on logarithms start from an earlier variant's root of the same
+    // stresses and curves (a start only: the result does not depend on it).
+    let hint = crate::rating::reuse::on().then(|| Hint::of(&ready));
+    let start = hint.as_ref().and_then(Hint::start);
     // The root found on logarithms and checked by two exact sums; else Newton on exact sums.
-    if let Some((a, b)) = log_bracket(&ready) {
+    if let Some(((a, b), root)) = log_bracket_from(&ready, start) {
+        if let Some(h) = hint {
+            h.keep(root);
+        }
         return replay_bisection(&ready, Some(a), Some(b));
     }
     let (a, b) = newton_bracket(&ready);
     replay_bisection(&ready, a, b)
+}
+
+/// Where a sweep's next equivalent safety of the same bins' stresses and curves starts its
+/// steps on logarithms (issue 14): a sweep of the life moves only the bins' cycles, each by
+/// the same factor λ, so that ln D moves by ln λ and the root u = ln S by about −ln λ / (d ln D
+/// / d u); from there one of Halley's steps settles, instead of two or three from where the
+/// most damaging bin alone reaches D = 1. Only a start: the bracket it leads to is checked by
+/// the exact sums as any other (and the exact Newton runs where it fails), and the replayed
+/// bisection's value does not depend on it. A fingerprint of the bins' stresses and knee
+/// strengths finds the slot; a wrong start costs steps, never a bit of the result.
+struct Hint {
+    /// The fingerprint (never 0: 0 marks an empty slot).
+    print: u64,
+    /// Σ n_i over the bins with cycles.
+    cycles: f64,
+}
+
+/// A root found on logarithms: u = ln S and d ln D / d u there, with the bins' Σ n_i.
+#[derive(Clone, Copy)]
+struct KeptRoot {
+    print: u64,
+    u: f64,
+    slope: f64,
+    cycles: f64,
+}
+
+/// How many roots a thread keeps for starts (a stage's life has nine Miner sums).
+const HINT_SLOTS: usize = 32;
+
+thread_local! {
+    static ROOTS: std::cell::RefCell<[KeptRoot; HINT_SLOTS]> = const {
+        std::cell::RefCell::new([KeptRoot { print: 0, u: 0.0, slope: 0.0, cycles: 0.0 }; HINT_SLOTS])
+    };
+}
+
+impl Hint {
+    fn of(ready: &[ReadyBin]) -> Hint {
+        let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+        let mut print = ready.len() as u64;
+        let mut cycles = 0.0;
+        for r in ready {
+            print = mix(mix(print, r.bin.stress_mpa.to_bits()), r.bin.curve.sigma_knee_mpa.to_bits());
+            if r.bin.cycles > 0.0 {
+                cycles += r.bin.cycles;
+            }
+        }
+        Hint { print: print | 1, cycles }
+    }
+
+    fn slot(&self) -> usize {
+        (self.print % HINT_SLOTS as u64) as usize
+    }
+
+    /// The start: the kept root of these stresses moved by the cycles' ratio (None when none
+    /// is kept, or it gives no finite start).
+    fn start(&self) -> Option<f64> {
+        let k = ROOTS.with_borrow(|r| r[self.slot()]);
+        let u = k.u - (self.cycles / k.cycles).ln() / k.slope;
+        (k.print == self.print && k.slope > 0.0 && u.is_finite()).then_some(u)
+    }
+
+    /// Keeps `root` (u and the slope there) for the next start.
+    fn keep(&self, (u, slope): (f64, f64)) {
+        ROOTS.with_borrow_mut(|r| r[self.slot()] = KeptRoot { print: self.print, u, slope, cycles: self.cycles });
+    }
+}
+
+/// Forgets the kept roots on this thread (with the sweep's other stores).
+pub(crate) fn clear_hints() {
+    ROOTS.with_borrow_mut(|r| r.iter_mut().for_each(|k| k.print = 0));
 }
 
 /// One bin's damage on logarithms: ln U = ln n − ln N(S σ), where on each piece of the curve
@@ -587,23 +664,37 @@ const LOG_STEPS: usize = 8;
 /// caller then finds it on exact sums. Two exact
 /// sums and a few rounds of one `exp` a bin instead of about six sums of a `pow` a bin
 /// (issue 14).
+#[cfg(test)]
 fn log_bracket(ready: &[ReadyBin]) -> Option<(f64, f64)> {
+    log_bracket_from(ready, None).map(|(bracket, _)| bracket)
+}
+
+/// [`log_bracket`] with its steps started at u = `start` (ln S) where given and inside the
+/// bisection's range, else where the most damaging bin alone reaches U = 1; with the bracket,
+/// the root on logarithms and d ln D / d u at the last step (a start for the next: [`Hint`]).
+fn log_bracket_from(ready: &[ReadyBin], start: Option<f64>) -> Option<((f64, f64), (f64, f64))> {
     let mut logs: Vec<LogBin> = Vec::with_capacity(ready.len());
-    let mut alone = f64::INFINITY;
     for r in ready {
         if !(r.bin.cycles > 0.0 && r.bin.stress_mpa > 0.0) {
             continue;
         }
-        let l = LogBin::of(r);
-        alone = alone.min(l.ln_alone());
-        logs.push(l);
+        logs.push(LogBin::of(r));
     }
     // Safeguarded as the exact Newton is: a bisection step where Newton's would leave the
     // bracket found so far or D gives no step.
     let (mut lo, mut hi) = (S_LO_END.ln(), S_HI_END.ln());
-    let mut u = if alone > lo && alone < hi { alone } else { 0.0 };
+    let mut u = match start {
+        Some(s) if s > lo && s < hi => s,
+        _ => {
+            let alone = logs.iter().map(LogBin::ln_alone).fold(f64::INFINITY, f64::min);
+            if alone > lo && alone < hi { alone } else { 0.0 }
+        }
+    };
+    let mut slope = f64::NAN;
     let mut settled = false;
     for _ in 0..LOG_STEPS {
+        #[cfg(test)]
+        LOG_EVALUATIONS.with(|n| n.set(n.get() + 1));
         let s = u.exp();
         // D and its first two derivatives in u (each U_i is a power of S on its piece).
         let (d, d1, d2) = logs
@@ -620,6 +711,7 @@ fn log_bracket(ready: &[ReadyBin]) -> Option<(f64, f64)> {
         let newton = if d > 0.0 && d1 > 0.0 {
             let (f, f1) = (d.ln(), d1 / d);
             let f2 = d2 / d - f1 * f1;
+            slope = f1;
             u - 2.0 * f * f1 / (2.0 * f1 * f1 - f * f2)
         } else {
             f64::NAN
@@ -645,7 +737,7 @@ fn log_bracket(ready: &[ReadyBin]) -> Option<(f64, f64)> {
     let found = d(a) <= 1.0 && d(b) > 1.0;
     #[cfg(test)]
     LOG_BRACKETS.with(|n| n.set([n.get()[0] + usize::from(found), n.get()[1] + usize::from(!found), n.get()[2]]));
-    found.then_some((a, b))
+    found.then_some(((a, b), (u, slope)))
 }
 
 #[cfg(test)]
@@ -653,6 +745,8 @@ thread_local! {
     /// How many brackets on logarithms held their check, failed it, and were not checked (the
     /// steps did not settle, or settled outside the bisection's range), for the tests.
     static LOG_BRACKETS: std::cell::Cell<[usize; 3]> = const { std::cell::Cell::new([0, 0, 0]) };
+    /// How many times the steps on logarithms summed D and its derivatives (for the tests).
+    static LOG_EVALUATIONS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
 }
 
 /// The lower end of [`equivalent_safety`]'s bisection on S.
@@ -1289,6 +1383,95 @@ mod tests {
         // (a root at a step the steps cycle around, or none inside the range).
         let [held, failed, unsettled] = LOG_BRACKETS.with(|n| n.get());
         assert!(held > 1500 && failed > 0 && unsettled > 0, "held {held}, failed {failed}, unsettled {unsettled}");
+    }
+
+    #[test]
+    fn a_start_from_an_earlier_root_leaves_the_equivalent_safety_the_bisections_own() {
+        // In a sweep the steps on logarithms start from a kept root of the same stresses and
+        // curves moved by the cycles' ratio (`Hint`). The start must change nothing but the
+        // work: over random spectra, each summed at its own cycles and then at the same cycles
+        // times λ near 1 (a step of a sweep of the life), times λ far from 1, times another
+        // factor on one bin only (a duty whose share moved: the start is off) and with its
+        // stresses rotated (another slot, or a start of another spectrum), every equivalent
+        // safety is the plain bisection's, bit for bit; and the life-like steps take fewer
+        // steps on logarithms than without a start.
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let curves = [
+            eh_contact(BeyondEndurance::Descending),
+            eh_contact(BeyondEndurance::Flat),
+            limited_pitting_points(BeyondEndurance::Descending, 1000.0),
+            annex_c_points(
+                &life::bending_curve(crate::rating::materials::IsoClass::Eh),
+                BeyondEndurance::Descending,
+                500.0,
+            ),
+        ];
+        let evaluations = || LOG_EVALUATIONS.with(|n| n.get());
+        let (mut with_start, mut without, mut counted, mut steps_with) = (0, 0, 0, 0);
+        crate::rating::reuse::within(|| {
+            clear_hints();
+            for case in 0..600 {
+                let n = 1 + (uniform() * 12.0) as usize;
+                let bins: Vec<BinLoad> = (0..n)
+                    .map(|k| {
+                        let curve = curves[(case + k * (case % 2)) % curves.len()];
+                        let stress = curve.sigma_knee_mpa * 10f64.powf(-1.0 + 1.5 * uniform());
+                        bin(stress, 10f64.powf(4.0 + 7.0 * uniform()), curve)
+                    })
+                    .collect();
+                let times = |lambda: f64| -> Vec<BinLoad> {
+                    bins.iter().map(|b| BinLoad { cycles: b.cycles * lambda, ..b.clone() }).collect()
+                };
+                // A step of a sweep of the life (1000 h to 1001 h is 10^-3), and a long jump.
+                let (scaled, jumped) = (times(1.0 + 1e-3 * uniform()), times(0.5 + 1.5 * uniform()));
+                let mut one = bins.clone();
+                one[0].cycles *= 1.0 + 9.0 * uniform();
+                let mut shuffled = bins.clone();
+                shuffled.rotate_left(1);
+                let spectra = [
+                    ("own", &bins),
+                    ("times λ", &scaled),
+                    ("times a λ far from 1", &jumped),
+                    ("one bin moved", &one),
+                    ("rotated", &shuffled),
+                ];
+                for (what, b) in spectra {
+                    let before = evaluations();
+                    let new = equivalent_safety(b);
+                    if what == "times λ" {
+                        steps_with = evaluations() - before;
+                    }
+                    let old = bisection(b);
+                    assert_eq!(
+                        new.map(f64::to_bits),
+                        old.map(f64::to_bits),
+                        "case {case}, {what}: {new:?} against {old:?}"
+                    );
+                }
+                // The same scaled spectrum without a start, for the count, where the steps
+                // settle (elsewhere they run to their limit with a start or without).
+                clear_hints();
+                let before = evaluations();
+                equivalent_safety(&scaled);
+                let steps_without = evaluations() - before;
+                if steps_without < LOG_STEPS {
+                    (with_start, without, counted) = (with_start + steps_with, without + steps_without, counted + 1);
+                }
+            }
+            clear_hints();
+        });
+        // Started from the kept root moved by λ, nearly every life-like step settles in one
+        // step on logarithms (without a start, those with bins on pieces of other exponents
+        // take two or three).
+        assert!(counted > 300, "{counted} cases settled");
+        assert!(
+            with_start * 10 <= counted * 11 && with_start < without,
+            "{with_start} steps with a start, {without} without, over {counted} cases"
+        );
     }
 
     #[test]

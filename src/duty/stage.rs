@@ -251,14 +251,24 @@ impl LifeKey {
         }
     }
 
-    /// A fingerprint of the duty's numbers (equal duties, equal fingerprints): it decides only
-    /// whether a life is kept, never whether one is taken.
-    fn fingerprint(spectrum: &Spectrum, points: &[Point]) -> u64 {
+    /// A fingerprint of the duty's numbers, the settings and the gears' materials (equal keys,
+    /// equal fingerprints): it decides only whether a life is kept, never whether one is
+    /// taken. The materials are in it because a sweep of a material and the life together
+    /// (the bench's keys that do not feed the search) gives every duty once per material: a
+    /// fingerprint of the duty alone took the second material's life for the first's duty come
+    /// again, and kept a copy of a life that no variant took (issue 14).
+    fn fingerprint(ctx: StageContext, spectrum: &Spectrum, points: &[Point], s: &DutySettings) -> u64 {
         let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
         let h = spectrum.bins.iter().flat_map(LifeKey::bin).fold(points.len() as u64, mix);
-        points.iter().fold(h, |h, p| {
+        let h = points.iter().fold(h, |h, p| {
             let (nums, loads) = LifeKey::point(p);
             nums.into_iter().chain(loads.into_iter().flatten()).fold(h, mix)
+        });
+        let h = LifeKey::settings(ctx, s).0.into_iter().fold(h, mix);
+        let m = ctx.materials;
+        [&m.sun, &m.planet, &m.ring].into_iter().fold(h, |h, mat| {
+            let h = mix(mix(h, mat.sigma_hlim_mpa[1].to_bits()), mat.sigma_flim_mpa[1].to_bits());
+            mat.name.bytes().fold(mix(h, mat.name.len() as u64), |h, b| mix(h, u64::from(b)))
         })
     }
 }
@@ -289,7 +299,7 @@ fn reused_life(
     if let Some(v) = hit {
         return v;
     }
-    let print = LifeKey::fingerprint(&spectrum, points);
+    let print = LifeKey::fingerprint(ctx, &spectrum, points, s);
     let seen = LIVES_SEEN.with_borrow_mut(|q| q.again(print));
     // The key from the spectrum as given (a copy, only for a life that is kept).
     let key = seen.then(|| LifeKey::of(ctx, &spectrum, points, inputs, s));
@@ -362,6 +372,7 @@ thread_local! {
 
 /// Forgets the duty's reused bin ratings on this thread (after a panic in a sweep's worker).
 pub(crate) fn clear_reuse() {
+    crate::duty::clear_hints();
     Recent::clear(&BINS);
     Recent::clear(&LIVES);
     LIVES_SEEN.with_borrow_mut(|q| q.clear());
