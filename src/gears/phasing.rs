@@ -119,6 +119,24 @@ fn nearest(s: u32, planets: u32) -> Vec<u32> {
     (0..planets).map(|k| (2 * k * s + planets) / (2 * planets)).collect()
 }
 
+/// Whether [`positions`] places the planets (`Ok`), decided without placing them or writing
+/// why not: the search's pre-check of every set it meets (a sweep meets thousands that do not
+/// assemble, and `positions` builds and formats its nearest positions for each).
+pub(crate) fn assembles(z_sun: u32, z_ring: u32, planets: u32, accept: SpacingChoice) -> bool {
+    let s = z_sun + z_ring;
+    if planets == 0 || s < planets {
+        return false;
+    }
+    if equal_assembles(z_sun, z_ring, planets) {
+        return true;
+    }
+    match accept {
+        SpacingChoice::Equal => false,
+        SpacingChoice::OpposedPairs => planets.is_multiple_of(2) && s.is_multiple_of(2),
+        SpacingChoice::Any => true,
+    }
+}
+
 /// The planet positions the accepted spacing gives, or why none assembles.
 pub fn positions(z_sun: u32, z_ring: u32, planets: u32, accept: SpacingChoice) -> Result<Positions, NoAssembly> {
     let s = z_sun + z_ring;
@@ -352,6 +370,26 @@ impl Phasing {
 mod tests {
     use super::*;
     use approx::assert_abs_diff_eq;
+
+    #[test]
+    fn assembles_is_whether_positions_places_the_planets() {
+        // Against `positions` itself (the named source), over every sun and ring up to 60 and
+        // 200, 0 to 8 planets and each accepted spacing: equal spacing whole or not, opposed
+        // pairs of odd and even sums, sums below the planets.
+        let mut seen = [0usize; 2];
+        for accept in [SpacingChoice::Equal, SpacingChoice::OpposedPairs, SpacingChoice::Any] {
+            for zs in 1..=60 {
+                for zr in (zs..=200).step_by(7) {
+                    for n in 0..=8 {
+                        let placed = positions(zs, zr, n, accept).is_ok();
+                        assert_eq!(assembles(zs, zr, n, accept), placed, "{zs}/{zr}, {n} planets, {accept:?}");
+                        seen[usize::from(placed)] += 1;
+                    }
+                }
+            }
+        }
+        assert!(seen[0] > 1000 && seen[1] > 1000, "{seen:?}");
+    }
 
     fn check(ph: &Phasing, angles: &[f64], sun: &[f64], ring: &[f64]) {
         assert_eq!(ph.planets.len(), angles.len());

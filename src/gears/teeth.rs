@@ -642,14 +642,15 @@ enum Eval {
 }
 
 /// Whether a set surely fails a condition of `stage::build`, decided before it is sized or
-/// built: the assembly at the accepted spacing (the same `phasing::positions` the build
-/// judges), and, with the helix angle and every profile shift given, the concentricity: both
-/// working centre distances are then m_n times their value at m_n = 1 (α_wt follows from the
-/// teeth and shifts alone, ISO 21771 Eq. (112)), so a gap above twice the tolerance at the
-/// smallest module the set can get fails at every module. A sweep that keeps only the best set
-/// skips such sets; the full ranking builds every one (it lists why each fails).
+/// built: the assembly at the accepted spacing (`phasing::assembles`: whether the
+/// `phasing::positions` the build judges places the planets), and, with the helix angle and
+/// every profile shift given, the concentricity: both working centre distances are then m_n
+/// times their value at m_n = 1 (α_wt follows from the teeth and shifts alone, ISO 21771
+/// Eq. (112)), so a gap above twice the tolerance at the smallest module the set can get fails
+/// at every module. A sweep that keeps only the best set skips such sets; the full ranking
+/// builds every one (it lists why each fails).
 fn surely_infeasible(p: &crate::design::PlanetarySpec, t: Teeth, planets: u32, smallest_module_mm: f64) -> bool {
-    if crate::gears::phasing::positions(t.sun, t.ring, planets, p.spacing).is_err() {
+    if !crate::gears::phasing::assembles(t.sun, t.ring, planets, p.spacing) {
         return true;
     }
     let (Some(beta), None, Some(xr)) = (p.helix_angle_deg, p.center_distance_mm, p.profile_shift_ring) else {
