@@ -242,9 +242,9 @@ impl FlashAlong<'_> {
     /// geometry only and come from [`Geometric`], made once per mesh; θ_fl is the product of
     /// `FlashAlong::at` (the tests' reference) in the same order, so the same bits. (X_Γ w_Bt)^0.75 is computed again
     /// only where X_Γ differs from the point before, as [`LoadPower`] would.
-    fn scan<'p>(&self, points: &'p [AlongPoint]) -> (f64, f64, &'p AlongPoint) {
+    fn scan<'p>(&self, geo: &'p Geometric) -> (f64, f64, &'p AlongPoint) {
         let mut sum = 0.0;
-        let (mid, ends) = points.split_at(STEPS);
+        let (mid, ends) = geo.points.split_at(STEPS);
         // Γ_E (the last point) where no θ_fl exceeds −∞.
         let (mut max_t, mut max_p) = (f64::NEG_INFINITY, &ends[1]);
         let w_bt = self.load_power.w_bt;
@@ -256,23 +256,48 @@ impl FlashAlong<'_> {
         );
         let (drives, relief, scale) = (self.path.pinion_drives, self.path.relief, self.scale);
         let mut load = 0.0;
-        let mut theta = |p: &AlongPoint| {
+        let approach = |p: &AlongPoint| relieved && if drives { p.below_pitch } else { p.above_pitch };
+        let mut theta = |p: &AlongPoint, approach: bool| {
             if !p.same_x_gamma {
                 load = (p.x_gamma * w_bt).powf(0.75);
             }
-            let approach = relieved && if drives { p.below_pitch } else { p.above_pitch };
             let xj = if approach { (1.0 + relief * p.r * p.r * p.r).max(1.0) } else { 1.0 };
             scale * xj * p.x_geo * load
         };
-        for p in mid {
-            let t = theta(p);
+        // The midpoints on the approach side, as a range where the sides split the path into a
+        // run below the pitch point and one above it (Geometric::sides), so that each run's
+        // points are not asked their side; else each point is asked.
+        let range = match (relieved, geo.sides) {
+            (false, _) => Some(0..0),
+            (true, Some((below_end, above_start))) => Some(if drives { 0..below_end } else { above_start..STEPS }),
+            (true, None) => None,
+        };
+        let mut add = |p: &'p AlongPoint, t: f64| {
             sum += t;
             if t > max_t {
                 (max_t, max_p) = (t, p);
             }
+        };
+        match range {
+            Some(r) => {
+                for p in &mid[..r.start] {
+                    add(p, theta(p, false));
+                }
+                for p in &mid[r.clone()] {
+                    add(p, theta(p, true));
+                }
+                for p in &mid[r.end..] {
+                    add(p, theta(p, false));
+                }
+            }
+            None => {
+                for p in mid {
+                    add(p, theta(p, approach(p)));
+                }
+            }
         }
         for p in ends {
-            let t = theta(p);
+            let t = theta(p, approach(p));
             if t > max_t {
                 (max_t, max_p) = (t, p);
             }
@@ -305,6 +330,10 @@ struct AlongPoint {
 struct Geometric {
     key: [u64; 12],
     points: Vec<AlongPoint>,
+    /// (n, m): the first n midpoints lie below the pitch point and none after them, the
+    /// midpoints from m on above it and none before them; None where the sides do not split
+    /// the midpoints so (a Γ that is not a number).
+    sides: Option<(usize, usize)>,
     /// The named points A, B, C, D, E of [`named_points`] (B and D where single contact exists,
     /// C where the pitch point lies on the path), with their X_Γ and X_G.
     named: Vec<AlongPoint>,
@@ -350,7 +379,13 @@ impl Geometric {
             points[i].same_x_gamma = points[i].x_gamma.to_bits() == points[i - 1].x_gamma.to_bits();
         }
         let named = named_points(c, path.p_bt).into_iter().map(point).collect();
-        Geometric { key: Self::key(path, c), points, named }
+        let mid = &points[..STEPS];
+        let below_end = mid.iter().take_while(|p| p.below_pitch).count();
+        let above_start = STEPS - mid.iter().rev().take_while(|p| p.above_pitch).count();
+        let split =
+            !mid[below_end..].iter().any(|p| p.below_pitch) && !mid[..above_start].iter().any(|p| p.above_pitch);
+        let sides = split.then_some((below_end, above_start));
+        Geometric { key: Self::key(path, c), points, named, sides }
     }
 }
 
@@ -426,7 +461,7 @@ pub(crate) fn rate_with(m: &ScuffingMesh, s: &Settings, c: &Common, k: &MeshCons
     // X_Γ differs from the point before, as LoadPower does).
     let (theta_flm, theta_m, max_t, max_g, points) = with_geometric(&path, c, |geo| {
         let along = FlashAlong { path: &path, scale, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
-        let (sum, max_t, max_p) = along.scan(&geo.points);
+        let (sum, max_t, max_p) = along.scan(geo);
         // θ_flm, the mean over the path (Eq. (24)); θ_M = θ_oil + X_S 0.47 X_mp θ_flm (Eq. (22)).
         let theta_flm = sum / STEPS as f64;
         let theta_m = lub.oil_temperature_c + s.x_s * 0.47 * x_mp * theta_flm;
@@ -614,6 +649,38 @@ mod tests {
                 assert_eq!(rate(k), fresh[k], "round {round}, case {k}");
             }
         }
+    }
+
+    #[test]
+    fn the_scan_by_sides_is_the_scan_point_by_point() {
+        // The scan that takes the approach side as a run of midpoints (Geometric::sides) against
+        // the same scan asking each point its side (sides = None, the form for a path the sides
+        // do not split): the same sum, maximum and point, to the bit, with either gear driving,
+        // a relief below and beyond C_eff, spur and helical.
+        let base = mesh();
+        let s = settings();
+        let mut split = 0;
+        for m in [
+            base,
+            ScuffingMesh { pinion_drives: false, ..base },
+            ScuffingMesh { eps_beta: 0.0, ..base },
+            ScuffingMesh { tip_relief_um: 90.0, ..base },
+            ScuffingMesh { f_t_n: 150000.0, pinion_drives: false, ..base },
+        ] {
+            let c = common(&m, &s);
+            let k = MeshConstants::of(&m, &s);
+            let (_, _, mu_m) = friction(&s, &c, &k, &mut Vec::new());
+            let c_eff = m.k[0] * m.f_t_n / (m.face_width_mm * m.c_gamma_alpha);
+            let path = Path::new(&m, &c, c_eff, k.sin_beta_b);
+            let scale = mu_m * c.x_m * m.v_m_s.sqrt() / k.center_distance_quarter;
+            let along = FlashAlong { path: &path, scale, load_power: LoadPower { w_bt: c.w_bt_n_mm, last: None } };
+            let geo = Geometric::new(&path, &c);
+            split += usize::from(geo.sides.is_some_and(|(b, a)| b > 0 && a < STEPS));
+            let pointwise = Geometric { sides: None, ..geo.clone() };
+            let bits = |(sum, t, p): (f64, f64, &AlongPoint)| (sum.to_bits(), t.to_bits(), p.gamma.to_bits());
+            assert_eq!(bits(along.scan(&geo)), bits(along.scan(&pointwise)), "{m:?}");
+        }
+        assert_eq!(split, 5, "each path has midpoints on both sides of the pitch point");
     }
 
     #[test]
