@@ -568,12 +568,18 @@ impl Runs {
 
     /// The next set in ranking order: its enumeration index, the set and its key.
     fn pop(&mut self) -> Option<(usize, Slot, OrderKey)> {
-        let std::cmp::Reverse((_, r)) = self.heads.pop()?;
+        // The least head is replaced by its run's next in place (one sift down instead of a pop
+        // and a push); keys are distinct (they end in the enumeration index), so the order
+        // popped is the same.
+        let mut top = self.heads.peek_mut()?;
+        let std::cmp::Reverse((_, r)) = *top;
         let (run, head) = &mut self.runs[r];
         let (slot, seq, key) = *head;
         if run.advance() {
             *head = run.head(self.target);
-            self.heads.push(std::cmp::Reverse((head.2, r)));
+            *top = std::cmp::Reverse((head.2, r));
+        } else {
+            std::collections::binary_heap::PeekMut::pop(top);
         }
         Some((seq, slot, key))
     }
