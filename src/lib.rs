@@ -328,18 +328,15 @@ pub(crate) struct Cases {
 }
 
 impl Cases {
-    /// The cases of `a`, moved out of it.
-    pub(crate) fn of(a: &mut Analysis) -> Cases {
+    /// The cases of `a`, moved out of it: R0 and the load cases, and with `coupled` its
+    /// couplings and device torques too (review-18b F3: a sweep that hands on only R0 and the
+    /// load cases cloned the device torques to drop them).
+    pub(crate) fn of(a: &mut Analysis, coupled: bool) -> Cases {
         Cases {
             r0_m: a.r0_m,
             load_cases: std::mem::take(&mut a.load_cases),
-            coupled: Some((std::mem::take(&mut a.couplings), a.devices.clone())),
+            coupled: coupled.then(|| (std::mem::take(&mut a.couplings), a.devices.clone())),
         }
-    }
-
-    /// R0 and the load cases alone: the couplings and device torques are computed again.
-    pub(crate) fn uncoupled(self) -> Cases {
-        Cases { coupled: None, ..self }
     }
 }
 

@@ -141,15 +141,74 @@ pub(super) fn first_walk(rule: &Rule, known: &mut Known, a: &Analysis, sets: Opt
     design_ok
         && cases_ok
         && stage_is_finite(gear_stage, sets.filter(|_| design.planetary.teeth.is_none()))
-        && walk_is_finite(rating)
+        && rating.as_ref().is_none_or(stage_rating_is_finite)
         && walk_is_finite(device_results)
-        && walk_is_finite(life)
+        && life.as_ref().is_none_or(duty_is_finite)
         && drawings.is_finite()
         && scuffing.is_finite()
         && efficiency.is_finite()
         && checks.is_finite()
         && notes.is_finite()
         && walk_is_finite(simulation_sizing)
+}
+
+/// A stage rating: its rows and parts by their own checks, the resonance by the serde walk (a
+/// field it skips is private to the rating), the rest named here (issue 14: the serde walk of
+/// the rest was about 1.7 k instructions a variant).
+fn stage_rating_is_finite(r: &crate::rating::planetary::StageRating) -> bool {
+    let crate::rating::planetary::StageRating { rows, governing, min_safety, notes, resonance, k_gamma_note } = r;
+    rows.is_finite()
+        && governing.iter().all(|g| {
+            let crate::rating::planetary::Governing {
+                mesh: _,
+                gear: _,
+                s_h,
+                s_h_case: _,
+                s_h_at: _,
+                sigma_h_mpa,
+                sigma_hp_mpa,
+                s_f,
+                s_f_case: _,
+                sigma_f_mpa,
+                sigma_fp_mpa,
+            } = g;
+            [s_h, sigma_h_mpa, sigma_hp_mpa, s_f, sigma_f_mpa, sigma_fp_mpa].iter().all(|v| v.is_finite())
+        })
+        && min_safety.is_finite()
+        && notes.is_finite()
+        && walk_is_finite(resonance)
+        && k_gamma_note.as_ref().is_none_or(|k| {
+            let crate::rating::planetary::KGammaNote { k_gamma, usual, planets: _ } = k;
+            k_gamma.is_finite() && usual.is_finite()
+        })
+}
+
+/// The life over the duty: its parts by their own checks, the rest named here (issue 14: the
+/// serde walk of the rest was about 1.3 k instructions a variant).
+fn duty_is_finite(d: &crate::duty::DutyResult) -> bool {
+    let crate::duty::DutyResult {
+        duty_h,
+        application_factor,
+        sn_curve,
+        spectrum,
+        gears,
+        devices,
+        planet_root_both_meshes,
+        first_to_fail,
+        notes: _,
+    } = d;
+    // A choice of two, no number.
+    let (design::duty::SnCurve::AnnexC | design::duty::SnCurve::Interpolated) = sn_curve;
+    duty_h.is_finite()
+        && application_factor.is_finite()
+        && spectrum.is_finite()
+        && gears.is_finite()
+        && devices.is_finite()
+        && planet_root_both_meshes.is_finite()
+        && first_to_fail.as_ref().is_none_or(|f| {
+            let crate::duty::FirstToFail { part: _, life_h } = f;
+            life_h.is_finite()
+        })
 }
 
 /// A gear stage: every number of its fields, the chosen set's sizing and gear set by the memo's
@@ -486,6 +545,58 @@ mod tests {
     /// What the sweep's audit takes once for a sweep that re-reads none of CASES_READ.
     fn cases_json(a: &Analysis) -> String {
         serde_json::to_string(&(&a.r0_m, &a.load_cases, &a.couplings, &a.devices)).unwrap()
+    }
+
+    #[test]
+    fn the_stage_rating_s_and_the_duty_s_own_checks_are_the_serde_walk_s() {
+        // stage_rating_is_finite and duty_is_finite replace the serde walk of the stage rating
+        // and the life over the duty in the first walk: on ngw.toml's both say finite, and with
+        // a NaN or an infinity in any one number the first walk's check names (and in a part
+        // checked by its own Finite: a row, a spectrum bin) both say not.
+        let (_, d, _) = read("ngw.toml");
+        let a = crate::analyse(d);
+        let (r, l) = (a.rating.clone().unwrap(), a.life.clone().unwrap());
+        assert_eq!((stage_rating_is_finite(&r), walk_is_finite(&r)), (true, true));
+        assert_eq!((duty_is_finite(&l), walk_is_finite(&l)), (true, true));
+        type PokeR = fn(&mut crate::rating::planetary::StageRating);
+        let rating_pokes: &[PokeR] = &[
+            |r| r.rows[3].s_h = f64::NAN,
+            |r| r.governing[1].s_h = f64::NAN,
+            |r| r.governing[2].sigma_h_mpa = f64::NAN,
+            |r| r.governing[0].sigma_hp_mpa = f64::INFINITY,
+            |r| r.governing[3].s_f = f64::NAN,
+            |r| r.governing[1].sigma_f_mpa = f64::NAN,
+            |r| r.governing[2].sigma_fp_mpa = f64::NAN,
+            |r| r.min_safety.0 = f64::NAN,
+            |r| r.min_safety.1 = f64::NAN,
+            |r| r.resonance[0].ratio_n = f64::NAN,
+            |r| r.resonance[1].lower_limit_n_s = f64::NAN,
+            |r| {
+                r.k_gamma_note =
+                    Some(crate::rating::planetary::KGammaNote { k_gamma: f64::NAN, usual: 1.0, planets: 3 })
+            },
+            |r| {
+                r.k_gamma_note =
+                    Some(crate::rating::planetary::KGammaNote { k_gamma: 1.0, usual: f64::NAN, planets: 3 })
+            },
+        ];
+        for poke in rating_pokes {
+            let mut bad = r.clone();
+            poke(&mut bad);
+            assert_eq!((stage_rating_is_finite(&bad), walk_is_finite(&bad)), (false, false));
+        }
+        type PokeL = fn(&mut crate::duty::DutyResult);
+        let duty_pokes: &[PokeL] = &[
+            |l| l.duty_h = f64::NAN,
+            |l| l.application_factor = f64::INFINITY,
+            |l| l.spectrum.bins[0].torque_nm = f64::NAN,
+            |l| l.first_to_fail = Some(crate::duty::FirstToFail { part: "sun".into(), life_h: f64::NAN }),
+        ];
+        for poke in duty_pokes {
+            let mut bad = l.clone();
+            poke(&mut bad);
+            assert_eq!((duty_is_finite(&bad), walk_is_finite(&bad)), (false, false));
+        }
     }
 
     #[test]

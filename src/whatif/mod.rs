@@ -885,7 +885,7 @@ impl<'a> Plan<'a> {
         // and load cases alone when it re-reads none of theirs (`load_cases_constant`).
         let cases = match (self.rule.cases_constant, self.rule.load_cases_constant) {
             (true, _) => scratch.cases.take(),
-            (false, true) => scratch.cases.take().map(crate::Cases::uncoupled),
+            (false, true) => scratch.cases.take(),
             (false, false) => None,
         };
         crate::with_quiet(|| {
@@ -907,7 +907,7 @@ impl<'a> Plan<'a> {
             // cases come from the file (the simulation's add load cases to it).
             if a.design.load_cases_from == design::LoadCasesFrom::File {
                 if self.rule.load_cases_constant {
-                    scratch.cases = Some(crate::Cases::of(&mut a));
+                    scratch.cases = Some(crate::Cases::of(&mut a, self.rule.cases_constant));
                 }
                 scratch.design = Some(a.design);
             }
@@ -1540,7 +1540,7 @@ mod tests {
         for i in [0, 3, 1] {
             let d = plan.design(i).2.unwrap();
             let fresh = json(&analyse(d.clone()));
-            let cases = last.as_mut().map(crate::Cases::of);
+            let cases = last.as_mut().map(|a| crate::Cases::of(a, true));
             let a = crate::analyse_staged_from(d, cases, fresh_stage);
             assert_eq!(json(&a), fresh, "variant {i}");
             last = Some(a);
@@ -1552,6 +1552,10 @@ mod tests {
                 for &i in order {
                     let kept = plan.run_variant(i, &mut memos, &mut known, &mut scratch);
                     assert_eq!(scratch.cases.is_some(), plan.rule.load_cases_constant);
+                    // The couplings and device torques kept only where they are handed on.
+                    if let Some(c) = &scratch.cases {
+                        assert_eq!(c.coupled.is_some(), plan.rule.cases_constant);
+                    }
                     let alone = plan.run_variant(i, &mut Memos::default(), &mut known, &mut Scratch::default());
                     assert_eq!(serde_json::to_string(&kept).unwrap(), serde_json::to_string(&alone).unwrap());
                 }
@@ -1564,7 +1568,7 @@ mod tests {
         assert!(!plan.rule.cases_constant);
         let (d0, d1) = (plan.design(0).2.unwrap(), plan.design(1).2.unwrap());
         let mut a0 = analyse(d0);
-        let wrong = crate::analyse_staged_from(d1.clone(), Some(crate::Cases::of(&mut a0)), fresh_stage);
+        let wrong = crate::analyse_staged_from(d1.clone(), Some(crate::Cases::of(&mut a0, true)), fresh_stage);
         assert_ne!(json(&wrong), json(&analyse(d1)));
         same_outcomes(&plan, &[0, 1, 0]);
         // A ratio sweep moves the couplings but not the load cases: R0 and the load cases are
@@ -1573,7 +1577,8 @@ mod tests {
         assert!(plan.rule.load_cases_constant && !plan.rule.cases_constant);
         let (d0, d1) = (plan.design(0).2.unwrap(), plan.design(2).2.unwrap());
         let mut a0 = analyse(d0);
-        let cases = crate::Cases::of(&mut a0).uncoupled();
+        let cases = crate::Cases::of(&mut a0, false);
+        assert!(cases.coupled.is_none());
         let on_kept = crate::analyse_staged_from(d1.clone(), Some(cases), fresh_stage);
         assert_eq!(json(&on_kept), json(&analyse(d1)));
         same_outcomes(&plan, &[0, 1, 2, 1]);
