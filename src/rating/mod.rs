@@ -63,6 +63,19 @@ impl Factors {
         self.values[s.index()] = value;
     }
 
+    /// Stores the value of `s` without marking it recorded: a recorder that gathers the
+    /// symbols it stores marks them all at once ([`Self::mark`]).
+    #[inline(always)]
+    pub(crate) fn put_value(&mut self, s: Symbol, value: f64) {
+        self.values[s.index()] = value;
+    }
+
+    /// Marks the symbols of the mask `present` (bit i for `Symbol::ALL[i]`) recorded.
+    #[inline(always)]
+    pub(crate) fn mark(&mut self, present: u128) {
+        self.present |= present;
+    }
+
     /// How many factors are recorded.
     pub fn len(&self) -> usize {
         self.present.count_ones() as usize

@@ -62,7 +62,7 @@ impl Prepared {
     /// σ_F (ISO 6336-3:2006 Eqs. (1), (2)), σ_FP (Eq. (3)) and S_F at `n` load cycles.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    pub fn rate(
+    pub fn rate<const G: bool>(
         &self,
         life: &life_factors::Prepared,
         g: &Geometry,
@@ -70,7 +70,7 @@ impl Prepared {
         load: &PairLoad,
         n: f64,
         s_min: f64,
-        c: &mut Rec,
+        c: &mut Rec<'_, G>,
     ) -> Stress {
         let (y_f, y_s, limit) = self.permissible(life, n, c);
         let k = &m.loads;
@@ -84,7 +84,12 @@ impl Prepared {
     /// Y_S as taken (for σ_F0) and σ_FG = σ_Flim Y_ST Y_NT Y_δrelT Y_RrelT Y_X (Y_M), the limit of
     /// Eq. (3), which is what the load cycles change.
     #[inline(always)]
-    pub fn permissible(&self, life: &life_factors::Prepared, n: f64, c: &mut Rec) -> (f64, f64, f64) {
+    pub fn permissible<const G: bool>(
+        &self,
+        life: &life_factors::Prepared,
+        n: f64,
+        c: &mut Rec<'_, G>,
+    ) -> (f64, f64, f64) {
         if let Some(t) = &self.form_note {
             c.note(t.clone());
         }

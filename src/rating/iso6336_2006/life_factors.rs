@@ -28,7 +28,7 @@ impl Prepared {
     /// limb, 1 at the knee and beyond). Beyond 10^10 cycles on the descending line the factor
     /// is held at 0.85, with a note.
     #[inline(always)]
-    pub fn contact(&self, n: f64, c: &mut Rec) -> (f64, f64) {
+    pub fn contact<const G: bool>(&self, n: f64, c: &mut Rec<'_, G>) -> (f64, f64) {
         if life::beyond_curve_end(n, self.beyond) {
             let which = c.which().unwrap_or("gear");
             c.note(

@@ -148,7 +148,13 @@ impl Prepared {
     /// replaces the computed K_v without a note. Inlined into the mesh's one caller: out of line
     /// it cost ~110 instructions a load case more (its factors written through a pointer).
     #[inline(always)]
-    pub fn rate(&self, g: &Geometry, load: &PairLoad, k_v_forced: Option<f64>, c: &mut Rec) -> LoadFactors {
+    pub fn rate<const G: bool>(
+        &self,
+        g: &Geometry,
+        load: &PairLoad,
+        k_v_forced: Option<f64>,
+        c: &mut Rec<'_, G>,
+    ) -> LoadFactors {
         let f_t = load.f_t_n;
         let v = crate::units::circumferential_speed_m_s(g.pi_d1, load.n1_rpm.abs()); // pitch line velocity, m/s
         c.set(Symbol::FTN, f_t);
@@ -191,7 +197,7 @@ impl Prepared {
 
     /// c', c_γα, c_γβ at the line load F_t K_A K_γ / b (ISO 6336-1:2006 Eqs. (63), (65), (66)).
     #[inline(always)]
-    fn stiffness(&self, line: f64, c: &mut Rec) -> (f64, f64, f64) {
+    fn stiffness<const G: bool>(&self, line: f64, c: &mut Rec<'_, G>) -> (f64, f64, f64) {
         let mut c_prime = self.c_prime_full_load;
         if line < 100.0 {
             c_prime *= (line / 100.0).sqrt().sqrt(); // Eq. (63) for F_t K_A / b < 100 N/mm: (w/100)^0.25
@@ -225,7 +231,7 @@ impl Prepared {
     /// Eqs. (15)–(17), and K_v in N's range.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    fn dynamic(
+    fn dynamic<const G: bool>(
         &self,
         load: &PairLoad,
         line: f64,
@@ -235,7 +241,7 @@ impl Prepared {
         y_f_run: f64,
         k_v_forced: Option<f64>,
         resonance: &mut Resonance,
-        c: &mut Rec,
+        c: &mut Rec<'_, G>,
     ) -> f64 {
         let n_e1 = self.n_e1_per_root * (c_ga / self.m_red).sqrt(); // Eq. (6)
         let n_ratio = load.n1_rpm.abs() / n_e1; // Eq. (9)
@@ -272,7 +278,7 @@ impl Prepared {
     /// K_Hβ by Eqs. (41), (42) from F_βy = F_βx − y_β (Eqs. (44)–(46)) at the load F_m/b, and
     /// K_Fβ = K_Hβ^N_F (Eq. (57), b/h at least 3, ISO 6336-1:2006 7.8).
     #[inline(always)]
-    fn face(&self, f_m_b: f64, c_gb: f64, v: f64, c: &mut Rec) -> (f64, f64) {
+    fn face<const G: bool>(&self, f_m_b: f64, c_gb: f64, v: f64, c: &mut Rec<'_, G>) -> (f64, f64) {
         let f_bx = self.f_bx;
         let y_b = 0.5
             * (iso6336_1::running_in_beta_um(self.classes[0], self.sigma_hlim[0], f_bx, v)
@@ -290,7 +296,14 @@ impl Prepared {
 
     /// K_Hα, K_Fα (ISO 6336-1:2006 8.3) at F_tH = F_t K_A K_γ K_v K_Hβ, with their limits.
     #[inline(always)]
-    fn transverse(&self, g: &Geometry, f_th: f64, c_ga: f64, y_a: f64, c: &mut Rec) -> (f64, f64) {
+    fn transverse<const G: bool>(
+        &self,
+        g: &Geometry,
+        f_th: f64,
+        c_ga: f64,
+        y_a: f64,
+        c: &mut Rec<'_, G>,
+    ) -> (f64, f64) {
         // Eqs. (75), (76): f_pb, replaced by f_fα where that is the larger (ISO 6336-1:2006 8.3.4),
         // less the running-in allowance y_α of the base pitch deviation (Table 8).
         let f_pe = self.tol.f_pb.max(self.tol.f_fa);

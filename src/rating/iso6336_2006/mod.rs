@@ -162,13 +162,32 @@ impl Given {
 
 /// Records a rating's factors and notes; a factor the design gives takes its value, with a
 /// note saying so.
-pub(crate) struct Rec<'a> {
-    pub factors: &'a mut Factors,
+///
+/// The symbols recorded are gathered in `present` and marked in the factors once, when the
+/// recorder is dropped, and the mask of the symbols given is read once: the recorder lives in
+/// registers across the inlined steps, so that recording a factor is one store rather than a
+/// load, an `or` and a store of the factors' mask and a test of the given mask in memory
+/// (about 1.5 and 1 instructions a factor, ~90 factors and ~30 given tests a load case).
+/// `G` is false for a mesh whose design gives no factor (of the mesh or either gear): its
+/// rating then tests nothing per factor.
+pub(crate) struct Rec<'a, const G: bool> {
+    factors: &'a mut Factors,
     pub notes: &'a mut Vec<crate::check::Note>,
     over: &'a Given,
+    /// `over.mask`, read once.
+    over_mask: u128,
     which: Option<&'static str>,
     /// The load-independent head of each given factor's note (see [`given_heads`]).
     heads: &'a [(Symbol, String)],
+    /// The symbols recorded so far, marked in `factors` on drop.
+    present: u128,
+}
+
+impl<const G: bool> Drop for Rec<'_, G> {
+    #[inline(always)]
+    fn drop(&mut self) {
+        self.factors.mark(self.present);
+    }
 }
 
 /// The head of the note of each factor `over` gives, `{which}: {s} = {o} given (computed `, made
@@ -192,25 +211,41 @@ fn given_head(s: Symbol, o: f64, which: Option<&'static str>) -> String {
     n
 }
 
-impl Rec<'_> {
+impl<'a, const G: bool> Rec<'a, G> {
+    /// A recorder into `factors` and `notes`, with the design's values `over` of the gear
+    /// `which` (None for the mesh) and their notes' heads.
+    #[inline(always)]
+    pub(crate) fn new(
+        factors: &'a mut Factors,
+        notes: &'a mut Vec<crate::check::Note>,
+        over: &'a Given,
+        which: Option<&'static str>,
+        heads: &'a [(Symbol, String)],
+    ) -> Self {
+        debug_assert!(G || over.mask == 0, "a recorder without given factors for a scope that gives some");
+        Rec { factors, notes, over, over_mask: over.mask, which, heads, present: 0 }
+    }
+
     /// Records `computed`, or the design's value of `s` with its note.
     #[inline(always)]
     pub fn put(&mut self, s: Symbol, computed: f64) -> f64 {
-        let v = match self.over.value(s) {
-            None => computed,
-            Some(o) => {
-                self.given(s, o, computed);
-                o
-            }
+        let bit = 1u128 << s.index();
+        let v = if !G || self.over_mask & bit == 0 {
+            computed
+        } else {
+            let o = self.over.values[(self.over_mask & (bit - 1)).count_ones() as usize];
+            given(self.notes, self.heads, self.which, s, o, computed);
+            o
         };
-        self.factors.insert(s, v);
+        self.set(s, v);
         v
     }
 
     /// Records a value that is not a factor the design may give.
     #[inline(always)]
     pub fn set(&mut self, s: Symbol, v: f64) {
-        self.factors.insert(s, v);
+        self.present |= 1u128 << s.index();
+        self.factors.put_value(s, v);
     }
 
     /// The gear this records for (`pinion`, `wheel`), or None for the mesh.
@@ -229,25 +264,33 @@ impl Rec<'_> {
     pub(crate) fn warn(&mut self, n: Cow<'static, str>) {
         self.notes.push(crate::check::Note::warning(n));
     }
+}
 
-    /// Kept out of line: most ratings give nothing, and `put` stays a test and a store.
-    #[cold]
-    #[inline(never)]
-    fn given(&mut self, s: Symbol, o: f64, computed: f64) {
-        // The head made once per mesh, then the computed value by the fixed-point writer (byte
-        // for byte `{computed:.5}`, without core::fmt's exact mode): the note is made per load
-        // case.
-        let head = match self.heads.iter().find(|(h, _)| *h == s) {
-            Some((_, head)) => Cow::Borrowed(head.as_str()),
-            // Every factor `over` gives has its head; this keeps the note right regardless.
-            None => Cow::Owned(given_head(s, o, self.which)),
-        };
-        let mut n = String::with_capacity(head.len() + 24);
-        n.push_str(&head);
-        crate::format::push_fixed(&mut n, computed, 5);
-        n.push(')');
-        self.notes.push(n.into());
-    }
+/// The note of a given factor `s` = `o`, computed `computed`, of the gear `which` (None for the
+/// mesh). Kept out of line: most ratings give nothing, and `put` stays a test and a store.
+#[cold]
+#[inline(never)]
+fn given(
+    notes: &mut Vec<crate::check::Note>,
+    heads: &[(Symbol, String)],
+    which: Option<&'static str>,
+    s: Symbol,
+    o: f64,
+    computed: f64,
+) {
+    // The head made once per mesh, then the computed value by the fixed-point writer (byte
+    // for byte `{computed:.5}`, without core::fmt's exact mode): the note is made per load
+    // case.
+    let head = match heads.iter().find(|(h, _)| *h == s) {
+        Some((_, head)) => Cow::Borrowed(head.as_str()),
+        // Every factor `over` gives has its head; this keeps the note right regardless.
+        None => Cow::Owned(given_head(s, o, which)),
+    };
+    let mut n = String::with_capacity(head.len() + 24);
+    n.push_str(&head);
+    crate::format::push_fixed(&mut n, computed, 5);
+    n.push(')');
+    notes.push(n.into());
 }
 
 /// The resolved value of `s` (the design's, else `computed`), for a prepared step.
@@ -261,6 +304,9 @@ pub struct Mesh {
     geo: Geometry,
     /// Resolved overrides: the mesh's, the pinion's, the wheel's.
     over: [Given; 3],
+    /// Whether any of them gives a factor: a rating of a mesh that gives none tests no factor
+    /// against them.
+    any_given: bool,
     /// The heads of their notes, in the same order.
     heads: [Vec<(Symbol, String)>; 3],
     loads: load_factors::Prepared,
@@ -309,6 +355,7 @@ impl Mesh {
         };
         let gears = [gear(0), gear(1)];
         Mesh {
+            any_given: over.iter().any(|o| o.mask != 0),
             loads: load_factors::Prepared::new(p, &geo),
             pitting: pitting::Prepared::new(p, &geo, &over[0]),
             y_beta: resolved(
@@ -382,21 +429,10 @@ impl Mesh {
             resonance: prior.resonance,
             again: a,
         };
-        for (i, out) in again.gears.iter_mut().enumerate() {
-            let g = &self.gears[i];
-            let mut rec = Rec {
-                factors: &mut out.factors,
-                notes: &mut again.notes,
-                over: &self.over[1 + i],
-                which: Some(g.which),
-                heads: &self.heads[1 + i],
-            };
-            let n = cycles[i];
-            let h = g.pitting.permissible(&g.life, a.z_lvr, n, out.sigma_h_mpa, self.s_min.0, &mut rec);
-            let (_, _, limit) = g.bending.permissible(&g.life, n, &mut rec);
-            // σ_FP and S_F of ISO 6336-3:2006 Eq. (3) with the prior's σ_F, as `bending` forms them.
-            (out.sigma_hp_mpa, out.s_h) = (h.permissible_mpa, h.safety);
-            (out.sigma_fp_mpa, out.s_f) = (limit / self.s_min.1, limit / out.sigma_f_mpa);
+        if self.any_given {
+            self.gears_at_cycles::<true>(&mut again, cycles);
+        } else {
+            self.gears_at_cycles::<false>(&mut again, cycles);
         }
         // The gears' notes at these cycles may be more or fewer than the prior's (N_L beyond
         // 10^10 cycles has one).
@@ -405,27 +441,51 @@ impl Mesh {
         Some(again)
     }
 
+    /// Each gear's permissible stresses of `again` (a copy of a prior rating with the mesh's
+    /// notes) at `cycles`, for [`Self::rate_at_cycles`]; `G` as [`Mesh::any_given`].
+    #[inline(always)]
+    fn gears_at_cycles<const G: bool>(&self, again: &mut PairRating, cycles: [f64; 2]) {
+        let z_lvr = again.again.z_lvr;
+        for (i, out) in again.gears.iter_mut().enumerate() {
+            let g = &self.gears[i];
+            let mut rec =
+                Rec::<G>::new(&mut out.factors, &mut again.notes, &self.over[1 + i], Some(g.which), &self.heads[1 + i]);
+            let n = cycles[i];
+            let h = g.pitting.permissible(&g.life, z_lvr, n, out.sigma_h_mpa, self.s_min.0, &mut rec);
+            let (_, _, limit) = g.bending.permissible(&g.life, n, &mut rec);
+            // σ_FP and S_F of ISO 6336-3:2006 Eq. (3) with the prior's σ_F, as `bending` forms them.
+            (out.sigma_hp_mpa, out.s_h) = (h.permissible_mpa, h.safety);
+            (out.sigma_fp_mpa, out.s_f) = (limit / self.s_min.1, limit / out.sigma_f_mpa);
+        }
+    }
+
     /// [`Mesh::rate`] into `out`, whose mesh factors and notes are empty (each gear's factors
     /// start as a copy of the mesh's; every other part is written).
     fn rate_into(&self, load: &PairLoad, k_v: Option<f64>, out: &mut PairRating) {
-        let mut rec = Rec {
-            factors: &mut out.mesh_factors,
-            notes: &mut out.notes,
-            over: &self.over[0],
-            which: None,
-            heads: &self.heads[0],
-        };
+        if self.any_given {
+            self.rate_load::<true>(load, k_v, out);
+        } else {
+            self.rate_load::<false>(load, k_v, out);
+        }
+    }
+
+    /// [`Self::rate_into`] with `G` as [`Mesh::any_given`]: a mesh whose design gives no factor
+    /// tests none per factor.
+    fn rate_load<const G: bool>(&self, load: &PairLoad, k_v: Option<f64>, out: &mut PairRating) {
+        let mut rec = Rec::<G>::new(&mut out.mesh_factors, &mut out.notes, &self.over[0], None, &self.heads[0]);
         let loads = self.loads.rate(&self.geo, load, k_v, &mut rec);
         let pitting = self.pitting.rate(&self.geo, load, &loads, &mut rec);
         // Method B has no contact ratio factor: Y_F is taken at the outer point of single tooth
         // contact, where the whole load acts (ISO 6336-3:2006 Eq. (2) carries no Y_ε).
         let y_beta = rec.put(Symbol::YBeta, self.y_beta);
+        // The mesh's factors marked before the gears take them.
+        drop(rec);
         out.resonance = loads.resonance;
         let mesh_notes = out.notes.len();
         let mesh = MeshState { loads, pitting, y_beta };
         for i in 0..2 {
             out.gears[i].factors.clone_from(&out.mesh_factors);
-            self.rate_gear(i, &mesh, load, &mut out.gears[i], &mut out.notes);
+            self.rate_gear::<G>(i, &mesh, load, &mut out.gears[i], &mut out.notes);
         }
         // A rating has a few dozen notes at most (each a different limit or method).
         out.again = Again {
@@ -440,7 +500,7 @@ impl Mesh {
     /// are inlined into the load case's rating: LLVM's choice of which to inline shifted with
     /// unrelated edits elsewhere in the crate, costing up to 270 instructions a load case.
     #[inline(always)]
-    fn rate_gear(
+    fn rate_gear<const G: bool>(
         &self,
         i: usize,
         mesh: &MeshState,
@@ -449,13 +509,7 @@ impl Mesh {
         notes: &mut Vec<crate::check::Note>,
     ) {
         let g = &self.gears[i];
-        let mut rec = Rec {
-            factors: &mut out.factors,
-            notes,
-            over: &self.over[1 + i],
-            which: Some(g.which),
-            heads: &self.heads[1 + i],
-        };
+        let mut rec = Rec::<G>::new(&mut out.factors, notes, &self.over[1 + i], Some(g.which), &self.heads[1 + i]);
         let n = load.load_cycles[i];
         let zbd = if i == 0 { mesh.pitting.z_b } else { mesh.pitting.z_d };
         let h = g.pitting.rate(&g.life, zbd, mesh, n, self.s_min.0, &mut rec);

@@ -88,7 +88,13 @@ impl Prepared {
 
     /// The mesh's pitting factors and σ_H0 at one load case.
     #[inline(always)]
-    pub fn rate(&self, g: &Geometry, load: &PairLoad, k: &LoadFactors, c: &mut Rec) -> MeshPitting {
+    pub fn rate<const G: bool>(
+        &self,
+        g: &Geometry,
+        load: &PairLoad,
+        k: &LoadFactors,
+        c: &mut Rec<'_, G>,
+    ) -> MeshPitting {
         c.put(Symbol::ZH, self.z_h);
         c.put(Symbol::ZE, self.z_e);
         c.put(Symbol::ZEps, self.z_eps);
@@ -149,14 +155,14 @@ impl GearPrepared {
     /// Z_L Z_v Z_R and Z_X run from 1 at the static limb to their values at the knee
     /// (clause 10). `zbd` is Z_B of the pinion or Z_D of the wheel.
     #[inline(always)]
-    pub fn rate(
+    pub fn rate<const G: bool>(
         &self,
         life: &life_factors::Prepared,
         zbd: f64,
         m: &MeshState,
         n: f64,
         s_min: f64,
-        c: &mut Rec,
+        c: &mut Rec<'_, G>,
     ) -> Stress {
         let sigma = zbd * m.pitting.sigma_h0 * m.pitting.k_root; // ISO 6336-2 Eqs. (3), (4)
         self.permissible(life, m.pitting.z_lvr, n, sigma, s_min, c)
@@ -166,14 +172,14 @@ impl GearPrepared {
     /// cycles change), with the mesh's Z_L Z_v Z_R `z_lvr`: every note and factor of this gear's
     /// pitting step.
     #[inline(always)]
-    pub fn permissible(
+    pub fn permissible<const G: bool>(
         &self,
         life: &life_factors::Prepared,
         z_lvr: f64,
         n: f64,
         sigma: f64,
         s_min: f64,
-        c: &mut Rec,
+        c: &mut Rec<'_, G>,
     ) -> Stress {
         if self.hb_limited {
             c.note(Cow::Borrowed("core hardness limited to 130..470 HB for Z_W (ISO 6336-2:2006 Eq. (39))"));
