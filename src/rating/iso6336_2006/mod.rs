@@ -416,29 +416,39 @@ impl Mesh {
     pub fn rate_at_cycles(&self, prior: &PairRating, cycles: [f64; 2]) -> Option<PairRating> {
         let a = prior.again;
         let (mesh_end, gear_end) = (a.mesh_notes as usize, a.gear_notes_end as usize);
-        if !a.rerate || mesh_end > gear_end || gear_end > prior.notes.len() {
-            return None;
+        let whole = a.rerate && mesh_end <= gear_end && gear_end <= prior.notes.len();
+        // Each part cloned into its place: the gears cloned through temporaries and moved into
+        // the rating were two copies more of 0.6 and 1.2 kB (about 150 instructions a rating).
+        let mut again = whole.then(PairRating::default);
+        if let Some(out) = &mut again {
+            self.again_into(prior, cycles, out);
         }
-        let mut notes = Vec::with_capacity(prior.notes.len());
-        notes.extend_from_slice(&prior.notes[..mesh_end]);
-        // Built where the caller receives it, and changed in place (a rating is 1.9 kB).
-        let mut again = PairRating {
-            mesh_factors: prior.mesh_factors.clone(),
-            gears: [prior.gears[0].clone(), prior.gears[1].clone()],
-            notes,
-            resonance: prior.resonance,
-            again: a,
-        };
+        again
+    }
+
+    /// [`Self::rate_at_cycles`] of a `prior` whose record of its parts was checked, into `out`
+    /// (a default rating, whose empty notes hold no storage).
+    #[inline(always)]
+    fn again_into(&self, prior: &PairRating, cycles: [f64; 2], out: &mut PairRating) {
+        let a = prior.again;
+        let (mesh_end, gear_end) = (a.mesh_notes as usize, a.gear_notes_end as usize);
+        out.mesh_factors.clone_from(&prior.mesh_factors);
+        for (g, p) in out.gears.iter_mut().zip(&prior.gears) {
+            g.clone_from(p);
+        }
+        out.notes = Vec::with_capacity(prior.notes.len());
+        out.notes.extend_from_slice(&prior.notes[..mesh_end]);
+        out.resonance = prior.resonance;
+        out.again = a;
         if self.any_given {
-            self.gears_at_cycles::<true>(&mut again, cycles);
+            self.gears_at_cycles::<true>(out, cycles);
         } else {
-            self.gears_at_cycles::<false>(&mut again, cycles);
+            self.gears_at_cycles::<false>(out, cycles);
         }
         // The gears' notes at these cycles may be more or fewer than the prior's (N_L beyond
         // 10^10 cycles has one).
-        again.again.gear_notes_end = again.notes.len() as u32;
-        again.notes.extend_from_slice(&prior.notes[gear_end..]);
-        Some(again)
+        out.again.gear_notes_end = out.notes.len() as u32;
+        out.notes.extend_from_slice(&prior.notes[gear_end..]);
     }
 
     /// Each gear's permissible stresses of `again` (a copy of a prior rating with the mesh's
