@@ -506,11 +506,22 @@ impl PreparedMesh {
 /// Rates one pair (ISO 6336-1/-2/-3:2006, method B): [`Method::prepare`] and one
 /// [`PreparedMesh::rate`]. A caller with several load cases on one mesh prepares it once.
 pub fn rate_pair(p: &PairInput) -> PairRating {
-    Method::default().prepare(p).rate(&p.load())
+    let mut out = PairRating::default();
+    rate_pair_into(p, &mut out);
+    out
 }
 
 /// [`rate_pair`] into `out`, a caller's buffer holding any earlier rating or
-/// [`PairRating::default`] (see [`PreparedMesh::rate_into`]).
+/// [`PairRating::default`] (see [`PreparedMesh::rate_into`]). Where no sweep's stores are on
+/// (`reuse::on`), the mesh is prepared on this frame and rated where it lies: moved into a
+/// [`PreparedMesh`] through the store's lookup it was two copies more of its ~1.5 kB (about
+/// 300 instructions a rating). The bits are the same either way (the store keeps what
+/// preparing gives).
 pub fn rate_pair_into(p: &PairInput, out: &mut PairRating) {
-    Method::default().prepare(p).rate_into(&p.load(), out)
+    if reuse::on() {
+        return Method::default().prepare(p).rate_into(&p.load(), out);
+    }
+    match Method::default() {
+        Method::Iso6336_2006B => iso6336_2006::Mesh::new(p).rate_over(&p.load(), None, out),
+    }
 }
