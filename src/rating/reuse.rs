@@ -575,18 +575,20 @@ impl<K: std::hash::Hash + Eq, V> Generations<K, V> {
         self.newer.get(key).or_else(|| self.older.get(key))
     }
 
-    /// Takes `key` out of both generations, with its value if it was there.
+    /// Takes `key` out, with its value if it was there (a key is in one generation at most:
+    /// [`Generations::insert`] takes only a key that is in neither).
     pub(crate) fn remove(&mut self, key: &K) -> Option<V> {
-        let newer = self.newer.remove(key);
-        let older = self.older.remove(key);
-        newer.or(older)
+        self.newer.remove(key).or_else(|| self.older.remove(key))
     }
 
-    /// Puts `key` into the newer generation (turning the generations over first when it is
-    /// full) and returns its value there.
+    /// Puts `key`, which is in neither generation, into the newer one (turning the generations
+    /// over first when it is full: the older one's storage, emptied, becomes the newer one, so
+    /// that a turnover allocates nothing) and returns its value there.
     pub(crate) fn insert(&mut self, key: K, value: V) -> &V {
+        debug_assert!(self.get(&key).is_none(), "a key is inserted only when it is in neither generation");
         if self.newer.len() >= self.half {
-            self.older = std::mem::take(&mut self.newer);
+            std::mem::swap(&mut self.older, &mut self.newer);
+            self.newer.clear();
         }
         self.newer.entry(key).or_insert(value)
     }
