@@ -559,16 +559,15 @@ pub(crate) fn clear_hints() {
     ROOTS.with_borrow_mut(|r| r.iter_mut().for_each(|k| k.print = 0));
 }
 
-/// One bin's damage on logarithms: ln U = ln n − ln N(S σ), where on each piece of the curve
-/// ln N is linear in ln S (the exponents of [`SnPoints::cycles_with`], the pieces chosen by the
-/// same comparisons of S σ with the curve's strengths). Only an approximation of the exact
-/// damage (its sums round otherwise): it finds where D reaches 1 with one `exp` a bin instead
-/// of a `pow`, and two exact sums then show the root between their points (or not, and the
-/// exact Newton runs).
+/// One bin's damage on logarithms: U = n / N(S σ) with N = exp(ln N), where on each piece of
+/// the curve ln N is linear in ln S (the exponents of [`SnPoints::cycles_with`], the pieces
+/// chosen by the same comparisons of S σ with the curve's strengths). Only an approximation of
+/// the exact damage (its sums round otherwise): it finds where D reaches 1 with one `exp` a bin
+/// instead of a `pow`, and two exact sums then show the root between their points (or not, and
+/// the exact Newton runs). (It took ln n once a bin and U as exp(ln n − ln N), as accurate: a
+/// logarithm a bin more, about 5 000 instructions of a variant's nine sums, issue 14.)
 struct LogBin<'a> {
     ready: &'a ReadyBin<'a>,
-    /// ln n.
-    ln_cycles: f64,
     /// ln(σ_knee / σ).
     ln_ratio: f64,
     /// ln N_knee and ln of the end of the plateau.
@@ -584,7 +583,6 @@ impl<'a> LogBin<'a> {
         let p = r.prep;
         LogBin {
             ready: r,
-            ln_cycles: r.bin.cycles.ln(),
             ln_ratio: p.ln_ratio,
             ln_knee: p.ln_knee,
             ln_plateau_end: p.ln_plateau_end,
@@ -615,13 +613,13 @@ impl LogBin<'_> {
             if ln_n < 0.0 {
                 return (b.cycles, 0.0);
             }
-            let x = (self.ln_cycles - ln_n).exp();
+            let x = b.cycles / ln_n.exp();
             (x, self.k_limited)
         } else if r.prep.beyond_slope <= 0.0 || sigma <= c.sigma_far_mpa {
             (0.0, 0.0)
         } else {
             let ln_n = self.ln_plateau_end + self.k_beyond * (self.ln_ratio - u);
-            let x = (self.ln_cycles - ln_n).exp();
+            let x = b.cycles / ln_n.exp();
             (x, self.k_beyond)
         }
     }
@@ -634,7 +632,7 @@ impl LogBin<'_> {
         if n <= c.n_static && !c.extended_below_static {
             (c.sigma_static_mpa / b.stress_mpa).ln()
         } else if n <= c.n_knee {
-            self.ln_ratio + self.ready.prep.limited_slope * (self.ln_knee - self.ln_cycles.max(0.0))
+            self.ln_ratio + self.ready.prep.limited_slope * (self.ln_knee - n.ln().max(0.0))
         } else if n <= c.n_plateau_end {
             self.ln_ratio
         } else {
