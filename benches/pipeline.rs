@@ -17,7 +17,7 @@ use coupler_design::whatif::{self, Objective, SweepSpec};
 
 /// The allocator the binary uses (src/main.rs), so that in-process figures match it.
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: coupler_design::alloc::Allocator = coupler_design::alloc::Allocator;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);

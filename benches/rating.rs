@@ -10,7 +10,7 @@
 //! 20 000 ratings each, on one core. Cases: `full-override`, `full-plain`,
 //! `further-override`, `further-plain` (`cargo bench --bench rating -- further` runs these two),
 //! and `cycles-override`, `cycles-plain`: the further load case at a quarter of its cycles from
-//! its rating (`PreparedMesh::rate_at_cycles`, which a sweep's stage point store calls), beside
+//! its rating (`PreparedMesh::rate_at_cycles`, which `rating::planetary::rate_at_life` calls; no sweep does since 8c06096), beside
 //! `fewer-plain`, the same load case at those cycles rated afresh; `stage-fresh` and
 //! `stage-again`: the designs/ngw-study.toml stage at 1.5 times its hours, rated afresh and from
 //! its rating at its own hours (`planetary::rate_at_life`; the stage afresh here prepares its
@@ -35,7 +35,7 @@ use coupler_design::rating::{Method, Overrides, PairLoad, PairRating, planetary,
 
 /// The allocator the binary uses (src/main.rs), so that in-process figures match it.
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: coupler_design::alloc::Allocator = coupler_design::alloc::Allocator;
 
 const SAMPLES: usize = 21;
 const CALLS_PER_SAMPLE: usize = 20_000;

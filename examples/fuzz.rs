@@ -12,7 +12,7 @@ mod fuzz_support;
 /// The allocator of the `coupler-design` binary (src/main.rs), so that the run allocates as the
 /// CLI does.
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: coupler_design::alloc::Allocator = coupler_design::alloc::Allocator;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

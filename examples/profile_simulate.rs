@@ -6,7 +6,7 @@
 
 /// The allocator the binary uses (src/main.rs).
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: coupler_design::alloc::Allocator = coupler_design::alloc::Allocator;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

@@ -16,6 +16,7 @@
 
 #![warn(missing_docs)]
 
+pub mod alloc;
 pub mod check;
 pub mod clutch;
 pub mod design;

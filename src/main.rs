@@ -25,7 +25,7 @@ use coupler_design::{design, report};
 /// mimalloc rather than the system allocator: a sweep allocates and frees each variant's
 /// results on two threads, and glibc's malloc took a third of its instructions (callgrind).
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: coupler_design::alloc::Allocator = coupler_design::alloc::Allocator;
 
 fn run(cli: Cli) -> Result<ExitCode, Error> {
     match cli.command {

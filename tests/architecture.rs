@@ -11,7 +11,7 @@ use std::path::Path;
 /// The pipeline, ground floor first: tables and shared types → design → vehicle/gears →
 /// rating/clutch → simulation → life → pipeline → sweep → reports → main.
 const LAYERS: &[&[&str]] = &[
-    &["units", "error", "check", "quiet", "standards", "finite", "format", "ids"],
+    &["alloc", "units", "error", "check", "quiet", "standards", "finite", "format", "ids"],
     &["design"],
     &["vehicle", "gears"],
     &["rating", "clutch"],

@@ -13,7 +13,7 @@ use fuzz_support::{
 
 /// The binary's allocator (src/main.rs), as in examples/fuzz.rs.
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: coupler_design::alloc::Allocator = coupler_design::alloc::Allocator;
 
 /// Cases per CI run: a few thousand in seconds (most mutants are refused by the reader).
 const CASES: u64 = 2000;
