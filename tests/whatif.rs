@@ -247,8 +247,21 @@ fn the_sweeps_best_only_search_chooses_what_the_full_ranking_chooses() {
     use coupler_design::vehicle::{coupling, steering};
     let text = std::fs::read_to_string(root().join("designs/ngw-study.toml")).unwrap();
     let base = coupler_design::design::parse("designs/ngw-study.toml", &text).unwrap();
+    use coupler_design::design::PhasingPreference;
     let (mut compared, mut weak_chosen, mut none_chosen) = (0, 0, 0);
-    for objective in [SearchObjective::RatioError, SearchObjective::HuntingTooth, SearchObjective::Size] {
+    // Every objective (review-19 M1: strength and phasing were left out), phasing with each
+    // preference.
+    let objectives = [
+        (SearchObjective::RatioError, PhasingPreference::LeastExcitation),
+        (SearchObjective::HuntingTooth, PhasingPreference::LeastExcitation),
+        (SearchObjective::Size, PhasingPreference::LeastExcitation),
+        (SearchObjective::Strength, PhasingPreference::LeastExcitation),
+        (SearchObjective::Phasing, PhasingPreference::LeastExcitation),
+        (SearchObjective::Phasing, PhasingPreference::InPhase),
+        (SearchObjective::Phasing, PhasingPreference::CounterPhase),
+        (SearchObjective::Phasing, PhasingPreference::Sequential),
+    ];
+    for (objective, preference) in objectives {
         // Minimum contact safeties of 1.3 and 3 make some or all feasible sets miss their rating (ranked
         // after the others, and chosen only when no set passes); 4.2 with up to 6 planets and
         // 9.0 with 3 leave few or no feasible sets.
@@ -258,6 +271,7 @@ fn the_sweeps_best_only_search_chooses_what_the_full_ranking_chooses() {
             let mut d = base.clone();
             d.rating.min_safety_contact = s_h_min;
             d.planetary.search_objective = objective;
+            d.planetary.phasing_preference = preference;
             d.planetary.target_ratio = ratio;
             d.planetary.planets_max = planets_max;
             let couplings = coupling::couple(&d, &steering::load_cases(&d));
@@ -281,7 +295,7 @@ fn the_sweeps_best_only_search_chooses_what_the_full_ranking_chooses() {
                 assert_eq!(
                     show(&best.chosen),
                     show(&full.chosen),
-                    "{objective:?} i = {ratio}, S_Hmin = {s_h_min}, pass {pass}"
+                    "{objective:?} ({preference:?}) i = {ratio}, S_Hmin = {s_h_min}, pass {pass}"
                 );
                 compared += usize::from(full.chosen.is_some());
                 weak_chosen += usize::from(full.chosen.as_ref().is_some_and(|c| c.strength_ok() == Some(false)));
@@ -289,7 +303,7 @@ fn the_sweeps_best_only_search_chooses_what_the_full_ranking_chooses() {
             }
         }
     }
-    assert!(compared >= 16, "{compared} searches chose a set");
+    assert!(compared >= 40, "{compared} searches chose a set");
     assert!(weak_chosen > 0 && none_chosen > 0, "weak {weak_chosen}, none {none_chosen}");
 }
 

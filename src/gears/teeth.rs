@@ -1625,7 +1625,14 @@ mod tests {
         let base = study();
         let sun = sun();
         let (mut whole_exact, mut whole_none, mut differs) = (0, 0, 0);
-        for objective in [SearchObjective::RatioError, SearchObjective::HuntingTooth, SearchObjective::Size] {
+        // Every objective (review-19 M1: strength and phasing were left out).
+        for objective in [
+            SearchObjective::RatioError,
+            SearchObjective::HuntingTooth,
+            SearchObjective::Size,
+            SearchObjective::Strength,
+            SearchObjective::Phasing,
+        ] {
             for step in 0..25 {
                 let mut d = base.clone();
                 d.planetary.search_objective = objective;

@@ -591,7 +591,17 @@ mod tests {
             |l| l.application_factor = f64::INFINITY,
             |l| l.spectrum.bins[0].torque_nm = f64::NAN,
             |l| l.first_to_fail = Some(crate::duty::FirstToFail { part: "sun".into(), life_h: f64::NAN }),
+            // The parts checked by their own Finite (review-20b M1: without these three, their
+            // checks could be deleted with every test passing).
+            |l| l.gears[0].flank.damage_sum = f64::NAN,
+            |l| l.devices[0].engagements = f64::NAN,
+            |l| {
+                let mut life = l.gears[0].root.clone();
+                life.damage_sum = f64::INFINITY;
+                l.planet_root_both_meshes = Some(life);
+            },
         ];
+        assert!(!l.gears.is_empty() && !l.devices.is_empty(), "ngw.toml's duty rates gears and wears devices");
         for poke in duty_pokes {
             let mut bad = l.clone();
             poke(&mut bad);

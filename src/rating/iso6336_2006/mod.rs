@@ -765,6 +765,40 @@ mod tests {
     }
 
     #[test]
+    fn a_gear_s_own_override_is_taken_when_the_mesh_gives_none() {
+        // review-20a F2: a mesh rated with no factor given takes the recorder that tests no
+        // given value (`Rec<'_, false>`); the switch must read the gears' overrides too. Each
+        // gear alone gives one factor (the pinion Z_NT = 0.97, the wheel Y_F = 2.5), the mesh
+        // none: that gear's factor is the given value, the other gear's is the computed one, and
+        // the rating says so in a note, through `rate`, `rate_into` and `rate_at_cycles`. With
+        // `any_given` reading only the mesh's overrides this fails (the computed value is kept).
+        use crate::rating::Overrides;
+        let leak = |o: &[(Symbol, f64)]| -> &'static Overrides { Box::leak(Box::new(o.iter().copied().collect())) };
+        let load = PairLoad { f_t_n: 4200.0, n1_rpm: 2100.0, k_a: 1.1, load_cycles: [1e8, 1e8] };
+        let plain = Method::default().prepare(&spur_18_37(&[])).rate(&load);
+        for (gear, symbol, value) in [(0, Symbol::ZNT, 0.97), (1, Symbol::YF, 2.5)] {
+            let mut p = spur_18_37(&[]);
+            if gear == 0 {
+                p.g1.overrides = leak(&[(symbol, value)]);
+            } else {
+                p.g2.overrides = leak(&[(symbol, value)]);
+            }
+            let mesh = Method::default().prepare(&p);
+            let mut buf = crate::rating::PairRating::default();
+            mesh.rate_into(&load, &mut buf);
+            let at_other = mesh.rate(&PairLoad { load_cycles: [3e11, 2e10], ..load });
+            let again = mesh.rate_at_cycles(&at_other, [1e8, 1e8]).unwrap();
+            for r in [mesh.rate(&load), buf, again] {
+                assert_eq!(r.gears[gear].factors.value(symbol), Some(value), "{symbol:?}");
+                let computed = plain.gears[gear].factors.value(symbol).unwrap();
+                assert!((computed - value).abs() > 1e-3, "the given value differs from the computed {computed}");
+                assert_eq!(r.gears[1 - gear].factors.value(symbol), plain.gears[1 - gear].factors.value(symbol));
+                assert!(r.notes.len() > plain.notes.len(), "a note says the factor was given: {:?}", r.notes);
+            }
+        }
+    }
+
+    #[test]
     fn a_rating_into_a_used_buffer_is_the_fresh_rating() {
         // PreparedMesh::rate_into writes into a buffer that held another rating: the result is,
         // bit for bit (factors, stresses, notes and their order, resonance, the record of its
