@@ -191,7 +191,11 @@ pub fn select_teeth_memo(
         let r = with_quiet(|| rating::planetary::rate(design, g, couplings));
         let m = strength_margin(&r);
         let point = tightest_point(couplings, &r);
-        rated.borrow_mut().push((key(g), r));
+        // Kept to be handed back (below) only in a quiet run; a loud one rates the stage again
+        // with its texts (review-19 L2: it kept every rating to drop them all).
+        if quiet() {
+            rated.borrow_mut().push((key(g), r));
+        }
         (m, point)
     };
     let bound = |g: &gears::stage::GearSet, point: usize| with_quiet(|| strength_bound(design, couplings, g, point));
@@ -393,7 +397,9 @@ fn analyse_simulated(design: Design) -> Analysis {
 /// against the simulation converged.
 fn sizing_findings(a: &mut Analysis, added: usize, runs: usize, sizing: &simulate::cases::Sizing) {
     let last = sizing.passes.last().map_or(0.0, |p| p.largest_change);
-    a.notes.push(Note::info(detail!(
+    // A quiet run keeps no note (review-19 L1).
+    if !quiet() {
+        a.notes.push(Note::info(detail!(
         "load_cases_from = \"simulation\": {added} load cases from {} manoeuvres simulated with the device (docs/simulation.md); the devices sized against the simulation in {} passes ({}), to a tolerance of {} %: {}",
         runs,
         sizing.passes.len(),
@@ -401,6 +407,7 @@ fn sizing_findings(a: &mut Analysis, added: usize, runs: usize, sizing: &simulat
         100.0 * sizing.tolerance,
         sizing.history()
     )));
+    }
     let tol_pct = 100.0 * sizing.tolerance;
     a.checks.push(Check {
         name: "device sizing against the simulation: converged".into(),
@@ -1082,6 +1089,15 @@ mod tests {
         assert!(loud.notes.len() > 10, "{}", loud.notes.len());
         assert!(quiet.notes.is_empty(), "{:?}", quiet.notes);
         let verdicts = |a: &Analysis| a.checks.iter().map(|c| c.pass).collect::<Vec<_>>();
+        assert_eq!(verdicts(&quiet), verdicts(&loud));
+        // With the load cases from the simulation too, whose sizing adds its own note
+        // (review-19 L1: it kept an empty one in a quiet run).
+        let mut d = ngw();
+        d.load_cases_from = crate::design::LoadCasesFrom::Simulation;
+        let loud = analyse(d.clone());
+        let quiet = with_quiet(|| analyse(d));
+        assert!(loud.notes.iter().any(|n| n.text.starts_with("load_cases_from = \"simulation\"")), "{:?}", loud.notes);
+        assert!(quiet.notes.is_empty(), "{:?}", quiet.notes);
         assert_eq!(verdicts(&quiet), verdicts(&loud));
     }
 
