@@ -88,7 +88,8 @@ impl Finite for crate::check::Note {
 /// variant ([`crate::rating::reuse`]) is audited once, when it is computed, and carries the
 /// verdict, so the audit of each later variant that reuses it need not walk it again (issue
 /// 14). The default, "not audited", makes the audit walk the value as any other; a value
-/// holds a verdict only once it is final (nothing changes it after [`Verdict::of`]).
+/// holds a verdict only once it is final (nothing changes it after [`Verdict::of`], or after
+/// [`Verdict::from_finite`], the crate's own checks made without serde).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Verdict {
     finite: bool,
@@ -102,7 +103,7 @@ impl Verdict {
 
     /// The verdict `finite` of a value's [`Finite`]-style check made without serde (its
     /// caller's word that the check reads every number the value serialises).
-    pub fn from_finite(finite: bool) -> Verdict {
+    pub(crate) fn from_finite(finite: bool) -> Verdict {
         Verdict { finite }
     }
 

@@ -373,8 +373,8 @@ mod tests {
 
     #[test]
     fn assembles_is_whether_positions_places_the_planets() {
-        // Against `positions` itself (the named source), over every sun and ring up to 60 and
-        // 200, 0 to 8 planets and each accepted spacing: equal spacing whole or not, opposed
+        // Against `positions` itself (the named source), over every sun up to 60 and rings up to
+        // 200 in steps of 7, 0 to 8 planets and each accepted spacing: equal spacing whole or not, opposed
         // pairs of odd and even sums, sums below the planets.
         let mut seen = [0usize; 2];
         for accept in [SpacingChoice::Equal, SpacingChoice::OpposedPairs, SpacingChoice::Any] {

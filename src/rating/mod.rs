@@ -475,9 +475,10 @@ impl PreparedMesh {
     /// for bit (factors, stresses, notes and their order), without rating the load again. The
     /// cycles change only the life factors (Z_NT, Y_NT) and the limited-life interpolation of
     /// ISO 6336-2:2006 and ISO 6336-3:2006 clause 10, hence the permissible stresses and the
-    /// safeties; the stresses, the load factors and the mesh's notes are the prior's. A sweep
-    /// calls it through the stage's point store (`reuse::stage_point`): a load point whose loads
-    /// an earlier variant rated at other cycles (a sweep of the life) is rated again here.
+    /// safeties; the stresses, the load factors and the mesh's notes are the prior's. Since
+    /// 8c06096 no sweep calls it (the stage's point store rates each load point afresh into a
+    /// buffer, which costs less than finding a kept rating of the same loads); the stage's
+    /// `StageMemo` / `rate_at_life` and the rating bench's `cycles-*` cases do.
     /// `None` when `prior`'s record of its parts says it is not such a rating: not made by
     /// [`PreparedMesh::rate`], rated by `gear_pair::rate` with its gears exchanged, or with
     /// fewer notes than it was made with. A caller that reorders a rating's public `gears` or

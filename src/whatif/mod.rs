@@ -880,14 +880,11 @@ impl<'a> Plan<'a> {
         // The outcome is taken where the analysis was made (an analysis is several kB: it is
         // not moved out of the closure); `outcome` writes its reason with `format!`, the same
         // text quiet or not.
-        // The last variant's load cases, couplings and device torques, when the sweep re-reads
-        // none of the sections they are computed from (`audit::Rule::cases_constant`); its R0
-        // and load cases alone when it re-reads none of theirs (`load_cases_constant`).
-        let cases = match (self.rule.cases_constant, self.rule.load_cases_constant) {
-            (true, _) => scratch.cases.take(),
-            (false, true) => scratch.cases.take(),
-            (false, false) => None,
-        };
+        // The last variant's kept cases, when the sweep re-reads none of the sections its R0 and
+        // load cases are computed from (`load_cases_constant`; `LOAD_CASES_READ` is a part of
+        // `CASES_READ`, so `cases_constant` implies it). Whether its couplings and device
+        // torques were kept too is decided where they are kept (`Cases::of`, below).
+        let cases = if self.rule.load_cases_constant { scratch.cases.take() } else { None };
         crate::with_quiet(|| {
             let mut a = crate::analyse_staged_from(d, cases, |d, couplings| {
                 let key = (search, crate::sun_load(couplings).torque_nm.to_bits());
@@ -1651,7 +1648,7 @@ mod tests {
     fn a_key_set_in_place_gives_the_table_of_the_walk() {
         // set_key assigns a key the table holds in place (existing_mut); the walk that
         // creates the path (set_key_walk) must give the same table, for a top-level section's
-        // key, a string, and an array element's key, at a new value and at the same one. A path
+        // key, a string, and an array element's key, each at a new value. A path
         // that does not exist, or whose index is not plain digits, is left to the walk and its
         // errors (keys_are_set_in_nested_tables_and_arrays).
         let base = study_table();

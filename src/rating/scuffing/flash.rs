@@ -332,7 +332,9 @@ struct Geometric {
     points: Vec<AlongPoint>,
     /// (n, m): the first n midpoints lie below the pitch point and none after them, the
     /// midpoints from m on above it and none before them; None where the sides do not split
-    /// the midpoints so (a Γ that is not a number).
+    /// the midpoints so, which no path [`Geometric::new`] builds gives (its Γ values are
+    /// monotone, and a Γ that is not a number falls on neither side: `Some((0, STEPS))`); kept
+    /// as the scan's point-by-point fallback (review-20b L1).
     sides: Option<(usize, usize)>,
     /// The named points A, B, C, D, E of [`named_points`] (B and D where single contact exists,
     /// C where the pitch point lies on the path), with their X_Γ and X_G.

@@ -203,9 +203,9 @@ pub(crate) fn rate(m: &ScuffingMesh, s: &Settings) -> ScuffingResult {
     if key.2 {
         r.notes = Vec::new();
     }
-    // The audit's first walk of `r` through serde, as one number: finite exactly when every
-    // number of `r` is ([`all_finite`], tested against the walk number by number).
-    r.audit = crate::finite::Verdict::of(&if all_finite(&r) { 0.0 } else { f64::NAN });
+    // The audit's verdict by the check made without serde (every number of `r`, tested
+    // against the serde walk number by number).
+    r.audit = crate::finite::Verdict::from_finite(all_finite(&r));
     STORE.with_borrow_mut(|st| st.keep(print, key, r.clone()));
     r
 }
