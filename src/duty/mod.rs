@@ -1372,7 +1372,20 @@ mod tests {
             let exact = replay_bisection(&ready, a, b);
             assert_eq!(exact.map(f64::to_bits), old.map(f64::to_bits), "case {case}, exact Newton");
             some += usize::from(new.is_some_and(|s| s > 1e-6));
+            // The same spectra started from a kept root (review-20a F3): with reuse on, summed
+            // again at their own cycles (the start is the root itself) and at cycles times
+            // 1 + 10^-9 (a start a hair off, next to the knee or plateau end where the steps
+            // can settle on the wrong piece): each is still the bisection's own.
+            crate::rating::reuse::within(|| {
+                for lambda in [1.0, 1.0, 1.0 + 1e-9] {
+                    let b: Vec<BinLoad> =
+                        bins.iter().map(|b| BinLoad { cycles: b.cycles * lambda, ..b.clone() }).collect();
+                    let (started, plain) = (equivalent_safety(&b), bisection(&b));
+                    assert_eq!(started.map(f64::to_bits), plain.map(f64::to_bits), "case {case}, started, λ {lambda}");
+                }
+            });
         }
+        clear_hints();
         // Most cases have a safety strictly inside the bisection's range.
         assert!(some > 2000, "{some}");
         // Each of the three paths was taken: most safeties were found on logarithms and held
