@@ -89,7 +89,7 @@ impl Finite for crate::check::Note {
 /// verdict, so the audit of each later variant that reuses it need not walk it again (issue
 /// 14). The default, "not audited", makes the audit walk the value as any other; a value
 /// holds a verdict only once it is final (nothing changes it after [`Verdict::of`], or after
-/// [`Verdict::from_finite`], the crate's own checks made without serde).
+/// `Verdict::from_finite`, the crate's own checks made without serde).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Verdict {
     finite: bool,

@@ -367,7 +367,7 @@ fn damage(b: &BinLoad, s: f64) -> f64 {
 /// What Miner's sums read of a bin besides its cycles and hours, found once from its stress
 /// and curve (in a sweep kept with the bin's rating, which the hours do not change: see
 /// `stage::rated_bins`): its curve's exponents, its permissible cycles at its stress, and the
-/// logarithms [`log_bracket`] reads.
+/// logarithms [`log_bracket_from`] reads.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct BinPrep {
     limited_slope: f64,
@@ -457,7 +457,7 @@ impl ReadyBin<'_> {
 /// rounding at the curves' exponents of 5 and more), those inside summed as before: the
 /// result is the bisection's own, bit for bit, from 6 sums instead of 47 (the mean over the
 /// nine Miner sums of designs/ngw-study.toml; 15 over the test's 3000 random spectra).
-/// Where it can, the bracket is found first on logarithms ([`log_bracket`]: Halley's steps
+/// Where it can, the bracket is found first on logarithms (`log_bracket_from`: Halley's steps
 /// with one `exp` a bin) and only checked by two exact sums;
 /// the exact Newton above runs where that check fails or the steps do not settle.
 pub fn equivalent_safety(bins: &[BinLoad]) -> Option<f64> {
@@ -641,12 +641,12 @@ impl LogBin<'_> {
     }
 }
 
-/// Half the relative width of the bracket [`log_bracket`] checks around the root it finds on
+/// Half the relative width of the bracket [`log_bracket_from`] checks around the root it finds on
 /// logarithms: the logarithms' rounding moves that root by a few 10^-16 (ln D's error of some
 /// 10^-15 times p, below 1 on every curve).
 const LOG_ROOT_WIDTH: f64 = 6e-15;
 
-/// Halley's steps on logarithms before [`log_bracket`] gives up (the exact Newton then runs).
+/// Halley's steps on logarithms before [`log_bracket_from`] gives up (the exact Newton then runs).
 const LOG_STEPS: usize = 8;
 
 /// The bracket [a, b] of the equivalent safety, b/a − 1 of about 10^-14, found by Newton's
@@ -667,7 +667,7 @@ fn log_bracket(ready: &[ReadyBin]) -> Option<(f64, f64)> {
     log_bracket_from(ready, None).map(|(bracket, _)| bracket)
 }
 
-/// [`log_bracket`] with its steps started at u = `start` (ln S) where given and inside the
+/// The bracket on logarithms with its steps started at u = `start` (ln S) where given and inside the
 /// bisection's range, else where the most damaging bin alone reaches U = 1; with the bracket,
 /// the root on logarithms and d ln D / d u at the last step (a start for the next: [`Hint`]).
 fn log_bracket_from(ready: &[ReadyBin], start: Option<f64>) -> Option<((f64, f64), (f64, f64))> {

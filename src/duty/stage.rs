@@ -251,8 +251,10 @@ impl LifeKey {
         }
     }
 
-    /// A fingerprint of the duty's numbers, the settings and the gears' materials (equal keys,
-    /// equal fingerprints): it decides only whether a life is kept, never whether one is
+    /// A fingerprint of the duty's numbers, the settings and the gears' materials (equal keys
+    /// give equal fingerprints where the key holds the materials; a duty with no loaded point
+    /// holds none, so its fingerprints may differ and such a life is not kept: cost only,
+    /// review-20a F8): it decides only whether a life is kept, never whether one is
     /// taken. The materials are in it because a sweep of a material and the life together
     /// (the bench's keys that do not feed the search) gives every duty once per material: a
     /// fingerprint of the duty alone took the second material's life for the first's duty come

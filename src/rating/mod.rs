@@ -504,8 +504,9 @@ impl PreparedMesh {
     }
 }
 
-/// Rates one pair (ISO 6336-1/-2/-3:2006, method B): [`Method::prepare`] and one
-/// [`PreparedMesh::rate`]. A caller with several load cases on one mesh prepares it once.
+/// Rates one pair (ISO 6336-1/-2/-3:2006, method B), by [`rate_pair_into`]: the same result as
+/// [`Method::prepare`] and one [`PreparedMesh::rate`] (with no sweep store on, the mesh is built
+/// where it is rated). A caller with several load cases on one mesh prepares it once.
 pub fn rate_pair(p: &PairInput) -> PairRating {
     let mut out = PairRating::default();
     rate_pair_into(p, &mut out);

@@ -246,6 +246,8 @@ pub fn rate(d: &Design, g: &GearSet, couplings: &[CaseCoupling]) -> StageRating 
 /// ([`rate_at_life`]): its two prepared meshes and each rated load point's pair ratings with
 /// their loads, in the order rated, with what the meshes were prepared from (their inputs less
 /// the load, as the sweep's reuse keys a prepared mesh) and the K_v rule the ratings took.
+/// It holds its meshes by `Rc`, shared with the sweep's prepared-mesh store, so it is neither
+/// `Send` nor `Sync` (review-20a F11): a memo stays on the thread that made it.
 #[derive(Debug, Clone, Default)]
 pub struct StageMemo {
     meshes: Option<std::rc::Rc<[PreparedMesh; 2]>>,
@@ -653,7 +655,8 @@ pub(crate) fn rate_prepared(
 
 /// [`rate_prepared`] into `out`, a caller's buffer holding any earlier ratings (each mesh
 /// rated by [`PreparedMesh::rate_into`]: `out` becomes what [`rate_prepared`] returns, and the
-/// storage of its notes is kept).
+/// storage of its notes is kept, except for a mesh lifted to the larger K_v, whose rating is
+/// made anew: review-20a F5).
 pub(crate) fn rate_prepared_into(
     meshes: &[PreparedMesh; 2],
     loads: &[PairLoad; 2],
@@ -972,7 +975,7 @@ mod tests {
         });
         // The other K_v rule: a life variant's points rated into the stage's buffer on the
         // meshes shared from a rating made under it (a lifted mesh's K_v,own and its "larger of
-        // the meshes" note written over the buffer) are still the fresh rating's, bit for bit
+        // the meshes" note; within one rating, review-20a F6) are still the fresh rating's, bit for bit
         // (review-18a F5: only the memo's test covered this rule).
         let mut other_rule = base.clone();
         other_rule.0.rating.planetary_k_v = the_other_rule(base.0.rating.planetary_k_v);
@@ -985,7 +988,7 @@ mod tests {
             assert!(rate_of(&other_rule) == fresh_rule);
             assert!(rate_of(&other_rule) == fresh_rule);
             assert!(rate_of(&longer) == fresh_longer, "the other rule's life variant");
-            assert!(rate_of(&other_rule) == fresh_rule, "the first again, into a buffer of the other");
+            assert!(rate_of(&other_rule) == fresh_rule, "the first again, from the store");
             crate::rating::reuse::clear();
         });
     }

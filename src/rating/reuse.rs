@@ -549,8 +549,8 @@ impl std::hash::Hasher for BitsHasher {
 
 type BitsMap<K, V> = std::collections::HashMap<K, V, std::hash::BuildHasherDefault<BitsHasher>>;
 
-/// How many load points a thread keeps (and remembers as seen): the last half to three halves
-/// of this many (see [`Generations`]).
+/// How many load points a thread keeps (and remembers as seen): between half of this many and
+/// all of it, always the last half inserted (see [`Generations`]; review-20a F7).
 const POINTS_KEPT: usize = 256;
 
 /// A map of recent keys in two generations, so that it forgets its oldest keys and not all
