@@ -177,8 +177,8 @@ impl crate::finite::Finite for DeviceResult {
 
 impl DeviceResult {
     /// Whether every number the result serialises is finite, without a walk through serde
-    /// (issue 14: the serde walk was 6–8 k instructions of a ratio variant, whose devices are
-    /// rated afresh). Every field of every part is named, so that a field added fails to
+    /// (issue 14: the serde walk was 7.9 k instructions of a ratio variant, whose devices are
+    /// rated afresh: b18a5cd's measured drop). Every field of every part is named, so that a field added fails to
     /// compile until it is checked or said to hold no number (u32 counts and texts hold none).
     fn numbers_finite(&self) -> bool {
         let DeviceResult {

@@ -141,9 +141,9 @@ pub(super) fn first_walk(rule: &Rule, known: &mut Known, a: &Analysis, sets: Opt
     design_ok
         && cases_ok
         && stage_is_finite(gear_stage, sets.filter(|_| design.planetary.teeth.is_none()))
-        && rating.as_ref().is_none_or(stage_rating_is_finite)
+        && rating.is_finite()
         && walk_is_finite(device_results)
-        && life.as_ref().is_none_or(duty_is_finite)
+        && life.is_finite()
         && drawings.is_finite()
         && scuffing.is_finite()
         && efficiency.is_finite()
@@ -153,62 +153,82 @@ pub(super) fn first_walk(rule: &Rule, known: &mut Known, a: &Analysis, sets: Opt
 }
 
 /// A stage rating: its rows and parts by their own checks, the resonance by the serde walk (a
-/// field it skips is private to the rating), the rest named here (issue 14: the serde walk of
-/// the rest was about 1.7 k instructions a variant).
-fn stage_rating_is_finite(r: &crate::rating::planetary::StageRating) -> bool {
-    let crate::rating::planetary::StageRating { rows, governing, min_safety, notes, resonance, k_gamma_note } = r;
-    rows.is_finite()
-        && governing.iter().all(|g| {
-            let crate::rating::planetary::Governing {
-                mesh: _,
-                gear: _,
-                s_h,
-                s_h_case: _,
-                s_h_at: _,
-                sigma_h_mpa,
-                sigma_hp_mpa,
-                s_f,
-                s_f_case: _,
-                sigma_f_mpa,
-                sigma_fp_mpa,
-            } = g;
-            [s_h, sigma_h_mpa, sigma_hp_mpa, s_f, sigma_f_mpa, sigma_fp_mpa].iter().all(|v| v.is_finite())
-        })
-        && min_safety.is_finite()
-        && notes.is_finite()
-        && walk_is_finite(resonance)
-        && k_gamma_note.as_ref().is_none_or(|k| {
-            let crate::rating::planetary::KGammaNote { k_gamma, usual, planets: _ } = k;
-            k_gamma.is_finite() && usual.is_finite()
-        })
+/// field it skips is private to the rating), the rest named here. With the duty's below, these
+/// replaced the first walk's serde walk of both (issue 14: 1.5–1.6 k instructions a variant,
+/// fe7c554's measured drop).
+impl Finite for crate::rating::planetary::StageRating {
+    fn is_finite(&self) -> bool {
+        let crate::rating::planetary::StageRating { rows, governing, min_safety, notes, resonance, k_gamma_note } =
+            self;
+        rows.is_finite()
+            && governing.is_finite()
+            && min_safety.is_finite()
+            && notes.is_finite()
+            && walk_is_finite(resonance)
+            && k_gamma_note.is_finite()
+    }
 }
 
-/// The life over the duty: its parts by their own checks, the rest named here (issue 14: the
-/// serde walk of the rest was about 1.3 k instructions a variant).
-fn duty_is_finite(d: &crate::duty::DutyResult) -> bool {
-    let crate::duty::DutyResult {
-        duty_h,
-        application_factor,
-        sn_curve,
-        spectrum,
-        gears,
-        devices,
-        planet_root_both_meshes,
-        first_to_fail,
-        notes: _,
-    } = d;
-    // A choice of two, no number.
-    let (design::duty::SnCurve::AnnexC | design::duty::SnCurve::Interpolated) = sn_curve;
-    duty_h.is_finite()
-        && application_factor.is_finite()
-        && spectrum.is_finite()
-        && gears.is_finite()
-        && devices.is_finite()
-        && planet_root_both_meshes.is_finite()
-        && first_to_fail.as_ref().is_none_or(|f| {
-            let crate::duty::FirstToFail { part: _, life_h } = f;
-            life_h.is_finite()
-        })
+/// A mesh's governing safeties and stresses (the mesh, the gear and the cases are names).
+impl Finite for crate::rating::planetary::Governing {
+    fn is_finite(&self) -> bool {
+        let crate::rating::planetary::Governing {
+            mesh: _,
+            gear: _,
+            s_h,
+            s_h_case: _,
+            s_h_at: _,
+            sigma_h_mpa,
+            sigma_hp_mpa,
+            s_f,
+            s_f_case: _,
+            sigma_f_mpa,
+            sigma_fp_mpa,
+        } = self;
+        [s_h, sigma_h_mpa, sigma_hp_mpa, s_f, sigma_f_mpa, sigma_fp_mpa].iter().all(|v| v.is_finite())
+    }
+}
+
+/// The note on a K_γ other than the usual one (the planets are a count).
+impl Finite for crate::rating::planetary::KGammaNote {
+    fn is_finite(&self) -> bool {
+        let crate::rating::planetary::KGammaNote { k_gamma, usual, planets: _ } = self;
+        k_gamma.is_finite() && usual.is_finite()
+    }
+}
+
+/// The life over the duty: its parts by their own checks, the rest named here.
+impl Finite for crate::duty::DutyResult {
+    fn is_finite(&self) -> bool {
+        let crate::duty::DutyResult {
+            duty_h,
+            application_factor,
+            sn_curve,
+            spectrum,
+            gears,
+            devices,
+            planet_root_both_meshes,
+            first_to_fail,
+            notes: _,
+        } = self;
+        // A choice of two, no number.
+        let (design::duty::SnCurve::AnnexC | design::duty::SnCurve::Interpolated) = sn_curve;
+        duty_h.is_finite()
+            && application_factor.is_finite()
+            && spectrum.is_finite()
+            && gears.is_finite()
+            && devices.is_finite()
+            && planet_root_both_meshes.is_finite()
+            && first_to_fail.is_finite()
+    }
+}
+
+/// The first part to fail over the duty (the part is a name).
+impl Finite for crate::duty::FirstToFail {
+    fn is_finite(&self) -> bool {
+        let crate::duty::FirstToFail { part: _, life_h } = self;
+        life_h.is_finite()
+    }
 }
 
 /// A gear stage: every number of its fields, the chosen set's sizing and gear set by the memo's
@@ -549,15 +569,15 @@ mod tests {
 
     #[test]
     fn the_stage_rating_s_and_the_duty_s_own_checks_are_the_serde_walk_s() {
-        // stage_rating_is_finite and duty_is_finite replace the serde walk of the stage rating
+        // The stage rating's and the duty's Finite impls replace the serde walk of the stage rating
         // and the life over the duty in the first walk: on ngw.toml's both say finite, and with
         // a NaN or an infinity in any one number the first walk's check names (and in a part
         // checked by its own Finite: a row, a spectrum bin) both say not.
         let (_, d, _) = read("ngw.toml");
         let a = crate::analyse(d);
         let (r, l) = (a.rating.clone().unwrap(), a.life.clone().unwrap());
-        assert_eq!((stage_rating_is_finite(&r), walk_is_finite(&r)), (true, true));
-        assert_eq!((duty_is_finite(&l), walk_is_finite(&l)), (true, true));
+        assert_eq!((r.is_finite(), walk_is_finite(&r)), (true, true));
+        assert_eq!((l.is_finite(), walk_is_finite(&l)), (true, true));
         type PokeR = fn(&mut crate::rating::planetary::StageRating);
         let rating_pokes: &[PokeR] = &[
             |r| r.rows[3].s_h = f64::NAN,
@@ -583,7 +603,7 @@ mod tests {
         for poke in rating_pokes {
             let mut bad = r.clone();
             poke(&mut bad);
-            assert_eq!((stage_rating_is_finite(&bad), walk_is_finite(&bad)), (false, false));
+            assert_eq!((bad.is_finite(), walk_is_finite(&bad)), (false, false));
         }
         type PokeL = fn(&mut crate::duty::DutyResult);
         let duty_pokes: &[PokeL] = &[
@@ -605,7 +625,7 @@ mod tests {
         for poke in duty_pokes {
             let mut bad = l.clone();
             poke(&mut bad);
-            assert_eq!((duty_is_finite(&bad), walk_is_finite(&bad)), (false, false));
+            assert_eq!((bad.is_finite(), walk_is_finite(&bad)), (false, false));
         }
     }
 
