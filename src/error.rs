@@ -1,4 +1,4 @@
-//! Error types, one enum per stage, and the top-level [`Error`] that `main` maps to exit codes.
+//! Error types, one enum per stage, and the top-level [`Error`](enum@Error) that `main` maps to exit codes.
 //!
 //! Messages are lowercase, carry no trailing period, and say what to do: the file, the dotted
 //! TOML key, the value and what is allowed.

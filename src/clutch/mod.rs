@@ -15,10 +15,12 @@
 //! its p·v limit at the engagement's slip speed. The magnet pulls F (1 + spring share) with
 //! F = B² A / (2 μ0) (Maxwell), which sets the armature area.
 //!
-//! Layout: [`tables`] (materials, catalogue format), `duty` (the drivetrain devices' duty),
-//! [`pack`] (the designer's search), [`engagement`] (slip, energy, heat, wear life),
-//! [`catalogue`] (size choice), this file (the pack's figures and [`rate`], which every device
-//! runs), [`standalone`] (clutch and brake designs and their service checks).
+//! Layout: the friction materials and the catalogue format re-exported from the ground floor
+//! ([`crate::standards::friction_materials`], [`crate::standards::catalogues`]), [`friction`]
+//! (the plate clutch relations), `duty` (the drivetrain devices' duty), [`pack`] (the
+//! designer's search), [`engagement`] (slip, energy, heat, wear life), [`catalogue`] (size
+//! choice), this file (the pack's figures and [`rate`], which every device runs), [`standalone`]
+//! (clutch and brake designs and their service checks).
 
 pub mod catalogue;
 mod duty;
@@ -157,11 +159,11 @@ pub struct DeviceResult {
     pub pass: bool,
     /// The paper's section 3.4 figures for comparison (torque, diameter, length).
     pub paper: (f64, f64, f64),
-    /// The audit's verdict when a sweep reuses the result ([`crate::rating::reuse::device`]):
+    /// The audit's verdict when a sweep reuses the result ([`reused`]):
     /// audited once, when made; not part of the output.
     #[serde(skip)]
     pub audit: crate::finite::Verdict,
-    /// Which entry of a sweep's device store this result is a copy of ([`give_back`]); not
+    /// Which entry of a sweep's device store this result is a copy of (`give_back`); not
     /// part of the output.
     #[serde(skip)]
     pub(crate) lent: Lent,
@@ -667,7 +669,7 @@ fn device_fingerprint(quiet: bool, spec: &DeviceSpec, duty: &Duty, paper: [u64; 
 /// [`rate`] (the pack designed for the duty, its engagement and catalogue
 /// choice), reused in a sweep when the device's settings and duty are those of an earlier
 /// variant (a sweep of the rating, the materials or the load cases' hours changes neither);
-/// audited once, when made. A result reused is lent ([`give_back`]).
+/// audited once, when made. A result reused is lent (`give_back`).
 pub fn reused(spec: &crate::design::DeviceSpec, duty: Duty, paper: (f64, f64, f64)) -> DeviceResult {
     if !crate::rating::reuse::on() {
         return rate(spec, duty, paper);

@@ -482,7 +482,7 @@ fn mode_index(m: Mode) -> usize {
 
 /// Runs one manoeuvre; `sample_s` sets the time-series spacing (0: no series). Each step: the
 /// controllers at the step start, the coupling judgement and actuation, the friction elements,
-/// the outputs, then one RK4 step ([`step`]).
+/// the outputs, then one RK4 step (module `step`).
 pub fn run(
     d: &Design,
     spec: &SimulationSpec,

@@ -35,7 +35,7 @@ pub const U: usize = 3;
 pub const V: usize = 4;
 /// Yaw rate.
 pub const R: usize = 5;
-/// First drivetrain speed (q[0]).
+/// First drivetrain speed (`q[0]`).
 pub const Q0: usize = 6;
 /// Energy accumulators: motor 0, motor 1, steering motor, ground shear work, rolling
 /// resistance, transmission loss, friction-element slip.
@@ -332,7 +332,7 @@ fn stuck_rows(p: &Params, inp: &Inputs) -> (usize, [[f64; 5]; 6], [(usize, usize
 
 /// The stuck elements' constraints over one step, solved once: their rows G, M⁻¹ Gᵀ, and the
 /// matrix S with λ = S G M⁻¹ Q (S = (G M⁻¹ Gᵀ)⁻¹, a redundant constraint's λ set to 0, from
-/// [`solve_small`] on the unit vectors: its pivots depend on G M⁻¹ Gᵀ only, so it is linear in
+/// `solve_small` on the unit vectors: its pivots depend on G M⁻¹ Gᵀ only, so it is linear in
 /// its right-hand side). The controllers and the stick–slip logic change the constraints only
 /// between steps, so the four RK4 evaluations share one solve.
 #[derive(Debug, Clone, Copy, Default)]

@@ -695,7 +695,7 @@ pub(super) struct Tally {
     shortfall: f64,
     spectra: [TimeAtLevel; 2],
     engagements: [u32; 3],
-    /// The slip energy of each element's current closing, [side][element].
+    /// The slip energy of each element's current closing, `[side][element]`.
     engagement_energy: [[f64; 3]; 2],
     max_engagement_energy: [f64; 3],
     peak_sun: (f64, Option<PeakPoint>),

@@ -7,7 +7,7 @@
 //! measurements), as used in ISO 6336 practice for planetary stages; they are not values of
 //! ISO 6336. With three planets and a floating member the load divides statically, so K_γ = 1.
 
-/// The source of [`usual_k_gamma`], for notes and reports.
+/// The source of `usual_k_gamma`, for notes and reports.
 pub const USUAL_K_GAMMA_SOURCE: &str =
     "usual values of AGMA 6123-B06 Table 5, application level 1; ISO 6336-1:2006 tabulates none";
 

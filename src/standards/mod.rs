@@ -58,8 +58,8 @@ pub(crate) fn fuzzy_rule_base() -> &'static FuzzyRuleBase {
     CELL.get_or_init(|| include!(concat!(env!("OUT_DIR"), "/fuzzy_pid.rs")))
 }
 
-/// The three 7×7 rule tables of [`fuzzy_rule_base`] as values (−3 … +3), [ΔK_p, ΔK_i,
-/// ΔK_d][e][ec].
+/// The three 7×7 rule tables of [`fuzzy_rule_base`] as values (−3 … +3), indexed
+/// `[table][e][ec]` with the tables ΔK_p, ΔK_i, ΔK_d in that order.
 pub(crate) fn fuzzy_pid_tables() -> &'static [[[f64; 7]; 7]; 3] {
     static CELL: std::sync::OnceLock<[[[f64; 7]; 7]; 3]> = std::sync::OnceLock::new();
     CELL.get_or_init(|| {

@@ -574,7 +574,7 @@ impl Spec {
 /// What a mesh's scuffing check takes from its materials and flanks.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Flanks {
-    /// (E, ν) of gear 1 and gear 2 as given to [`mesh_input`], N/mm².
+    /// (E, ν) of gear 1 and gear 2 as given to `mesh_input`, N/mm².
     pub elastic: [(f64, f64); 2],
     /// B_M of gear 1 and gear 2, N/(mm s^0.5 K).
     pub b_m: [f64; 2],
