@@ -2,7 +2,7 @@
 //! gear set built and checked as in the drivetrain (ISO 21771 geometry, assembly, clearances,
 //! interference), its member speeds and torques from the input member and the held one (Willis:
 //! n_s + k n_r = (1 + k) n_c, torques 1 : k : −(1 + k), k = z_r / z_s), and both meshes rated
-//! by the drivetrain's ISO 6336:2006 method B code ([`crate::rating::planetary::rate_point`]).
+//! by the drivetrain's ISO 6336:2006 method B code (`rate_point` of [`crate::rating::planetary`]).
 
 use serde::Serialize;
 

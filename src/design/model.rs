@@ -462,7 +462,7 @@ impl PlanetarySpec {
         per_planet.saturating_mul(u64::from(planet_counts))
     }
 
-    /// [`Self::search_size_at`] for the design's own tolerance and planets.
+    /// `search_size_at` for the design's own tolerance and planets.
     pub fn search_size(&self) -> u64 {
         self.search_size_at(self.ratio_tolerance_pct, self.planets_max.saturating_sub(self.planets) + 1)
     }

@@ -281,7 +281,7 @@ fn reread(root: &Section, again: &Reread, d: &mut Design) -> bool {
 // variant): every field named, so that a field added fails to compile until it is checked or
 // said to hold no number (counts, texts and choices hold none).
 
-/// [planetary]: every number.
+/// `[planetary]`: every number.
 fn planetary_finite(p: &PlanetarySpec) -> bool {
     let PlanetarySpec {
         target_ratio,
@@ -351,7 +351,7 @@ fn planetary_finite(p: &PlanetarySpec) -> bool {
         && given.iter().all(|v| v.is_none_or(f64::is_finite))
 }
 
-/// [materials]: the three materials' numbers.
+/// `[materials]`: the three materials' numbers.
 fn materials_finite(m: &MaterialChoice) -> bool {
     let MaterialChoice { sun, planet, ring, quality: _ } = m;
     [sun, planet, ring].iter().all(|m| {
@@ -385,7 +385,7 @@ fn materials_finite(m: &MaterialChoice) -> bool {
     })
 }
 
-/// [rating]: every number, the overrides' values among them.
+/// `[rating]`: every number, the overrides' values among them.
 fn rating_finite(r: &RatingSettings) -> bool {
     let RatingSettings {
         life_h,
@@ -422,7 +422,7 @@ fn rating_finite(r: &RatingSettings) -> bool {
         && overrides.values().all(|o| o.values().all(|v| v.is_finite()))
 }
 
-/// [duty]: its settings' numbers and every share's hours.
+/// `[duty]`: its settings' numbers and every share's hours.
 fn duty_finite(d: &super::duty::StageDuty) -> bool {
     let super::duty::StageDuty { settings, shares, unloaded_h, from_life_shares: _ } = d;
     let super::duty::DutySettings { life_h, application_factor, sn_curve: _, beyond_endurance: _, pitting: _ } =
@@ -438,7 +438,7 @@ fn duty_finite(d: &super::duty::StageDuty) -> bool {
 
 /// Whether every number of the sections `again` re-reads is finite in `d`, a design that
 /// [`from_table_partial`] made from a base (issue 14: the sweep's audit walks the base once and,
-/// for each variant, only what the variant re-read). Each section names the fields [`reread`]
+/// for each variant, only what the variant re-read). Each section names the fields `reread`
 /// writes; every field of [`Design`] is named here, so that a field added fails to compile
 /// until it is placed. A name outside [`TOP_SECTIONS`] re-reads nothing.
 pub fn reread_is_finite(d: &Design, again: &Reread) -> bool {

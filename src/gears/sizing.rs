@@ -130,8 +130,9 @@ pub fn size(inputs: SizingInputs, choice: SeriesChoice, fixed: Option<f64>) -> O
 
 /// Y_Fa1 and φ_d as the design gives them or as derived: Y_Fa1 from the sun's virtual number of
 /// teeth in `standards/tooth_form_factor.toml`, φ_d from the sun's face width and reference
-/// diameter. Returns (y_fa1, its source, phi_d, its source), or an error text when z_v lies
-/// outside the table. The search needs only the numbers: [`derived_values`].
+/// diameter. Returns (y_fa1, its source, phi_d, its source), or
+/// [`SizingError::BelowToothFormTable`] when z_v lies outside the table. The search needs only
+/// the numbers: `derived_values`.
 pub fn derived_factors(
     ms: &ModuleSizing,
     z_v_sun: f64,
