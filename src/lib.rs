@@ -38,7 +38,7 @@ pub mod whatif;
 
 use serde::Serialize;
 
-/// The sweep's quiet switch lives in [`quiet`]; kept here for the crate's users.
+/// The sweep's quiet switch lives in [`quiet`](mod@quiet); kept here for the crate's users.
 pub use quiet::{quiet, with_quiet};
 
 pub use planetary_stage::{StageAnalysis, analyse_stage};
@@ -170,8 +170,8 @@ fn select_teeth(design: &Design, couplings: &[CaseCoupling]) -> GearStage {
     teeth::select_rated(design, sun_load(couplings), Some(&rate))
 }
 
-/// [`select_teeth`] for a sweep: the best set only, from the search `memo` (see
-/// [`teeth::Memo`]), the one [`select_teeth`] chooses; with the strength gate's rating of the
+/// `select_teeth` for a sweep: the best set only, from the search `memo` (see
+/// [`teeth::Memo`]), the one `select_teeth` chooses; with the strength gate's rating of the
 /// chosen set, which in a quiet run is the rating stage's own (so it is not run twice). A set
 /// that surely ranks after the best found so far is not rated whole ([`gears::ranking::Gate`]):
 /// the rating of one mesh at one load point bounds its margin ([`strength_bound`]).
@@ -224,7 +224,7 @@ pub fn tightest_point(couplings: &[CaseCoupling], r: &rating::planetary::StageRa
 
 /// min(S_H/S_Hmin, S_F/S_Fmin) over the two rows (both gears) that
 /// [`rating::planetary::rate`] gives set `g` in one mesh at one load point, rated alone by the
-/// same code: never below the least over every row, [`strength_margin`]'s min(contact,
+/// same code: never below the least over every row, `strength_margin`'s min(contact,
 /// bending). `part` is 4 × the load case's index in `couplings`, + 2 for its inner side, + 1
 /// for the planet–ring mesh. A symmetric case's inner side is its outer side's rows (the stage
 /// rating copies them). None when the point is not rated (no such case, no sun torque) or its

@@ -23,7 +23,7 @@
 //! level (the load-duration distribution of ISO 6336-6:2019 Annex A), not the torque reversals a
 //! rainflow count of a shaft would find. A drivetrain's `[[duty.shares]] manoeuvre = "..."`
 //! runs the simulation stage and counts its sun torque this way
-//! ([`stage::simulated_points`]).
+//! (`stage::simulated_points`).
 
 pub mod devices;
 pub mod pair;

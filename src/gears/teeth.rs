@@ -322,7 +322,7 @@ impl RankKey {
 
 /// Every candidate within the ratio tolerance for planets in `planets`, ranked: feasible ones
 /// first, then by the design's objective (`gears::ranking`; `strength` needs
-/// [`candidates_rated`]), |ratio error|, ring diameter and sun teeth. Only the best
+/// `candidates_rated`), |ratio error|, ring diameter and sun teeth. Only the best
 /// [`KEPT_CANDIDATES`] are kept: the list is ranked and cut whenever it doubles that (ranked by
 /// a total order that ends in the enumeration order, so the kept ones are those a ranking of
 /// all would put first, in the same order).
@@ -415,7 +415,7 @@ fn score_before_build(objective: SearchObjective, s: &Slot) -> Option<f64> {
 /// The ranking order is found as far as a search walks it (a heap of the sets' keys, popped in
 /// order), not sorted whole: a search stops after a few groups. A set evaluated for an earlier
 /// search that differs only in the ratio's target or tolerance is taken from this thread's
-/// [`Evaluations`], retargeted.
+/// `Evaluations`, retargeted.
 #[derive(Debug, Clone)]
 pub struct Memo {
     /// The sets not ranked yet.
@@ -770,9 +770,9 @@ impl Memo {
     /// holds a feasible set whose rating passes (without one, every set is looked at, and the
     /// best that misses its rating is the choice); the same set a full ranking puts first. None
     /// when no set is feasible. The second value counts the sets built for this call (sets
-    /// built for an earlier variant, or skipped by [`surely_infeasible`], are not counted).
+    /// built for an earlier variant, or skipped by `surely_infeasible`, are not counted).
     ///
-    /// The best is the least of a total order (its [`RankKey`] ends in the enumeration index),
+    /// The best is the least of a total order (its `RankKey` ends in the enumeration index),
     /// so the order in which sets are rated does not change it: the set that was best in this
     /// memo's (or thread's) last search is rated first in its group. With a gate's bound
     /// ([`Gate::bound`]: one mesh rated at one load point, the part that gave the best so far
@@ -1342,7 +1342,7 @@ impl GearStage {
     }
 }
 
-/// Runs the gear stage, ranking by the design's objective (`strength` needs [`select_rated`]).
+/// Runs the gear stage, ranking by the design's objective (`strength` needs `select_rated`).
 pub fn select(d: &Design, sun: SunLoad) -> GearStage {
     select_rated(d, sun, None)
 }

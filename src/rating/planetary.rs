@@ -186,7 +186,7 @@ impl MeshResonance {
 }
 
 /// K_γ of the design against the usual value of its planet count
-/// ([`crate::standards::load_sharing::usual_k_gamma`]).
+/// (`usual_k_gamma` of [`crate::standards::load_sharing`]).
 #[derive(Debug, Clone, Serialize)]
 pub struct KGammaNote {
     /// The design's K_γ.

@@ -1,12 +1,14 @@
 //! The sweep's reuse of results whose inputs did not change (issue 14): a what-if worker runs
 //! variant after variant of one design, and most stages see the same inputs in each (a sweep
 //! of `rating.life_h` changes no force, speed or geometry, so no scuffing temperature). Within
-//! [`within`] a stage asks [`Recent::get_or`] for its result by the exact values it is computed
-//! from; outside it (every `check`, every test) nothing is kept and each result is computed.
+//! [`within`] a stage asks its store (a [`Recent`], through [`Recent::get_or_by`] or its own
+//! lookup, or a store of its own) for its result by the exact values it is computed from;
+//! outside it (every `check`, every test) nothing is kept and each result is computed.
 //!
 //! The key is the whole input, compared for equality, so a hit returns what the computation
-//! would return: the rule of what depends on what needs no upkeep. A stage keeps its few
-//! most recent entries, so memory stays flat in the variant count.
+//! would return: the rule of what depends on what needs no upkeep. A stage keeps its most
+//! recent entries (a few results; the load points' store up to `POINTS_KEPT`, 256), so memory
+//! stays flat in the variant count.
 
 use std::cell::RefCell;
 use std::collections::VecDeque;
@@ -55,9 +57,10 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
         v
     }
 
-    /// [`Recent::get_or`] for a key that is costly to build (it owns what the input
-    /// borrows): `matches` compares an entry's key with the input, and `key` builds one only
-    /// when the result is computed.
+    /// The result for the input from `store` when reuse is on and it was computed before, else
+    /// `compute()` (kept when reuse is on), for a key that is costly to build (it owns what the
+    /// input borrows): `matches` compares an entry's key with the input, and `key` builds one
+    /// only when the result is computed.
     pub fn get_or_by(
         store: &'static LocalKey<RefCell<Recent<K, V>>>,
         matches: impl Fn(&K) -> bool,
