@@ -17,7 +17,8 @@
 //! meshes again, which a sweep reuses, so the sweep would gain far less: README "Speed");
 //! `into-full-override`, `into-full-plain`, `into-further-override`, `into-further-plain`: the
 //! first four into a caller's buffer (`rate_pair_into`, `PreparedMesh::rate_into`), as a caller
-//! rating many meshes or load cases keeps one. Under `--calls N CASE` only the case named CASE
+//! rating many meshes or load cases keeps one. `libm-floor`: the transcendental calls of
+//! one `full-plain` rating alone (`libm_floor`), the part of its time that its results' bits fix. Under `--calls N CASE` only the case named CASE
 //! runs; otherwise every case whose name contains CASE.
 //!
 //! For instruction counts, run one case a given number of times under callgrind and take the
@@ -141,8 +142,10 @@ fn main() {
     longer.rating.life_h *= 1.5;
     // The buffers of `rate_into` (a caller rating many load cases keeps one).
     let buffers: [std::cell::RefCell<PairRating>; 4] = Default::default();
+    // The floor: the libm calls one plain rating makes, alone (see `libm_floor`).
+    let floor_at = std::cell::Cell::new(0u32);
     type Case<'a> = (&'static str, &'static str, Box<dyn Fn() + 'a>);
-    let cases: [Case; 13] = [
+    let cases: [Case; 14] = [
         (
             "full-override",
             "one mesh rating, with K_Hβ given",
@@ -225,6 +228,15 @@ fn main() {
             }),
         ),
         (
+            "libm-floor",
+            "the libm calls of one plain rating alone (12 sincos, 9 pow, 3 tan, 3 cos, 2 acos, cbrt, exp2)",
+            Box::new(|| {
+                let k = floor_at.get();
+                floor_at.set(k.wrapping_add(1));
+                black_box(libm_floor(black_box(f64::from(k % 64) * 1e-4)));
+            }),
+        ),
+        (
             "stage-fresh",
             "the designs/ngw-study.toml stage over its load cases at 1.5 times its hours, rated afresh",
             Box::new(|| {
@@ -252,4 +264,43 @@ fn main() {
         let (med, lo, hi) = measure(f.as_ref());
         println!("ISO/TR 6336-30 Example 1, {what}: median {med:.3} µs (fastest {lo:.3}, slowest {hi:.3})");
     }
+}
+
+/// The transcendental calls one plain rating of ISO/TR 6336-30 Example 1 makes (`full-plain`,
+/// counted by callgrind: 12 `sincos`, 9 `pow`, 3 `tan`, 3 `cos`, 2 `acos`, one `cbrt` and one
+/// `exp2`), alone, on arguments of the ranges the rating gives them (`e` moves them by at most
+/// 0.0063 so that no call is folded or repeated): the time no rearranging of the rating's own
+/// code can take below while its results keep their bits, since each of these calls is of a
+/// different argument. By call site (ISO 6336-3:2006 6.2, ISO 6336-1, -2, ISO 1328-1):
+fn libm_floor(e: f64) -> f64 {
+    let mut s = 0.0;
+    // Both gears' 30° tangent iteration (Eq. (14)): three Newton steps from π/6, then γ_e and
+    // α_Fen (Eqs. (4), (10)).
+    for th in [0.61, 0.58, 0.575, 0.64, 0.60, 0.598, 0.07, 0.38, 0.06, 0.41] {
+        let (a, b) = (th + e).sin_cos();
+        s += a * b;
+    }
+    // α_n and α_wt of the geometry.
+    for a in [0.349, 0.37] {
+        let (x, y) = (a + e).sin_cos();
+        s += x - y;
+    }
+    // Y_S of both gears (Eq. (15)); K_Fβ (ISO 6336-1 Eq. (57)); Z_NT, Y_NT of both gears; Z_R
+    // (ISO 6336-2 Eq. (35)); one more of the preparation's.
+    for (b, x) in [(2.4, 0.47), (2.9, 0.45), (1.21, 0.88), (0.31, -0.0756), (1.7, -0.0756), (0.31, -0.0297)] {
+        s += (b + e).powf(x);
+    }
+    for (b, x) in [(1.7, -0.0297), (0.62, 0.08), (1.08, 0.2)] {
+        s += (b + e).powf(x);
+    }
+    // tan β, tan α_t, tan α_wt; cos β, cos β_b, cos α_t.
+    for a in [0.262, 0.364, 0.37] {
+        s += (a + e).tan();
+    }
+    for a in [0.262, 0.246, 0.364] {
+        s += (a + e).cos();
+    }
+    // α_en of both gears (Eq. (9)); ρ_red's cube root in Z_R (Eq. (36)); ISO 1328-1's 2^(Q−5)/2.
+    s += (0.89 + e).acos() + (0.93 + e).acos() + (0.62 + e).cbrt() + (0.5 + e).exp2();
+    s
 }
