@@ -412,7 +412,8 @@ impl Mesh {
     /// [`crate::rating::PreparedMesh::rate_at_cycles`]): the mesh's factors and notes, the
     /// stresses and the notes a caller added after are the prior's; each gear's permissible
     /// stresses are found again by the same steps as in a fresh rating.
-    /// `None` when `prior` is not as [`Self::rate`] made it (see [`crate::rating::Again`]).
+    /// `None` when `prior` is not as [`Self::rate`] made it, as the record of its parts it carries
+    /// (the crate-private `rating::Again`) tells.
     pub fn rate_at_cycles(&self, prior: &PairRating, cycles: [f64; 2]) -> Option<PairRating> {
         let a = prior.again;
         let (mesh_end, gear_end) = (a.mesh_notes as usize, a.gear_notes_end as usize);
