@@ -119,6 +119,15 @@ pub fn walk_is_finite<T: Serialize + ?Sized>(value: &T) -> bool {
     value.serialize(&mut Audit { track: false, path: Vec::new(), found: None }).is_ok()
 }
 
+/// Whether every number of `value`'s serde form is finite, walked as the audit's second walk
+/// walks it (every field as the JSON has it, no [`audited`] stand-in and no compact form): the
+/// named source that the tests of a [`Finite`] impl compare it with, where the first walk
+/// would read the impl itself.
+#[cfg(test)]
+pub(crate) fn serde_form_is_finite<T: Serialize + ?Sized>(value: &T) -> bool {
+    value.serialize(&mut Audit { track: true, path: Vec::new(), found: None }).is_ok()
+}
+
 /// A field's serializer (`#[serde(serialize_with = "crate::finite::audited")]`): the field's
 /// own serde form for every serializer but the audit's first walk (the one that is not
 /// human-readable), which gets one number, NaN when [`Finite::is_finite`] says some number is

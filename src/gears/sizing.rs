@@ -7,6 +7,7 @@ use serde::Serialize;
 
 use crate::design::{ModuleSizing, SeriesChoice};
 use crate::error::SizingError;
+use crate::finite::Finite;
 use crate::standards;
 
 /// The Eq. (8) inputs of one evaluation.
@@ -49,6 +50,7 @@ pub struct FactorRange {
 #[derive(Debug, Clone, Serialize)]
 pub struct Sizing {
     /// The inputs.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub inputs: SizingInputs,
     /// m from Eq. (8).
     pub calculated_mm: f64,
@@ -60,7 +62,47 @@ pub struct Sizing {
     /// chosen one).
     pub next_smaller_mm: f64,
     /// Each factor's interval for the chosen module.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub ranges: Vec<FactorRange>,
+}
+
+// The finiteness audit's first walk over the sizing (`crate::finite::Finite`; issue 14: the
+// chosen set's sizing and gear set were a ratio variant's last serde walk): every field named,
+// so that a field added fails to compile here until it is checked or said to hold no number.
+
+impl Finite for SizingInputs {
+    fn is_finite(&self) -> bool {
+        let SizingInputs {
+            torque_per_planet_nm,
+            k_m,
+            application_factor,
+            k_f_sigma,
+            k_fp,
+            y_fa1,
+            phi_d,
+            z_sun: _,
+            sigma_flim_mpa,
+        } = *self;
+        [torque_per_planet_nm, k_m, application_factor, k_f_sigma, k_fp, y_fa1, phi_d, sigma_flim_mpa]
+            .iter()
+            .all(|v| v.is_finite())
+    }
+}
+
+impl Finite for FactorRange {
+    fn is_finite(&self) -> bool {
+        let FactorRange { factor: _, value, low, high } = *self;
+        value.is_finite() && low.is_finite() && high.is_finite()
+    }
+}
+
+impl Finite for Sizing {
+    fn is_finite(&self) -> bool {
+        let Sizing { inputs, calculated_mm, chosen_mm, chosen_from: _, next_smaller_mm, ranges } = self;
+        inputs.is_finite()
+            && [*calculated_mm, *chosen_mm, *next_smaller_mm].iter().all(|v| v.is_finite())
+            && ranges.is_finite()
+    }
 }
 
 /// m = K_m ∛(T K_A K_FΣ K_Fp Y_Fa1 / (φ_d z_a² σ_Flim)) (the paper's Eq. (8)).
@@ -233,6 +275,45 @@ mod tests {
             let s = size(SizingInputs { torque_per_planet_nm: t, ..inputs() }, SeriesChoice::First, None).unwrap();
             assert!(s.chosen_mm >= last);
             last = s.chosen_mm;
+        }
+    }
+
+    #[test]
+    fn a_sizing_s_own_finiteness_check_is_the_serde_walk_s() {
+        // Sizing's Finite (with its inputs' and ranges') replaces the serde walk of the sizing
+        // in the sweep's audit: on a sizing by hand it, the serde form (`serde_form_is_finite`,
+        // every field as the JSON has it) and the first walk (which reads the inputs and the
+        // ranges through `audited`) all say finite, and with a NaN or an infinity put in any
+        // one number the impl names all three say not.
+        use crate::finite::{Finite, serde_form_is_finite, walk_is_finite};
+        let s = size(inputs(), SeriesChoice::First, None).unwrap();
+        assert_eq!((s.is_finite(), serde_form_is_finite(&s), walk_is_finite(&s)), (true, true, true));
+        type Poke = fn(&mut Sizing);
+        const NAN: f64 = f64::NAN;
+        let pokes: &[Poke] = &[
+            |s| s.inputs.torque_per_planet_nm = NAN,
+            |s| s.inputs.k_m = NAN,
+            |s| s.inputs.application_factor = NAN,
+            |s| s.inputs.k_f_sigma = NAN,
+            |s| s.inputs.k_fp = f64::INFINITY,
+            |s| s.inputs.y_fa1 = NAN,
+            |s| s.inputs.phi_d = NAN,
+            |s| s.inputs.sigma_flim_mpa = NAN,
+            |s| s.calculated_mm = NAN,
+            |s| s.chosen_mm = NAN,
+            |s| s.next_smaller_mm = f64::NEG_INFINITY,
+            |s| s.ranges[6].value = NAN,
+            |s| s.ranges[0].low = NAN,
+            |s| s.ranges[3].high = NAN,
+        ];
+        for (i, poke) in pokes.iter().enumerate() {
+            let mut bad = s.clone();
+            poke(&mut bad);
+            assert_eq!(
+                (bad.is_finite(), serde_form_is_finite(&bad), walk_is_finite(&bad)),
+                (false, false, false),
+                "poke {i}"
+            );
         }
     }
 }

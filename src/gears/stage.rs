@@ -11,6 +11,7 @@ use serde::Serialize;
 use crate::check::Check;
 
 use crate::design::{BasicRack, PlanetarySpec, RingTip, Teeth};
+use crate::finite::Finite;
 use crate::format::Fixed;
 use crate::gears::involute::{GearSpec, Involute};
 use crate::gears::mesh::{
@@ -239,25 +240,33 @@ pub struct GearSet {
     /// Δh_a of the ring's tip correction, in modules.
     pub ring_tip_correction_modules: f64,
     /// The sun.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub sun: GearReport,
     /// A planet.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub planet: GearReport,
     /// The ring.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub ring: GearReport,
     /// Sun–planet mesh (external).
+    #[serde(serialize_with = "crate::finite::audited")]
     pub sun_planet: Mesh,
     /// Planet–ring mesh (internal).
+    #[serde(serialize_with = "crate::finite::audited")]
     pub planet_ring: Mesh,
     /// Planet positions (deg) when they are not equally spaced; None when they are.
     pub unequal_spacing_deg: Option<Vec<f64>>,
     /// The planet positions: those the accepted spacing gives, else the assembling positions
     /// nearest to equal spacing (and the assembly condition fails).
+    #[serde(serialize_with = "crate::finite::audited")]
     pub positions: Positions,
     /// Whether the design accepts those positions (the assembly condition).
     pub spacing_accepted: bool,
     /// How the planets' meshes are phased, at those positions.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub phasing: Phasing,
     /// Every condition.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub conditions: Vec<Condition>,
     /// Notes (methods, limits).
     pub notes: Vec<String>,
@@ -279,6 +288,187 @@ impl GearSet {
     /// tips overlap). Such a set is neither rated nor drawn.
     pub(crate) fn blocking_failure(&self) -> Option<&Condition> {
         self.conditions.iter().find(|c| !c.pass && c.kind.blocks_assembly())
+    }
+}
+
+// The finiteness audit's first walk over a gear set (`crate::finite::Finite`; issue 14: the
+// chosen set's sizing and gear set were a ratio variant's last serde walk, 7.8 k instructions):
+// every field named, so that a field added fails to compile here until it is checked or said
+// to hold no number (counts, kinds, classes and texts hold none). The meshes' and the
+// phasing's are kept here, beside the set that holds them; the set's gears, meshes, positions,
+// phasing and conditions are read through `crate::finite::audited` by any serde first walk
+// of the set (the audit of an analysis outside a sweep, of a search's every candidate).
+
+impl Finite for GearSet {
+    fn is_finite(&self) -> bool {
+        let GearSet {
+            teeth: _,
+            planets: _,
+            ratio,
+            ratio_error_pct,
+            normal_module_mm,
+            transverse_module_mm,
+            normal_pressure_angle_deg,
+            transverse_pressure_angle_deg,
+            helix_angle_deg,
+            helix_source: _,
+            center_distance_mm,
+            tip_alteration_modules,
+            ring_tip_correction_modules,
+            sun,
+            planet,
+            ring,
+            sun_planet,
+            planet_ring,
+            unequal_spacing_deg,
+            positions,
+            spacing_accepted: _,
+            phasing,
+            conditions,
+            notes: _,
+        } = self;
+        [
+            *ratio,
+            *ratio_error_pct,
+            *normal_module_mm,
+            *transverse_module_mm,
+            *normal_pressure_angle_deg,
+            *transverse_pressure_angle_deg,
+            *helix_angle_deg,
+            *center_distance_mm,
+            *tip_alteration_modules,
+            *ring_tip_correction_modules,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && sun.is_finite()
+            && planet.is_finite()
+            && ring.is_finite()
+            && sun_planet.is_finite()
+            && planet_ring.is_finite()
+            && unequal_spacing_deg.is_finite()
+            && positions.is_finite()
+            && phasing.is_finite()
+            && conditions.is_finite()
+    }
+}
+
+/// One gear (its signed gear is not serialised).
+impl Finite for GearReport {
+    fn is_finite(&self) -> bool {
+        let GearReport {
+            teeth: _,
+            kind: _,
+            reference_diameter_mm,
+            base_diameter_mm,
+            tip_diameter_mm,
+            root_diameter_mm,
+            root_form_diameter_mm,
+            face_width_mm,
+            profile_shift,
+            virtual_teeth,
+            tip_normal_thickness_mm,
+            undercut_limit_shift,
+            span_teeth: _,
+            base_tangent_length_mm,
+            cut: _,
+        } = self;
+        [
+            *reference_diameter_mm,
+            *base_diameter_mm,
+            *tip_diameter_mm,
+            *root_diameter_mm,
+            *face_width_mm,
+            *profile_shift,
+            *virtual_teeth,
+            *tip_normal_thickness_mm,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && [root_form_diameter_mm, undercut_limit_shift, base_tangent_length_mm].iter().all(|v| v.is_finite())
+    }
+}
+
+/// A condition serialises as its check (its kind is a name).
+impl Finite for Condition {
+    fn is_finite(&self) -> bool {
+        let Condition { kind: _, check } = self;
+        check.is_finite()
+    }
+}
+
+/// A mesh's geometry (its kind is a name, the contact flags are verdicts).
+impl Finite for Mesh {
+    fn is_finite(&self) -> bool {
+        let Mesh {
+            kind: _,
+            reference_center_distance_mm,
+            working_center_distance_mm,
+            working_pressure_angle_deg,
+            working_pitch_diameters_mm,
+            contact_ratio_alpha,
+            contact_ratio_beta,
+            contact_ratio_gamma,
+            face_width_mm,
+            tip_clearances_mm,
+            active_root_diameters_mm,
+            contact_on_involute: _,
+            involute_interference_margin_mm,
+            tip_overlap_g_s,
+        } = self;
+        [
+            *reference_center_distance_mm,
+            *working_center_distance_mm,
+            *working_pressure_angle_deg,
+            *contact_ratio_alpha,
+            *contact_ratio_beta,
+            *contact_ratio_gamma,
+            *face_width_mm,
+            *involute_interference_margin_mm,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && working_pitch_diameters_mm.is_finite()
+            && tip_clearances_mm.is_finite()
+            && active_root_diameters_mm.is_finite()
+            && tip_overlap_g_s.is_finite()
+    }
+}
+
+/// The planet positions (the spacing is a name, the slots are counts).
+impl Finite for Positions {
+    fn is_finite(&self) -> bool {
+        let Positions { spacing: _, slots: _, slot_count: _, angles_deg, min_gap_deg, radial_imbalance } = self;
+        angles_deg.is_finite() && min_gap_deg.is_finite() && radial_imbalance.is_finite()
+    }
+}
+
+/// The phasing (its classes are names, its steps and orders counts).
+impl Finite for Phasing {
+    fn is_finite(&self) -> bool {
+        let Phasing {
+            class: _,
+            sun_class: _,
+            ring_class: _,
+            steps: _,
+            planets,
+            sun_order: _,
+            ring_order: _,
+            rotational_excitation,
+            translational_excitation,
+        } = self;
+        planets.iter().all(|p| {
+            let phasing::PlanetPhase {
+                planet: _,
+                angle_deg,
+                sun_mesh_phase,
+                ring_mesh_phase,
+                sun_mesh_lag,
+                ring_mesh_lag,
+            } = *p;
+            [angle_deg, sun_mesh_phase, ring_mesh_phase, sun_mesh_lag, ring_mesh_lag].iter().all(|v| v.is_finite())
+        }) && rotational_excitation.is_finite()
+            && translational_excitation.is_finite()
     }
 }
 
@@ -1050,5 +1240,82 @@ mod tests {
         assert_eq!((b.kind, b.name.as_str(), b.pass), (ConditionKind::Adjacency, "", false));
         let g = build(&d.planetary, &d.basic_rack, TEETH, 3, 2.5, w).unwrap();
         assert!(g.blocking_failure().is_none());
+    }
+
+    #[test]
+    fn a_gear_set_s_own_finiteness_check_is_the_serde_walk_s() {
+        // GearSet's Finite (with its gears', meshes', positions' and phasing's) replaces the
+        // serde walk of the set in the sweep's audit: on the paper's stage it, the serde form
+        // (`serde_form_is_finite`, every field as the JSON has it) and the first walk (which
+        // reads the parts through `audited`) all say finite, and with a NaN or an infinity put
+        // in any one number the impl names all three say not.
+        use crate::finite::{Finite, serde_form_is_finite, walk_is_finite};
+        let d = ngw();
+        let w = FaceWidths { sun_mm: 43.0, planet_mm: 48.0, ring_mm: 43.0 };
+        let g = build(&d.planetary, &d.basic_rack, TEETH, 3, 2.5, w).unwrap();
+        assert_eq!((g.is_finite(), serde_form_is_finite(&g), walk_is_finite(&g)), (true, true, true));
+        assert!(!g.conditions.is_empty() && !g.phasing.planets.is_empty() && !g.positions.angles_deg.is_empty());
+        type Poke = fn(&mut GearSet);
+        const NAN: f64 = f64::NAN;
+        let pokes: &[Poke] = &[
+            |g| g.ratio = NAN,
+            |g| g.ratio_error_pct = NAN,
+            |g| g.normal_module_mm = NAN,
+            |g| g.transverse_module_mm = NAN,
+            |g| g.normal_pressure_angle_deg = NAN,
+            |g| g.transverse_pressure_angle_deg = NAN,
+            |g| g.helix_angle_deg = f64::INFINITY,
+            |g| g.center_distance_mm = NAN,
+            |g| g.tip_alteration_modules = NAN,
+            |g| g.ring_tip_correction_modules = NAN,
+            // Each gear, and every number of a gear.
+            |g| g.sun.reference_diameter_mm = NAN,
+            |g| g.planet.reference_diameter_mm = NAN,
+            |g| g.ring.reference_diameter_mm = NAN,
+            |g| g.planet.base_diameter_mm = NAN,
+            |g| g.planet.tip_diameter_mm = NAN,
+            |g| g.planet.root_diameter_mm = f64::NEG_INFINITY,
+            |g| g.planet.root_form_diameter_mm = Some(NAN),
+            |g| g.planet.face_width_mm = NAN,
+            |g| g.planet.profile_shift = NAN,
+            |g| g.planet.virtual_teeth = NAN,
+            |g| g.planet.tip_normal_thickness_mm = NAN,
+            |g| g.planet.undercut_limit_shift = Some(NAN),
+            |g| g.planet.base_tangent_length_mm = Some(NAN),
+            // Each mesh, and every number of a mesh.
+            |g| g.sun_planet.reference_center_distance_mm = NAN,
+            |g| g.planet_ring.reference_center_distance_mm = NAN,
+            |g| g.planet_ring.working_center_distance_mm = NAN,
+            |g| g.planet_ring.working_pressure_angle_deg = NAN,
+            |g| g.planet_ring.working_pitch_diameters_mm[1] = NAN,
+            |g| g.planet_ring.contact_ratio_alpha = NAN,
+            |g| g.planet_ring.contact_ratio_beta = NAN,
+            |g| g.planet_ring.contact_ratio_gamma = NAN,
+            |g| g.planet_ring.face_width_mm = NAN,
+            |g| g.planet_ring.tip_clearances_mm[0] = NAN,
+            |g| g.planet_ring.active_root_diameters_mm[1] = NAN,
+            |g| g.planet_ring.involute_interference_margin_mm = NAN,
+            |g| g.planet_ring.tip_overlap_g_s = Some(NAN),
+            |g| g.unequal_spacing_deg = Some(vec![0.0, NAN]),
+            |g| g.positions.angles_deg[1] = NAN,
+            |g| g.positions.min_gap_deg = NAN,
+            |g| g.positions.radial_imbalance = NAN,
+            |g| g.phasing.planets[1].angle_deg = NAN,
+            |g| g.phasing.planets[2].sun_mesh_phase = NAN,
+            |g| g.phasing.planets[0].ring_mesh_phase = NAN,
+            |g| g.phasing.planets[1].sun_mesh_lag = NAN,
+            |g| g.phasing.planets[2].ring_mesh_lag = NAN,
+            |g| g.phasing.rotational_excitation = NAN,
+            |g| g.phasing.translational_excitation = NAN,
+        ];
+        for (i, poke) in pokes.iter().enumerate() {
+            let mut bad = g.clone();
+            poke(&mut bad);
+            assert_eq!(
+                (bad.is_finite(), serde_form_is_finite(&bad), walk_is_finite(&bad)),
+                (false, false, false),
+                "poke {i}"
+            );
+        }
     }
 }

@@ -14,8 +14,8 @@
 //!   checked each time;
 //! - results that carry their own verdict (reused scuffing results, device results, drawings) or check
 //!   themselves without serde ([`crate::finite::Finite`]: the load cases, couplings and device
-//!   torques, the stage's rating rows, the duty, the efficiency, the scuffing summary), and the
-//!   rest by the serde walk.
+//!   torques, the search's candidates with their sizing and gear set, the stage's rating rows,
+//!   the duty, the efficiency, the scuffing summary), and the rest by the serde walk.
 //!
 //! When the first walk finds something not finite, the whole analysis is audited as outside a
 //! sweep ([`crate::audit_finite`]), which names the field.
@@ -49,9 +49,9 @@ impl SetVerdicts {
     const KEPT: usize = 8;
 
     /// Whether the chosen candidate's sizing and gear set are finite: the verdict of the first
-    /// time this memo gave the set, else walked.
+    /// time this memo gave the set, else their own checks.
     fn of(&mut self, c: &Candidate) -> bool {
-        let walk = || walk_is_finite(&(&c.sizing, &c.gear_set));
+        let walk = || set_is_finite(c);
         let Some(key) = c.gear_set.as_ref().map(set_key) else { return walk() };
         if let Some((_, v)) = self.kept.iter().find(|(k, _)| *k == key) {
             return *v;
@@ -249,17 +249,21 @@ fn stage_is_finite(g: &GearStage, sets: Option<&mut SetVerdicts>) -> bool {
     } = g;
     let crate::gears::teeth::SunLoad { torque_nm, load_case: _, reason: _ } = sun_load;
     torque_nm.is_finite()
-        && walk_is_finite(candidates)
-        && walk_is_finite(alternatives)
-        && chosen.as_ref().is_none_or(|c| match sets {
-            Some(sets) => candidate_is_finite(c, sets),
-            None => walk_is_finite(c),
-        })
+        && candidates.is_finite()
+        && alternatives.is_finite()
+        && chosen.as_ref().is_none_or(|c| candidate_is_finite(c, sets))
 }
 
-/// A candidate from a search memo: its own numbers, its sizing and gear set by the memo's
-/// verdict.
-fn candidate_is_finite(c: &Candidate, sets: &mut SetVerdicts) -> bool {
+/// A candidate: every number of it (its teeth, planets and verdicts are counts and names).
+impl Finite for Candidate {
+    fn is_finite(&self) -> bool {
+        candidate_is_finite(self, None)
+    }
+}
+
+/// A candidate: its own numbers, and its sizing and gear set by the memo's verdict when `sets`
+/// is given (the candidate came from a search memo), else by their own checks.
+fn candidate_is_finite(c: &Candidate, sets: Option<&mut SetVerdicts>) -> bool {
     let Candidate {
         teeth: _,
         planets: _,
@@ -275,9 +279,39 @@ fn candidate_is_finite(c: &Candidate, sets: &mut SetVerdicts) -> bool {
     } = c;
     ratio.is_finite()
         && ratio_error_pct.is_finite()
-        && walk_is_finite(score)
-        && strength.as_ref().is_none_or(|m| m.contact.is_finite() && m.bending.is_finite())
-        && sets.of(c)
+        && score.is_finite()
+        && strength.is_finite()
+        && match sets {
+            Some(sets) => sets.of(c),
+            None => set_is_finite(c),
+        }
+}
+
+/// A candidate's sizing and gear set, by their own checks ([`crate::gears::sizing`]'s and
+/// [`crate::gears::stage`]'s `Finite`; issue 14: their serde walk was 7.8 k instructions of a
+/// ratio variant, whose every variant chooses a set its memo had not given).
+fn set_is_finite(c: &Candidate) -> bool {
+    c.sizing.is_finite() && c.gear_set.is_finite()
+}
+
+/// A candidate's score and its terms (the objective and the terms' names are names).
+impl Finite for crate::gears::ranking::Score {
+    fn is_finite(&self) -> bool {
+        let crate::gears::ranking::Score { objective: _, value, terms } = self;
+        value.is_finite()
+            && terms.iter().all(|t| {
+                let crate::gears::ranking::ScoreTerm { name: _, value } = t;
+                value.is_finite()
+            })
+    }
+}
+
+/// A quick rating's strength margins.
+impl Finite for crate::gears::ranking::StrengthMargin {
+    fn is_finite(&self) -> bool {
+        let crate::gears::ranking::StrengthMargin { contact, bending } = *self;
+        contact.is_finite() && bending.is_finite()
+    }
 }
 
 // The finiteness audit's first walk over the efficiency and the scuffing summary
@@ -713,7 +747,7 @@ mod tests {
         assert!(walk(&a));
         // What every variant computes is walked, and the full audit names it.
         type Spoil = fn(&mut Analysis);
-        let computed: [(&str, Spoil); 9] = [
+        let computed: &[(&str, Spoil)] = &[
             ("design.rating.life_h", |a| a.design.rating.life_h = f64::NAN),
             ("rating.rows[4].s_h", |a| a.rating.as_mut().unwrap().rows[4].s_h = f64::NAN),
             ("life.gears[0].flank.damage_sum", |a| a.life.as_mut().unwrap().gears[0].flank.damage_sum = f64::INFINITY),
@@ -728,15 +762,42 @@ mod tests {
             ("gear_stage.chosen.strength.bending", |a| {
                 a.gear_stage.chosen.as_mut().unwrap().strength.as_mut().unwrap().bending = f64::NAN
             }),
+            ("gear_stage.chosen.strength.contact", |a| {
+                a.gear_stage.chosen.as_mut().unwrap().strength.as_mut().unwrap().contact = f64::NAN
+            }),
+            // The candidates' own checks (`Finite for Candidate`, `Score`; the sizing's and the
+            // gear set's): the chosen one's and a listed one's.
+            ("gear_stage.chosen.ratio_error_pct", |a| a.gear_stage.chosen.as_mut().unwrap().ratio_error_pct = f64::NAN),
+            ("gear_stage.chosen.score.value", |a| {
+                a.gear_stage.chosen.as_mut().unwrap().score.as_mut().unwrap().value = f64::NAN
+            }),
+            ("gear_stage.chosen.score.terms[1].value", |a| {
+                a.gear_stage.chosen.as_mut().unwrap().score.as_mut().unwrap().terms[1].value = f64::INFINITY
+            }),
+            ("gear_stage.chosen.sizing.ranges[2].high", |a| {
+                a.gear_stage.chosen.as_mut().unwrap().sizing.as_mut().unwrap().ranges[2].high = f64::NAN
+            }),
+            ("gear_stage.chosen.gear_set.phasing.rotational_excitation", |a| {
+                a.gear_stage.chosen.as_mut().unwrap().gear_set.as_mut().unwrap().phasing.rotational_excitation =
+                    f64::NAN
+            }),
+            ("gear_stage.candidates[1].ratio", |a| a.gear_stage.candidates[1].ratio = f64::NAN),
+            ("gear_stage.candidates[2].sizing.inputs.phi_d", |a| {
+                a.gear_stage.candidates[2].sizing.as_mut().unwrap().inputs.phi_d = f64::NAN
+            }),
+            ("gear_stage.candidates[0].gear_set.sun.tip_diameter_mm", |a| {
+                a.gear_stage.candidates[0].gear_set.as_mut().unwrap().sun.tip_diameter_mm = f64::NAN
+            }),
             ("drawings.gears[1].span.nominal_mm", |a| {
                 a.drawings.as_mut().unwrap().gears[1].span.as_mut().unwrap().nominal_mm = f64::NAN
             }),
         ];
+        assert!(a.gear_stage.candidates.len() > 2, "the study's search lists its candidates");
         for (path, spoil) in computed {
             let mut b = a.clone();
             spoil(&mut b);
             assert!(!walk(&b), "{path}");
-            assert_eq!(named(&b).as_deref(), Some(path));
+            assert_eq!(named(&b).as_deref(), Some(*path));
         }
         // The load cases and couplings: walked in a worker's first variant, then its verdict.
         let mut b = a.clone();
