@@ -33,14 +33,17 @@ pub struct Design {
     /// The steering manoeuvres to check.
     pub load_cases: Vec<LoadCaseSpec>,
     /// The NGW stage (section 3.3).
+    #[serde(serialize_with = "crate::finite::audited")]
     pub planetary: PlanetarySpec,
     /// The tool's basic rack.
     pub basic_rack: BasicRack,
     /// Eq. (8) inputs.
     pub module_sizing: ModuleSizing,
     /// Materials of the three gears.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub materials: MaterialChoice,
     /// ISO 6336 rating settings.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub rating: RatingSettings,
     /// EM clutch 1 (power-coupling path).
     pub clutch_1: DeviceSpec,
@@ -53,6 +56,7 @@ pub struct Design {
     /// `load_cases_from`: whether `check` adds the simulated peaks to the file's load cases.
     pub load_cases_from: LoadCasesFrom,
     /// How the life is spent (`[duty]`), for the Miner summation.
+    #[serde(serialize_with = "crate::finite::audited")]
     pub duty: duty::StageDuty,
     /// `[manufacturing]`: thickness allowances, balls, centre distance tolerance (sun, planet, ring).
     pub manufacturing: manufacturing::ManufacturingSpec,

@@ -24,6 +24,7 @@ use super::read::{
 use super::reader::{Reader, Section};
 use super::{manoeuvre, manufacturing};
 use crate::error::DesignError;
+use crate::finite::Finite;
 
 /// Top-level sections of a drivetrain design in the order the reader visits them (the order of
 /// problems and of the defaulted keys).
@@ -278,162 +279,173 @@ fn reread(root: &Section, again: &Reread, d: &mut Design) -> bool {
 
 // The sections a sweep varies most, checked without the serde walk (issue 14: the walk of
 // [rating], [duty] and [materials] was 3 k instructions of a `rating.life_h` × `materials.sun`
-// variant): every field named, so that a field added fails to compile until it is checked or
-// said to hold no number (counts, texts and choices hold none).
+// variant), as the crate's other results are (`crate::finite::Finite`): every field named, so
+// that a field added fails to compile until it is checked or said to hold no number (counts,
+// texts and choices hold none). `reread_is_finite` reads them for a variant's re-read
+// sections, and any serde first walk of a design (the base's, once a sweep; an analysis's
+// outside one) through `crate::finite::audited`.
 
 /// `[planetary]`: every number.
-fn planetary_finite(p: &PlanetarySpec) -> bool {
-    let PlanetarySpec {
-        target_ratio,
-        ratio_tolerance_pct,
-        planets: _,
-        planets_max: _,
-        teeth: _,
-        min_sun_teeth: _,
-        max_sun_teeth: _,
-        max_ring_reference_diameter_mm,
-        min_planet_tip_gap_mm,
-        normal_module_mm,
-        module_series: _,
-        helix_angle_deg,
-        center_distance_mm,
-        max_helix_angle_deg,
-        normal_pressure_angle_deg,
-        profile_shift_sun,
-        profile_shift_planet,
-        profile_shift_ring,
-        max_profile_shift,
-        face_width_sun_mm,
-        face_width_planet_mm,
-        face_width_ring_mm,
-        ring_tip: _,
-        ring_cutter_teeth: _,
-        ring_cutter_shift,
-        ring_cutter_tip_radius_coefficient,
-        ring_tooth_form_rack: _,
-        min_tip_thickness_modules,
-        spacing: _,
-        concentricity_tolerance_mm,
-        search_objective: _,
-        phasing_preference: _,
-        ring_diameter_target,
-    } = p;
-    let given = [
-        *max_ring_reference_diameter_mm,
-        *normal_module_mm,
-        *helix_angle_deg,
-        *center_distance_mm,
-        *profile_shift_sun,
-        *profile_shift_ring,
-        *face_width_sun_mm,
-        *face_width_planet_mm,
-        *face_width_ring_mm,
-        *ring_cutter_tip_radius_coefficient,
-        ring_diameter_target.map(|t| {
-            let RingDiameterTarget { diameter_mm, kind: _ } = t;
-            diameter_mm
-        }),
-    ];
-    [
-        target_ratio,
-        ratio_tolerance_pct,
-        min_planet_tip_gap_mm,
-        max_helix_angle_deg,
-        normal_pressure_angle_deg,
-        profile_shift_planet,
-        max_profile_shift,
-        ring_cutter_shift,
-        min_tip_thickness_modules,
-        concentricity_tolerance_mm,
-    ]
-    .iter()
-    .all(|v| v.is_finite())
-        && given.iter().all(|v| v.is_none_or(f64::is_finite))
+impl Finite for PlanetarySpec {
+    fn is_finite(&self) -> bool {
+        let PlanetarySpec {
+            target_ratio,
+            ratio_tolerance_pct,
+            planets: _,
+            planets_max: _,
+            teeth: _,
+            min_sun_teeth: _,
+            max_sun_teeth: _,
+            max_ring_reference_diameter_mm,
+            min_planet_tip_gap_mm,
+            normal_module_mm,
+            module_series: _,
+            helix_angle_deg,
+            center_distance_mm,
+            max_helix_angle_deg,
+            normal_pressure_angle_deg,
+            profile_shift_sun,
+            profile_shift_planet,
+            profile_shift_ring,
+            max_profile_shift,
+            face_width_sun_mm,
+            face_width_planet_mm,
+            face_width_ring_mm,
+            ring_tip: _,
+            ring_cutter_teeth: _,
+            ring_cutter_shift,
+            ring_cutter_tip_radius_coefficient,
+            ring_tooth_form_rack: _,
+            min_tip_thickness_modules,
+            spacing: _,
+            concentricity_tolerance_mm,
+            search_objective: _,
+            phasing_preference: _,
+            ring_diameter_target,
+        } = self;
+        let given = [
+            *max_ring_reference_diameter_mm,
+            *normal_module_mm,
+            *helix_angle_deg,
+            *center_distance_mm,
+            *profile_shift_sun,
+            *profile_shift_ring,
+            *face_width_sun_mm,
+            *face_width_planet_mm,
+            *face_width_ring_mm,
+            *ring_cutter_tip_radius_coefficient,
+            ring_diameter_target.map(|t| {
+                let RingDiameterTarget { diameter_mm, kind: _ } = t;
+                diameter_mm
+            }),
+        ];
+        [
+            target_ratio,
+            ratio_tolerance_pct,
+            min_planet_tip_gap_mm,
+            max_helix_angle_deg,
+            normal_pressure_angle_deg,
+            profile_shift_planet,
+            max_profile_shift,
+            ring_cutter_shift,
+            min_tip_thickness_modules,
+            concentricity_tolerance_mm,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && given.iter().all(|v| v.is_none_or(f64::is_finite))
+    }
 }
 
 /// `[materials]`: the three materials' numbers.
-fn materials_finite(m: &MaterialChoice) -> bool {
-    let MaterialChoice { sun, planet, ring, quality: _ } = m;
-    [sun, planet, ring].iter().all(|m| {
-        let crate::standards::gear_materials::Material {
-            name: _,
-            treatment: _,
-            iso_class: _,
-            hardness: _,
-            surface_hardness_hv,
-            core_hardness_hb,
-            yield_strength_mpa,
-            sigma_hlim_mpa,
-            sigma_flim_mpa,
-            young_modulus_mpa,
-            poisson_ratio,
-            density_kg_m3,
-            source: _,
-        } = m;
-        [
-            *surface_hardness_hv,
-            *core_hardness_hb,
-            *yield_strength_mpa,
-            *young_modulus_mpa,
-            *poisson_ratio,
-            *density_kg_m3,
-        ]
-        .iter()
-        .chain(sigma_hlim_mpa)
-        .chain(sigma_flim_mpa)
-        .all(|v| v.is_finite())
-    })
+impl Finite for MaterialChoice {
+    fn is_finite(&self) -> bool {
+        let MaterialChoice { sun, planet, ring, quality: _ } = self;
+        [sun, planet, ring].iter().all(|m| {
+            let crate::standards::gear_materials::Material {
+                name: _,
+                treatment: _,
+                iso_class: _,
+                hardness: _,
+                surface_hardness_hv,
+                core_hardness_hb,
+                yield_strength_mpa,
+                sigma_hlim_mpa,
+                sigma_flim_mpa,
+                young_modulus_mpa,
+                poisson_ratio,
+                density_kg_m3,
+                source: _,
+            } = m;
+            [
+                *surface_hardness_hv,
+                *core_hardness_hb,
+                *yield_strength_mpa,
+                *young_modulus_mpa,
+                *poisson_ratio,
+                *density_kg_m3,
+            ]
+            .iter()
+            .chain(sigma_hlim_mpa)
+            .chain(sigma_flim_mpa)
+            .all(|v| v.is_finite())
+        })
+    }
 }
 
 /// `[rating]`: every number, the overrides' values among them.
-fn rating_finite(r: &RatingSettings) -> bool {
-    let RatingSettings {
-        life_h,
-        application_factor,
-        load_sharing_factor,
-        min_safety_contact,
-        min_safety_bending,
-        lubricant_viscosity_40c_mm2_s,
-        flank_roughness_rz_um,
-        root_roughness_rz_um,
-        accuracy_grades: _,
-        tip_relief_um,
-        misalignment_um,
-        beyond_endurance: _,
-        idler_bending_factor,
-        planetary_k_v: _,
-        overrides,
-    } = r;
-    [
-        life_h,
-        application_factor,
-        load_sharing_factor,
-        min_safety_contact,
-        min_safety_bending,
-        lubricant_viscosity_40c_mm2_s,
-        flank_roughness_rz_um,
-        root_roughness_rz_um,
-        idler_bending_factor,
-    ]
-    .iter()
-    .all(|v| v.is_finite())
-        && tip_relief_um.is_none_or(f64::is_finite)
-        && misalignment_um.is_none_or(f64::is_finite)
-        && overrides.values().all(|o| o.values().all(|v| v.is_finite()))
+impl Finite for RatingSettings {
+    fn is_finite(&self) -> bool {
+        let RatingSettings {
+            life_h,
+            application_factor,
+            load_sharing_factor,
+            min_safety_contact,
+            min_safety_bending,
+            lubricant_viscosity_40c_mm2_s,
+            flank_roughness_rz_um,
+            root_roughness_rz_um,
+            accuracy_grades: _,
+            tip_relief_um,
+            misalignment_um,
+            beyond_endurance: _,
+            idler_bending_factor,
+            planetary_k_v: _,
+            overrides,
+        } = self;
+        [
+            life_h,
+            application_factor,
+            load_sharing_factor,
+            min_safety_contact,
+            min_safety_bending,
+            lubricant_viscosity_40c_mm2_s,
+            flank_roughness_rz_um,
+            root_roughness_rz_um,
+            idler_bending_factor,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+            && tip_relief_um.is_none_or(f64::is_finite)
+            && misalignment_um.is_none_or(f64::is_finite)
+            && overrides.values().all(|o| o.values().all(|v| v.is_finite()))
+    }
 }
 
 /// `[duty]`: its settings' numbers and every share's hours.
-fn duty_finite(d: &super::duty::StageDuty) -> bool {
-    let super::duty::StageDuty { settings, shares, unloaded_h, from_life_shares: _ } = d;
-    let super::duty::DutySettings { life_h, application_factor, sn_curve: _, beyond_endurance: _, pitting: _ } =
-        settings;
-    life_h.is_finite()
-        && application_factor.is_finite()
-        && unloaded_h.is_finite()
-        && shares.iter().all(|s| {
-            let super::duty::DutyShare { load_case: _, of: _, hours, given_as: _ } = s;
-            hours.is_finite()
-        })
+impl Finite for super::duty::StageDuty {
+    fn is_finite(&self) -> bool {
+        let super::duty::StageDuty { settings, shares, unloaded_h, from_life_shares: _ } = self;
+        let super::duty::DutySettings { life_h, application_factor, sn_curve: _, beyond_endurance: _, pitting: _ } =
+            settings;
+        life_h.is_finite()
+            && application_factor.is_finite()
+            && unloaded_h.is_finite()
+            && shares.iter().all(|s| {
+                let super::duty::DutyShare { load_case: _, of: _, hours, given_as: _ } = s;
+                hours.is_finite()
+            })
+    }
 }
 
 /// Whether every number of the sections `again` re-reads is finite in `d`, a design that
@@ -479,11 +491,11 @@ pub fn reread_is_finite(d: &Design, again: &Reread) -> bool {
         "load_cases" => walk(load_cases),
         // A choice of two, no number (the field is named `load_cases_from: _` above).
         "load_cases_from" => true,
-        "planetary" => planetary_finite(planetary),
+        "planetary" => planetary.is_finite(),
         "basic_rack" => walk(basic_rack),
         "module_sizing" => walk(module_sizing),
-        "materials" => materials_finite(materials),
-        "rating" => rating_finite(rating),
+        "materials" => materials.is_finite(),
+        "rating" => rating.is_finite(),
         "clutch_1" => walk(clutch_1),
         "clutch_2" => walk(clutch_2),
         "brake_1" => walk(brake_1),
@@ -491,7 +503,7 @@ pub fn reread_is_finite(d: &Design, again: &Reread) -> bool {
         "manufacturing" => walk(manufacturing),
         "scuffing" => walk(scuffing),
         "efficiency" => walk(efficiency),
-        "duty" => duty_finite(duty),
+        "duty" => duty.is_finite(),
         // A section added to TOP_SECTIONS and not placed here is walked whole.
         _ => walk(d),
     })
@@ -503,10 +515,12 @@ mod tests {
 
     #[test]
     fn a_section_s_own_finiteness_check_is_the_serde_walk_s() {
-        // planetary_finite, materials_finite, rating_finite and duty_finite replace the serde
-        // walk of their sections in the sweep's audit: on the study's design both say finite,
-        // and with a NaN or an infinity put in any one number both say not.
-        use crate::finite::walk_is_finite as walk;
+        // The Finite impls of [planetary], [materials], [rating] and [duty] replace the serde
+        // walk of their sections in the sweep's audit: on the study's design they, the serde
+        // form (`serde_form_is_finite`, every field as the JSON has it) and the first walk
+        // (which reads them through `audited`) all say finite, and with a NaN or an infinity
+        // put in any one number all three say not.
+        use crate::finite::{serde_form_is_finite, walk_is_finite as walk};
         let text = include_str!("../../designs/ngw-study.toml");
         let d = crate::design::parse("designs/ngw-study.toml", text).unwrap();
         type Poke = fn(&mut Design);
@@ -565,24 +579,26 @@ mod tests {
             ("duty", |d| d.duty.shares[1].hours = NAN),
         ];
         let own = |d: &Design, section: &str| match section {
-            "planetary" => planetary_finite(&d.planetary),
-            "materials" => materials_finite(&d.materials),
-            "rating" => rating_finite(&d.rating),
-            _ => duty_finite(&d.duty),
+            "planetary" => d.planetary.is_finite(),
+            "materials" => d.materials.is_finite(),
+            "rating" => d.rating.is_finite(),
+            _ => d.duty.is_finite(),
         };
         let serde = |d: &Design, section: &str| match section {
-            "planetary" => walk(&d.planetary),
-            "materials" => walk(&d.materials),
-            "rating" => walk(&d.rating),
-            _ => walk(&d.duty),
+            "planetary" => serde_form_is_finite(&d.planetary),
+            "materials" => serde_form_is_finite(&d.materials),
+            "rating" => serde_form_is_finite(&d.rating),
+            _ => serde_form_is_finite(&d.duty),
         };
         for section in ["planetary", "materials", "rating", "duty"] {
             assert_eq!((own(&d, section), serde(&d, section)), (true, true), "{section}");
         }
-        for (section, poke) in pokes {
+        assert!(walk(&d) && serde_form_is_finite(&d));
+        for (i, (section, poke)) in pokes.iter().enumerate() {
             let mut bad = d.clone();
             poke(&mut bad);
-            assert_eq!((own(&bad, section), serde(&bad, section)), (false, false), "{section}");
+            assert_eq!((own(&bad, section), serde(&bad, section)), (false, false), "{section}, poke {i}");
+            assert!(!walk(&bad), "{section}, poke {i}: the first walk of the design");
             assert!(!reread_is_finite(&bad, &Reread::of(&[*section])), "{section}");
         }
     }
