@@ -264,7 +264,10 @@ pub fn strength_bound(
     let mesh = part % 2;
     let rated = match r.planetary_k_v {
         // Each mesh rated alone with its own K_v, as `rating::planetary::rate_prepared` rates it.
-        design::PlanetaryKv::PerMesh => rating::Method::default().prepare(&inputs[mesh]).rate(&inputs[mesh].load()),
+        // The mesh shared with the sweep's store, not copied out of it.
+        design::PlanetaryKv::PerMesh => {
+            rating::reuse::prepared_shared(rating::Method::default(), &inputs[mesh]).rate(&inputs[mesh].load())
+        }
         // K_v of the larger mesh: both are needed.
         design::PlanetaryKv::LargerOfMeshes => {
             let [sp_in, pr_in] = inputs;
@@ -1124,6 +1127,63 @@ mod tests {
         assert_eq!(least_finite([1.2, 1.1, 2.0].into_iter()), Some(1.1));
         for bad in [f64::NAN, -f64::NAN, f64::INFINITY] {
             assert_eq!(least_finite([1.2, bad, 2.0].into_iter()), None, "{bad}");
+        }
+    }
+
+    #[test]
+    fn a_bound_on_a_shared_prepared_mesh_is_the_fresh_bound_and_its_key_holds_each_input() {
+        // The strength gate's bound rates one mesh on the prepared mesh the sweep's store shares
+        // (rating::reuse::prepared_shared). Bounded in a sweep right after the same set of a
+        // design that differs in one input the mesh's preparation reads, the bound is the fresh
+        // one to the bit, and each change moves it (so a key without that input would hand
+        // out the first design's mesh and this test would fail).
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/designs/ngw-study.toml");
+        let base = design::parse("designs/ngw-study.toml", &std::fs::read_to_string(path).unwrap()).unwrap();
+        let cases = steering::load_cases(&base);
+        let couplings = coupling::couple(&base, &cases);
+        let stage = with_quiet(|| teeth_search(&base));
+        let g = stage.chosen.as_ref().and_then(|c| c.gear_set.clone()).expect("the study builds a set");
+        // Each of both meshes' inputs (the planet is in both).
+        type Change = (&'static str, fn(&mut Design));
+        let changes: [Change; 5] = [
+            ("rating.accuracy_grade_planet", |d| d.rating.accuracy_grades[1] += 1),
+            ("rating.root_roughness_rz_um", |d| d.rating.root_roughness_rz_um *= 4.0),
+            ("rating.flank_roughness_rz_um", |d| d.rating.flank_roughness_rz_um *= 2.0),
+            ("rating.lubricant_viscosity_40c_mm2_s", |d| d.rating.lubricant_viscosity_40c_mm2_s *= 0.5),
+            ("rating.load_sharing_factor", |d| d.rating.load_sharing_factor += 0.1),
+        ];
+        let bound = |d: &Design, part| with_quiet(|| strength_bound(d, &couplings, &g, part));
+        // Both meshes at the first two load cases' outer sides.
+        let parts = [0, 1, 4, 5];
+        let fresh_base: Vec<f64> = parts.iter().map(|&p| bound(&base, p).expect("a rated point")).collect();
+        for (name, change) in changes {
+            let mut d = base.clone();
+            change(&mut d);
+            let mut moved = false;
+            for (&part, &fresh_base) in parts.iter().zip(&fresh_base) {
+                let fresh = bound(&d, part).expect("a rated point");
+                moved |= fresh.to_bits() != fresh_base.to_bits();
+                let (first, reused) = rating::reuse::within(|| {
+                    rating::reuse::clear();
+                    let both = (bound(&base, part), bound(&d, part));
+                    rating::reuse::clear();
+                    both
+                });
+                assert_eq!(first.map(f64::to_bits), Some(fresh_base.to_bits()), "{name}, part {part}");
+                assert_eq!(reused.map(f64::to_bits), Some(fresh.to_bits()), "{name}, part {part}: the kept mesh taken");
+            }
+            assert!(moved, "{name} moves a bound");
+        }
+        // The same design again: the shared mesh, the same bound.
+        for (&part, &fresh_base) in parts.iter().zip(&fresh_base) {
+            let again = rating::reuse::within(|| {
+                rating::reuse::clear();
+                let _ = bound(&base, part);
+                let again = bound(&base, part);
+                rating::reuse::clear();
+                again
+            });
+            assert_eq!(again.map(f64::to_bits), Some(fresh_base.to_bits()), "part {part}");
         }
     }
 

@@ -402,8 +402,10 @@ fn rated_bins(ctx: StageContext, inputs: &[PairInput; 2], points: &[Point], s: &
     };
     let method = Method::default();
     let compute = || {
-        let prepared = [method.prepare(&inputs[0]), method.prepare(&inputs[1])];
-        let loads = rate_points(classes, points, &prepared, s);
+        // Shared with the sweep's store of prepared meshes, not copied out of it.
+        let shared = inputs.each_ref().map(|p| crate::rating::reuse::prepared_shared(method, p));
+        let prepared = [&*shared[0], &*shared[1]];
+        let loads = rate_points(classes, points, prepared, s);
         // The static check at the duty's peak sun torque, K_A = 1, on the static limb.
         let peak = points.iter().max_by(|a, b| a.spec.torque_nm.total_cmp(&b.spec.torque_nm));
         let statics: Vec<StaticCheck> = match peak {
@@ -496,13 +498,13 @@ fn load_points<'a>(
 fn rate_points(
     classes: [[crate::rating::materials::IsoClass; 2]; 2],
     points: &[Point],
-    prepared: &[PreparedMesh; 2],
+    prepared: [&PreparedMesh; 2],
     s: &DutySettings,
 ) -> [[Vec<BinLoad>; 2]; 4] {
     let mut loads: [[Vec<BinLoad>; 2]; 4] = Default::default();
     for p in points {
         for (m, cyc) in [(0usize, [p.cycles[0], p.cycles[1]]), (1, [p.cycles[1], p.cycles[2]])] {
-            let (mesh, base) = (&prepared[m], p.inputs[m]);
+            let (mesh, base) = (prepared[m], p.inputs[m]);
             let rate = |c: [f64; 2]| mesh.rate(&PairLoad { load_cycles: c, ..base });
             let spec = BinSpec { cycles: cyc, ..p.spec.clone() };
             let [a, b] = rate_bin(&rate, classes[m], s.sn_curve, s.beyond_endurance, s.pitting, &spec, None);

@@ -500,18 +500,50 @@ impl PairKey {
 }
 
 thread_local! {
-    static PREPARED: RefCell<Recent<PairKey, super::PreparedMesh>> = const { RefCell::new(Recent::new(16)) };
+    /// Prepared meshes by what their preparation reads, each held once and shared
+    /// ([`prepared_shared`] hands out the same mesh, [`prepared`] a copy of it).
+    static PREPARED: RefCell<Recent<PairKey, std::rc::Rc<super::PreparedMesh>>> =
+        const { RefCell::new(Recent::new(16)) };
 }
 
 /// A prepared mesh ([`super::Method::prepare`]: its tooth forms, tolerances and stiffness),
 /// reused in a sweep when the pair's input but for its load case is that of an earlier
-/// variant (the stage's two meshes and the duty's two, each variant).
+/// variant; a copy of the mesh [`prepared_shared`] shares.
 pub fn prepared(
     method: super::Method,
     p: &super::PairInput,
     compute: impl FnOnce() -> super::PreparedMesh,
 ) -> super::PreparedMesh {
-    Recent::get_or_by(&PREPARED, |k| k.matches(method, p), || PairKey::of(method, p), compute)
+    if !on() {
+        return compute();
+    }
+    super::PreparedMesh::clone(&shared_or(method, p, compute))
+}
+
+/// The mesh `method` prepares from `p`, in a sweep the one this thread prepared before from
+/// the same input less its load case ([`PairKey`], as [`prepared`] keys it), shared and not
+/// copied: a few kB, of which a copy cost the strength gate's bound of a set and the duty's
+/// bins about 1.5 k instructions each (issue 14). Prepared as [`super::Method::prepare`]
+/// prepares it.
+pub(crate) fn prepared_shared(method: super::Method, p: &super::PairInput) -> std::rc::Rc<super::PreparedMesh> {
+    let fresh = || match method {
+        super::Method::Iso6336_2006B => {
+            super::PreparedMesh(super::Prepared::Iso6336_2006B(super::iso6336_2006::Mesh::new(p)))
+        }
+    };
+    if !on() {
+        return std::rc::Rc::new(fresh());
+    }
+    shared_or(method, p, fresh)
+}
+
+/// The store's mesh for `p`, or `compute()`'s, kept (reuse is on).
+fn shared_or(
+    method: super::Method,
+    p: &super::PairInput,
+    compute: impl FnOnce() -> super::PreparedMesh,
+) -> std::rc::Rc<super::PreparedMesh> {
+    Recent::get_or_by(&PREPARED, |k| k.matches(method, p), || PairKey::of(method, p), || std::rc::Rc::new(compute()))
 }
 
 /// A load point's loads as bits (equal bits, equal loads; +0 and −0 merely miss).
@@ -812,6 +844,46 @@ mod tests {
             assert_eq!(calls.get(), 6);
         });
         assert!(!on());
+    }
+
+    #[test]
+    fn a_shared_prepared_mesh_is_the_fresh_one_and_shared_only_for_the_same_input() {
+        use crate::rating::iso6336_2006::fixture::spur_18_37;
+        use crate::rating::{Method, PairLoad};
+        let p = spur_18_37(&[]);
+        let load = PairLoad { f_t_n: 1500.0, n1_rpm: 700.0, k_a: 1.25, load_cycles: [2e5, 1e5] };
+        // The fresh side: `Method::prepare` outside a sweep (no store).
+        let fresh = Method::default().prepare(&p).rate(&load);
+        let other = super::super::PairInput { f_t_n: 9000.0, n1_rpm: 3000.0, k_a: 1.5, ..spur_18_37(&[]) };
+        let mut harder = spur_18_37(&[]);
+        harder.g1.sigma_hlim_mpa = 1650.0;
+        let mut rougher = spur_18_37(&[]);
+        rougher.g2.root_rz_um *= 4.0;
+        let fresh_harder = Method::default().prepare(&harder).rate(&load);
+        let fresh_rougher = Method::default().prepare(&rougher).rate(&load);
+        assert_ne!(fresh_harder.gears[0].s_h, fresh.gears[0].s_h);
+        assert_ne!(fresh_rougher.gears[1].s_f, fresh.gears[1].s_f);
+        // Outside a sweep: prepared afresh, as `Method::prepare`.
+        assert_eq!(prepared_shared(Method::default(), &p).rate(&load).gears[0].factors, fresh.gears[0].factors);
+        within(|| {
+            clear();
+            let first = prepared_shared(Method::default(), &p);
+            // Another load case of the same mesh: the same mesh, shared, and the same rating.
+            let again = prepared_shared(Method::default(), &other);
+            assert!(std::rc::Rc::ptr_eq(&first, &again));
+            assert_eq!(again.rate(&load).gears[0].factors, fresh.gears[0].factors);
+            assert_eq!(again.rate(&load).gears[1].s_f, fresh.gears[1].s_f);
+            // Another σ_Hlim or root roughness: prepared anew, rated as afresh.
+            let h = prepared_shared(Method::default(), &harder);
+            assert!(!std::rc::Rc::ptr_eq(&first, &h));
+            assert_eq!(h.rate(&load).gears[0].s_h, fresh_harder.gears[0].s_h);
+            let r = prepared_shared(Method::default(), &rougher);
+            assert_eq!(r.rate(&load).gears[1].s_f, fresh_rougher.gears[1].s_f);
+            // `Method::prepare` in a sweep copies the store's mesh: the same rating.
+            assert_eq!(Method::default().prepare(&harder).rate(&load).gears[0].s_h, fresh_harder.gears[0].s_h);
+            assert_eq!(PREPARED.with_borrow(|s| s.entries.len()), 3);
+            clear();
+        });
     }
 
     #[test]
