@@ -370,12 +370,43 @@ thread_local! {
     /// read).
     static BINS: std::cell::RefCell<Recent<([PairKey; 2], BinsKey), RatedBins>> =
         const { std::cell::RefCell::new(Recent::new(4)) };
+    /// Fingerprints of bin ratings made once and not kept ([`bins_fingerprint`]).
+    static BINS_SEEN: std::cell::RefCell<SeenOnce> = const { std::cell::RefCell::new(SeenOnce::new()) };
+}
+
+/// A fingerprint of what the bins of `points` on the meshes of `inputs` are rated from: each
+/// point's torque, speed and both meshes' loads without their cycles, and of each mesh its
+/// working centre distance, face widths and both gears' σ_Hlim and σ_Flim, as bits (equal
+/// inputs, equal fingerprints). It decides only whether a rating is kept, never whether one is
+/// taken.
+fn bins_fingerprint(inputs: &[PairInput; 2], points: &[Point]) -> u64 {
+    let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    let h = inputs.iter().fold(points.len() as u64, |h, p| {
+        [
+            p.mesh.working_center_distance_mm,
+            p.g1.gear.face_width_mm,
+            p.g2.gear.face_width_mm,
+            p.g1.sigma_hlim_mpa,
+            p.g1.sigma_flim_mpa,
+            p.g2.sigma_hlim_mpa,
+            p.g2.sigma_flim_mpa,
+        ]
+        .into_iter()
+        .fold(h, |h, x| mix(h, x.to_bits()))
+    });
+    points.iter().fold(h, |h, p| {
+        let loads = p.inputs.map(without_cycles);
+        [p.spec.torque_nm, p.spec.speed_rpm, loads[0].f_t_n, loads[0].n1_rpm, loads[1].f_t_n, loads[1].n1_rpm]
+            .into_iter()
+            .fold(h, |h, x| mix(h, x.to_bits()))
+    })
 }
 
 /// Forgets the duty's reused bin ratings on this thread (after a panic in a sweep's worker).
 pub(crate) fn clear_reuse() {
     crate::duty::clear_hints();
     Recent::clear(&BINS);
+    BINS_SEEN.with_borrow_mut(|q| q.clear());
     Recent::clear(&LIVES);
     LIVES_SEEN.with_borrow_mut(|q| q.clear());
 }
@@ -420,16 +451,27 @@ fn rated_bins(ctx: StageContext, inputs: &[PairInput; 2], points: &[Point], s: &
         let preps = loads.each_ref().map(|g| g.each_ref().map(|b| bin_preps(b)));
         (loads, statics, preps)
     };
-    let (mut loads, statics, preps) = Recent::get_or_by(
-        &BINS,
-        |(k, rest)| {
-            rest.matches(points, &classes, s, min_safety)
-                && k[0].matches(method, &inputs[0])
-                && k[1].matches(method, &inputs[1])
-        },
-        || ([PairKey::of(method, &inputs[0]), PairKey::of(method, &inputs[1])], key()),
-        compute,
-    );
+    let matches = |(k, rest): &([PairKey; 2], BinsKey)| {
+        rest.matches(points, &classes, s, min_safety)
+            && k[0].matches(method, &inputs[0])
+            && k[1].matches(method, &inputs[1])
+    };
+    // Kept the second time its inputs come (their fingerprint seen before): in a sweep whose
+    // every variant moves a load (a ratio sweep moves the ring speeds) nothing is copied into
+    // the store; a sweep of the hours takes the rating from the third variant on.
+    let (mut loads, statics, preps) = if !crate::rating::reuse::on() {
+        compute()
+    } else if let Some(v) = BINS.with_borrow_mut(|store| store.find_by(matches)) {
+        v
+    } else {
+        let seen = BINS_SEEN.with_borrow_mut(|q| q.again(bins_fingerprint(inputs, points)));
+        let v = compute();
+        if seen {
+            let k = ([PairKey::of(method, &inputs[0]), PairKey::of(method, &inputs[1])], key());
+            BINS.with_borrow_mut(|store| store.keep(k, v.clone()));
+        }
+        v
+    };
     // Every point has both meshes' bins, pushed in point order (`rate_points`).
     for (j, p) in points.iter().enumerate() {
         for (k, bins) in loads.iter_mut().enumerate() {
@@ -696,9 +738,15 @@ mod tests {
         let fresh_4500 = json(&study("life_h = 4500.0", "min_safety_bending = 1.4 "));
         let fresh_1_5 = json(&study("life_h = 4500.0", "min_safety_bending = 1.5 "));
         assert_ne!(fresh_4500, json(&study("life_h = 3000.0", "min_safety_bending = 1.4 ")));
+        let grade_8 = ("accuracy_grade_ring = 7", "accuracy_grade_ring = 8");
+        let fresh_grade_8 = json(&study_with(&[grade_8]));
+        assert_ne!(fresh_grade_8, json(&study_with(&[])), "the ring's grade moves the life");
         let entries = || BINS.with_borrow(|s| s.entries_len());
         crate::rating::reuse::within(|| {
             clear_reuse();
+            // Kept the second time its inputs come (the same duty's hours are no part of them).
+            study("life_h = 3000.0", "min_safety_bending = 1.4 ");
+            assert_eq!(entries(), 0, "kept only when seen again");
             study("life_h = 3000.0", "min_safety_bending = 1.4 ");
             assert_eq!(entries(), 1);
             // Other hours: the same entry, every bin's hours and cycles this duty's own, the
@@ -706,10 +754,23 @@ mod tests {
             let a = study("life_h = 4500.0", "min_safety_bending = 1.4 ");
             assert_eq!(entries(), 1);
             assert_eq!(json(&a), fresh_4500);
-            // Another S_Fmin, which the static checks read: a second entry.
+            // Another S_Fmin, which the static checks read: not taken, and kept when it comes
+            // again (the fingerprint leaves S_Fmin out: its second sighting is this one).
+            let b = study("life_h = 4500.0", "min_safety_bending = 1.5 ");
+            assert_eq!(json(&b), fresh_1_5);
             let b = study("life_h = 4500.0", "min_safety_bending = 1.5 ");
             assert_eq!(entries(), 2);
             assert_eq!(json(&b), fresh_1_5);
+            let b = study("life_h = 4500.0", "min_safety_bending = 1.5 ");
+            assert_eq!(json(&b), fresh_1_5, "taken");
+            // Another ring accuracy grade, which the planet–ring mesh's preparation reads (its
+            // PairKey) and so every bin of it: never the kept bins of grade 7, at its first,
+            // second (kept) or third (taken) sighting.
+            for k in 0..3 {
+                let c = json(&study_with(&[grade_8]));
+                assert_eq!(c, fresh_grade_8, "grade 8, sighting {}", k + 1);
+            }
+            assert_eq!(entries(), 3);
             clear_reuse();
         });
     }
