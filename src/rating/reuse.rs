@@ -508,7 +508,7 @@ thread_local! {
 
 /// A prepared mesh ([`super::Method::prepare`]: its tooth forms, tolerances and stiffness),
 /// reused in a sweep when the pair's input but for its load case is that of an earlier
-/// variant; a copy of the mesh [`prepared_shared`] shares.
+/// variant; a copy of the mesh `prepared_shared` shares.
 pub fn prepared(
     method: super::Method,
     p: &super::PairInput,
