@@ -239,8 +239,7 @@ fn slots(d: &Design, planets: std::ops::RangeInclusive<u32>) -> Vec<Slot> {
     for n in planets {
         for zs in p.min_sun_teeth..=p.max_sun_teeth {
             let zsf = f64::from(zs);
-            let lo = (zsf * (i * (1.0 - tol) - 1.0)).ceil().max(f64::from(zs + 6)) as u32;
-            let hi = (zsf * (i * (1.0 + tol) - 1.0)).floor() as u32;
+            let (lo, hi) = ring_band(zs, i, tol);
             for zr in lo..=hi {
                 let diff = zr - zs;
                 // The ratio is the ring's and the sun's: once for both planets of an odd difference.
@@ -261,6 +260,22 @@ fn slots(d: &Design, planets: std::ops::RangeInclusive<u32>) -> Vec<Slot> {
         }
     }
     out
+}
+
+/// The ring counts of z_sun's band for a target ratio `i` and tolerance `tol` (a fraction):
+/// from ⌈z_sun (i (1 − tol) − 1)⌉, at least z_sun + 6, to ⌊z_sun (i (1 + tol) − 1)⌋ (none when
+/// the first is above the last). `(x.ceil().max(m) as u32, x.floor() as u32)` for every `x`,
+/// without the library calls `ceil` and `floor` are on a target without SSE4.1 (about 25
+/// instructions each, twice a sun in every search: issue 14): a cast to u32 truncates
+/// towards zero and saturates, so it is the floor's cast at and above zero, and 0 below zero
+/// and for NaN, as the floor's cast is.
+fn ring_band(zs: u32, i: f64, tol: f64) -> (u32, u32) {
+    let zsf = f64::from(zs);
+    let (below, above) = (zsf * (i * (1.0 - tol) - 1.0), zsf * (i * (1.0 + tol) - 1.0));
+    let t = below as u32;
+    // ⌈x⌉ is the truncation, or one more when x is above it (saturating as the cast of ⌈x⌉).
+    let ceil = if f64::from(t) < below { t.saturating_add(1) } else { t };
+    (ceil.max(zs + 6), above as u32)
 }
 
 /// Values equal to 1e-9 are ties: a ring diameter of 300 mm met exactly by every set of a
@@ -538,9 +553,7 @@ impl Runs {
         for n in planets {
             for zs in p.min_sun_teeth..=p.max_sun_teeth {
                 // The band as `slots` finds it.
-                let zsf = f64::from(zs);
-                let lo = (zsf * (i * (1.0 - tol) - 1.0)).ceil().max(f64::from(zs + 6)) as u32;
-                let hi = (zsf * (i * (1.0 + tol) - 1.0)).floor() as u32;
+                let (lo, hi) = ring_band(zs, i, tol);
                 if lo > hi {
                     continue;
                 }
@@ -643,8 +656,10 @@ enum Eval {
     /// or, taken from this thread's [`Evaluations`], fails one the ratio's target does not
     /// decide ([`fails_whatever_the_ratio`]): not copied.
     Infeasible,
-    /// Sized, built and judged.
-    Done(Box<Candidate>),
+    /// Sized, built and judged; shared by the memo and this thread's [`Evaluations`], which
+    /// holds a set as it was first evaluated (a copy of the candidate cost about 3 k
+    /// instructions, for every set a sweep's search built).
+    Done(std::rc::Rc<Candidate>),
 }
 
 /// Whether a set surely fails a condition of `stage::build`, decided before it is sized or
@@ -1105,7 +1120,7 @@ fn evaluation(d: &Design, slot: Slot, sun: &SunLoad, smallest_module_mm: f64, ke
             // Retargeting changes only the ratio's condition: a set that fails another (or
             // could not be built) fails at every target, and the search reads no more of it.
             Some(Eval::Done(c)) if fails_whatever_the_ratio(c) => Some(Eval::Infeasible),
-            Some(Eval::Done(c)) => Some(Eval::Done(Box::new(retargeted(d, c)))),
+            Some(Eval::Done(c)) => Some(Eval::Done(std::rc::Rc::new(retargeted(d, c)))),
             Some(Eval::Infeasible) => Some(Eval::Infeasible),
             Some(Eval::Unknown) | None => None,
         }
@@ -1158,7 +1173,7 @@ fn evaluate_fresh(d: &Design, slot: Slot, sun: &SunLoad, smallest_module_mm: f64
     if surely_infeasible(&d.planetary, slot.teeth, slot.planets, smallest_module_mm) {
         (Eval::Infeasible, false)
     } else {
-        (Eval::Done(Box::new(candidate_rated(d, slot.teeth, slot.planets, sun, None))), true)
+        (Eval::Done(std::rc::Rc::new(candidate_rated(d, slot.teeth, slot.planets, sun, None))), true)
     }
 }
 
@@ -1535,6 +1550,50 @@ mod tests {
         assert!(not_copied > 0 && not_copied < compared, "{not_copied} of {compared}");
         // The retargeting did something: most records differ between the two targets.
         assert!(changed * 2 > compared, "{changed} of {compared}");
+    }
+
+    #[test]
+    fn the_ring_band_is_the_library_ceil_and_floor_s() {
+        // The fresh computation: the band as the search computed it with `ceil` and `floor`.
+        let library = |zs: u32, i: f64, tol: f64| {
+            let zsf = f64::from(zs);
+            (
+                (zsf * (i * (1.0 - tol) - 1.0)).ceil().max(f64::from(zs + 6)) as u32,
+                (zsf * (i * (1.0 + tol) - 1.0)).floor() as u32,
+            )
+        };
+        // Whole and fractional products, negative, NaN, infinite and beyond u32 (a design built
+        // in code may give any ratio and tolerance), and the neighbours of each by one ulp.
+        let mut ratios = vec![0.0, 0.5, 1.0, 1.000_000_000_1, 2.0, 5.0, 5.1, 6.35, 7.0, 20.0, 1e9, 1e12];
+        ratios.extend([-3.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, f64::MIN_POSITIVE]);
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        for _ in 0..2000 {
+            // xorshift: ratios from 0 to 25.
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            ratios.push((x >> 11) as f64 / (1u64 << 53) as f64 * 25.0);
+        }
+        let ulps =
+            |v: f64| [v, f64::from_bits(v.to_bits().wrapping_add(1)), f64::from_bits(v.to_bits().wrapping_sub(1))];
+        let tols = [0.0, 0.001, 0.01, 0.2, 1.0, 2.5, -0.3, f64::NAN, f64::INFINITY];
+        let mut n = 0;
+        for zs in [1, 3, 17, 18, 40, 60, 1000, 123_456, 999_999_999] {
+            for &i in &ratios {
+                for i in ulps(i) {
+                    for &tol in &tols {
+                        for tol in ulps(tol) {
+                            assert_eq!(ring_band(zs, i, tol), library(zs, i, tol), "z_sun {zs}, i {i:e}, tol {tol:e}");
+                            n += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(n > 400_000);
+        // Products that are whole numbers: the band's ends themselves (6.35 · 20 − 20 = 107).
+        assert_eq!(ring_band(20, 6.35, 0.0), library(20, 6.35, 0.0));
+        assert_eq!(ring_band(17, 6.0, 0.0), (85, 85));
     }
 
     #[test]

@@ -460,7 +460,11 @@ impl PairKey {
             overrides,
             root_forms,
         } = p;
-        self.method == method
+        // The mesh first: the entries of one design's sweep differ from each other mostly in
+        // their gear set, so a mismatch is found at its first fields, not after the settings
+        // every entry shares (a store's lookup compares up to all of its 16 keys).
+        self.mesh == *mesh
+            && self.method == method
             && self.k_gamma == *k_gamma
             && self.dynamics == *dynamics
             && self.nu40_mm2_s == *nu40_mm2_s
@@ -473,7 +477,6 @@ impl PairKey {
             && self.alternating_factor == *alternating_factor
             && self.root_forms == *root_forms
             && self.overrides == **overrides
-            && self.mesh == *mesh
             && self.gears[0].matches(g1)
             && self.gears[1].matches(g2)
     }
