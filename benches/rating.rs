@@ -17,8 +17,8 @@
 //! meshes again, which a sweep reuses, so the sweep would gain far less: README "Speed");
 //! `into-full-override`, `into-full-plain`, `into-further-override`, `into-further-plain`: the
 //! first four into a caller's buffer (`rate_pair_into`, `PreparedMesh::rate_into`), as a caller
-//! rating many meshes or load cases keeps one. `libm-floor`: the transcendental calls of
-//! one `full-plain` rating alone (`libm_floor`), the part of its time that its results' bits fix. Under `--calls N CASE` only the case named CASE
+//! rating many meshes or load cases keeps one. `libm-floor`: glibc's
+//! transcendental calls of one `full-plain` rating alone, on its own arguments (`libm_floor`). Under `--calls N CASE` only the case named CASE
 //! runs; otherwise every case whose name contains CASE.
 //!
 //! For instruction counts, run one case a given number of times under callgrind and take the
@@ -142,8 +142,38 @@ fn main() {
     longer.rating.life_h *= 1.5;
     // The buffers of `rate_into` (a caller rating many load cases keeps one).
     let buffers: [std::cell::RefCell<PairRating>; 4] = Default::default();
-    // The floor: the libm calls one plain rating makes, alone (see `libm_floor`).
-    let floor_at = std::cell::Cell::new(0u32);
+    // The floor: the libm calls one plain rating makes, alone (see `libm_floor`), on the
+    // arguments the gdb trace printed (rad; pow's base and exponent).
+    let floor_args = LibmArgs {
+        cos: [0.27576202181510406, 0.25873694031218536, 0.36162719037830543],
+        tan: [0.27576202181510406, 0.36162719037830543, 0.36767271654588557],
+        geometry_sin_cos: [0.3490658503988659, 0.36767271654588557],
+        forms: [
+            FormArgs {
+                newton: [0.795344911882671, 0.7891453582935081, 0.7891392294484189],
+                acos_x: 0.9178612401555034,
+                gamma_fen: [0.07930311703254364, 0.3288353943094954],
+                y_s: (1.7406490386493323, 0.41509938035397687),
+            },
+            FormArgs {
+                newton: [0.998470694708387, 0.9927869803897975, 0.992784162116717],
+                acos_x: 0.9350676254637182,
+                gamma_fen: [0.011880323212375879, 0.3504662076294879],
+                y_s: (2.3850435680459983, 0.41391699138514493),
+            },
+        ],
+        y_r: (11.0, 0.1),
+        exp2_x: 0.0,
+        cbrt_x: 0.45758767085708446,
+        z_r: (0.6488513803332613, 0.07999999999999999),
+        load_case: [
+            (1.059240586493129, 0.8137763485105127),
+            (21.6, -0.030673687183004554),
+            (360.0, -0.020035056381167243),
+            (3.5650485436893207, -0.030673687183004554),
+            (59.417475728155345, -0.020035056381167243),
+        ],
+    };
     type Case<'a> = (&'static str, &'static str, Box<dyn Fn() + 'a>);
     let cases: [Case; 14] = [
         (
@@ -229,11 +259,9 @@ fn main() {
         ),
         (
             "libm-floor",
-            "the libm calls of one plain rating alone (12 sincos, 9 pow, 3 tan, 3 cos, 2 acos, cbrt, exp2)",
+            "glibc's calls of one plain rating alone, on its arguments (12 sincos, 9 pow, 3 tan, 3 cos, 2 acos, cbrt, exp2)",
             Box::new(|| {
-                let k = floor_at.get();
-                floor_at.set(k.wrapping_add(1));
-                black_box(libm_floor(black_box(f64::from(k % 64) * 1e-4)));
+                black_box(libm_floor(black_box(&floor_args)));
             }),
         ),
         (
@@ -266,41 +294,71 @@ fn main() {
     }
 }
 
-/// The transcendental calls one plain rating of ISO/TR 6336-30 Example 1 makes (`full-plain`,
-/// counted by callgrind: 12 `sincos`, 9 `pow`, 3 `tan`, 3 `cos`, 2 `acos`, one `cbrt` and one
-/// `exp2`), alone, on arguments of the ranges the rating gives them (`e` moves them by at most
-/// 0.0063 so that no call is folded or repeated): the time no rearranging of the rating's own
-/// code can take below while its results keep their bits, since each of these calls is of a
-/// different argument. By call site (ISO 6336-3:2006 6.2, ISO 6336-1, -2, ISO 1328-1):
-fn libm_floor(e: f64) -> f64 {
+/// The transcendental calls one plain rating of ISO/TR 6336-30 Example 1 makes (`full-plain`:
+/// 12 `sincos`, 9 `pow`, 3 `tan`, 3 `cos`, 2 `acos`, one `cbrt` and one `exp2`), alone, in its
+/// order and on its own arguments, traced from one `--calls 1 into-full-plain` run less a
+/// `--calls 0` run under gdb (breakpoints on glibc's `__sincos_fma`, `pow`, `__tan_fma`,
+/// `__cos_fma`, `acos`, `exp2` and the `cbrt` of compiler-builtins, printing `xmm0`/`xmm1`):
+/// the time of glibc's calls that no rearranging of the rating's own code can take below while
+/// its results keep their bits, since each is of a different argument. The count is this mesh's:
+/// the 30° tangent iteration stops on its step, three steps a gear here.
+fn libm_floor(a: &LibmArgs) -> f64 {
     let mut s = 0.0;
-    // Both gears' 30° tangent iteration (Eq. (14)): three Newton steps from π/6, then γ_e and
-    // α_Fen (Eqs. (4), (10)).
-    for th in [0.61, 0.58, 0.575, 0.64, 0.60, 0.598, 0.07, 0.38, 0.06, 0.41] {
-        let (a, b) = (th + e).sin_cos();
-        s += a * b;
+    // The geometry (`iso6336_2006::Geometry::of`): cos β, cos β_b, cos α_t; tan β, tan α_t,
+    // tan α_wt; then (sin, cos) of α_n and α_wt.
+    for x in a.cos {
+        s += x.cos();
     }
-    // α_n and α_wt of the geometry.
-    for a in [0.349, 0.37] {
-        let (x, y) = (a + e).sin_cos();
-        s += x - y;
+    for x in a.tan {
+        s += x.tan();
     }
-    // Y_S of both gears (Eq. (15)); K_Fβ (ISO 6336-1 Eq. (57)); Z_NT, Y_NT of both gears; Z_R
-    // (ISO 6336-2 Eq. (35)); one more of the preparation's.
-    for (b, x) in [(2.4, 0.47), (2.9, 0.45), (1.21, 0.88), (0.31, -0.0756), (1.7, -0.0756), (0.31, -0.0297)] {
-        s += (b + e).powf(x);
+    for x in a.geometry_sin_cos {
+        let (p, q) = x.sin_cos();
+        s += p * q;
     }
-    for (b, x) in [(1.7, -0.0297), (0.62, 0.08), (1.08, 0.2)] {
-        s += (b + e).powf(x);
+    // Each gear's tooth form (ISO 6336-3:2006 6.2): three Newton steps of Eq. (14) from π/6, then
+    // α_en = acos(d_bn / d_en) (Eq. (9)), γ_e and α_Fen (Eqs. (10), (4)) and Y_S's power
+    // (Eq. (15)).
+    for g in &a.forms {
+        for x in g.newton {
+            let (p, q) = x.sin_cos();
+            s += p * q;
+        }
+        s += g.acos_x.acos();
+        for x in g.gamma_fen {
+            let (p, q) = x.sin_cos();
+            s += p * q;
+        }
+        s += g.y_s.0.powf(g.y_s.1);
     }
-    // tan β, tan α_t, tan α_wt; cos β, cos β_b, cos α_t.
-    for a in [0.262, 0.364, 0.37] {
-        s += (a + e).tan();
+    // The preparation: Y_RrelT's (R_z + 1)^0.1 (ISO 6336-3:2006 Eq. (46)); ISO 1328-1:1995's
+    // 2^((Q − 5)/2); ρ_red's cube root and Z_R's power (ISO 6336-2:2006 Eqs. (36), (35)).
+    s += a.y_r.0.powf(a.y_r.1) + a.exp2_x.exp2() + a.cbrt_x.cbrt() + a.z_r.0.powf(a.z_r.1);
+    // The load case: K_Fβ = K_Hβ^N_F (ISO 6336-1:2006 Eq. (57)), then Z_NT and Y_NT of each gear
+    // (ISO 6336-2:2006 Table 2, ISO 6336-3:2006 Table 3, as `rating::life` forms them).
+    for (b, e) in a.load_case {
+        s += b.powf(e);
     }
-    for a in [0.262, 0.246, 0.364] {
-        s += (a + e).cos();
-    }
-    // α_en of both gears (Eq. (9)); ρ_red's cube root in Z_R (Eq. (36)); ISO 1328-1's 2^(Q−5)/2.
-    s += (0.89 + e).acos() + (0.93 + e).acos() + (0.62 + e).cbrt() + (0.5 + e).exp2();
     s
+}
+
+/// The arguments of [`libm_floor`], as the gdb trace printed them.
+struct LibmArgs {
+    cos: [f64; 3],
+    tan: [f64; 3],
+    geometry_sin_cos: [f64; 2],
+    forms: [FormArgs; 2],
+    y_r: (f64, f64),
+    exp2_x: f64,
+    cbrt_x: f64,
+    z_r: (f64, f64),
+    load_case: [(f64, f64); 5],
+}
+
+/// One gear's tooth-form arguments of [`libm_floor`].
+struct FormArgs {
+    newton: [f64; 3],
+    acos_x: f64,
+    gamma_fen: [f64; 2],
+    y_s: (f64, f64),
 }
