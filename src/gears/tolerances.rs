@@ -219,11 +219,12 @@ fn rating_at(d: f64, m: f64, b: f64, cos_alpha_t: f64, q: f64) -> RatingToleranc
     }
 }
 
-/// [`iso1328_1995_rating`] of both gears of a mesh (reference diameters `d_mm`, grades
-/// `grades`, the mesh's m_n and b), the same bits, with the range means of m_n and b (and the
-/// grade step of equal grades) found once; and whether any of d, m_n, b lies outside the
-/// ranges of ISO 1328-1:1995, where [`iso1328_1995_range_notes`] has a note (a mesh inside
-/// them, the usual case, builds no note text).
+/// f_pb, f_fα and F_β by [`iso1328_1995`]'s formulas (the test-only `iso1328_1995_rating`) of
+/// both gears of a mesh (reference diameters `d_mm`, grades `grades`, the mesh's m_n and b), the
+/// same bits, with the range means of m_n and b (and the grade step of equal grades) found
+/// once; and whether any of d, m_n, b lies outside the ranges of ISO 1328-1:1995, where
+/// [`iso1328_1995_range_notes`] has a note (a mesh inside them, the usual case, builds no note
+/// text).
 pub(crate) fn iso1328_1995_rating_pair(
     d_mm: [f64; 2],
     m_n_mm: f64,
