@@ -16,8 +16,9 @@ use serde::ser;
 /// (issue 14: a sweep audits every variant, and the serde walk of the duty's bins and the
 /// stage's rating rows was most of the audit). An implementation names every field of the type
 /// (`let T { a, b, label: _ } = self`), so that a field added to the type fails to compile
-/// until it is checked or said to hold no number. Only the audit's first walk uses it, through
-/// [`audited`]; the second walk, which names the field, always takes the serde form.
+/// until it is checked or said to hold no number. The audit's first walk uses it, through
+/// [`audited`] and the sweep's own checks (`whatif::audit`, `design::partial`); the second walk,
+/// which names the field, always takes the serde form.
 pub trait Finite {
     /// Whether every number in `self` is finite.
     fn is_finite(&self) -> bool;
@@ -116,7 +117,39 @@ impl Verdict {
 /// The audit's first walk over `value`: whether every number in it is finite (a sum that
 /// overflows, such as [`crate::rating::Factors`]' stand-in, counts as not).
 pub fn walk_is_finite<T: Serialize + ?Sized>(value: &T) -> bool {
+    let _on = FirstWalk::begin();
     value.serialize(&mut Audit { track: false, path: Vec::new(), found: None }).is_ok()
+}
+
+thread_local! {
+    /// Whether this thread is in the audit's first walk ([`walk_is_finite`]).
+    static FIRST_WALK: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// The first walk marked on while it lasts (and the mark as it was restored after, should a
+/// walk ever start inside another).
+struct FirstWalk(bool);
+
+impl FirstWalk {
+    fn begin() -> FirstWalk {
+        FirstWalk(FIRST_WALK.replace(true))
+    }
+}
+
+impl Drop for FirstWalk {
+    fn drop(&mut self) {
+        FIRST_WALK.set(self.0);
+    }
+}
+
+/// Whether the serializer `s` is the audit's first walk, to which a type may give a one-number
+/// stand-in for its fields ([`audited`], `rating::Factors`): the audit's serializer is the one
+/// that is not human-readable, and it says so only while [`walk_is_finite`] runs on this thread.
+/// Any other compact serializer (bincode, postcard, CBOR: none is the crate's, but a library
+/// caller may use one) is not human-readable either, and gets every field as the JSON has it.
+#[inline]
+pub(crate) fn is_first_walk<S: ser::Serializer>(s: &S) -> bool {
+    !s.is_human_readable() && FIRST_WALK.get()
 }
 
 /// Whether every number of `value`'s serde form is finite, walked as the audit's second walk
@@ -129,15 +162,11 @@ pub(crate) fn serde_form_is_finite<T: Serialize + ?Sized>(value: &T) -> bool {
 }
 
 /// A field's serializer (`#[serde(serialize_with = "crate::finite::audited")]`): the field's
-/// own serde form for every serializer but the audit's first walk (the one that is not
-/// human-readable), which gets one number, NaN when [`Finite::is_finite`] says some number is
-/// not finite and 0 otherwise. The second walk then names the field from the serde form.
+/// own serde form for every serializer but the audit's first walk (`is_first_walk`), which
+/// gets one number, NaN when [`Finite::is_finite`] says some number is not finite and 0
+/// otherwise. The second walk then names the field from the serde form.
 pub fn audited<T: Serialize + Finite + ?Sized, S: ser::Serializer>(value: &T, s: S) -> Result<S::Ok, S::Error> {
-    if s.is_human_readable() {
-        value.serialize(s)
-    } else {
-        s.serialize_f64(if value.is_finite() { 0.0 } else { f64::NAN })
-    }
+    if is_first_walk(&s) { s.serialize_f64(if value.is_finite() { 0.0 } else { f64::NAN }) } else { value.serialize(s) }
 }
 
 /// The first non-finite number found: where, and what it was.
@@ -447,6 +476,64 @@ mod tests {
         sides: Vec<Side>,
         pair: (f64, f64),
         limit: Option<f64>,
+    }
+
+    /// A field behind [`audited`] (review-21a F1).
+    #[derive(Serialize)]
+    struct Holder {
+        #[serde(serialize_with = "audited")]
+        inner: Inner,
+    }
+
+    #[derive(Serialize)]
+    struct Inner {
+        x_mm: f64,
+    }
+
+    impl Finite for Inner {
+        fn is_finite(&self) -> bool {
+            self.x_mm.is_finite()
+        }
+    }
+
+    /// A compact serializer other than the audit's first walk (serde_test's `compact()`: not
+    /// human-readable, as bincode, postcard and CBOR are) gets every field behind `audited` and
+    /// every factor of a `Factors` as the JSON has them, not the first walk's one-number
+    /// stand-in; inside the first walk the stand-in still stands (its verdict is the field's).
+    #[test]
+    fn only_the_first_walk_gets_the_one_number_stand_in() {
+        use serde_test::{Configure, Token, assert_ser_tokens};
+        let h = Holder { inner: Inner { x_mm: 1.5 } };
+        let whole = [
+            Token::Struct { name: "Holder", len: 1 },
+            Token::Str("inner"),
+            Token::Struct { name: "Inner", len: 1 },
+            Token::Str("x_mm"),
+            Token::F64(1.5),
+            Token::StructEnd,
+            Token::StructEnd,
+        ];
+        assert_ser_tokens(&(&h).compact(), &whole);
+        assert_ser_tokens(&(&h).readable(), &whole);
+        let mut f = crate::rating::Factors::new();
+        f.insert(crate::rating::Symbol::KV, 1.25);
+        f.insert(crate::rating::Symbol::ZE, 189.8);
+        let map = [
+            Token::Map { len: Some(2) },
+            Token::Str(crate::rating::Symbol::KV.as_str()),
+            Token::F64(1.25),
+            Token::Str(crate::rating::Symbol::ZE.as_str()),
+            Token::F64(189.8),
+            Token::MapEnd,
+        ];
+        assert_ser_tokens(&(&f).compact(), &map);
+        // The first walk's stand-ins say what the fields hold.
+        assert!(walk_is_finite(&h) && walk_is_finite(&f));
+        assert!(!walk_is_finite(&Holder { inner: Inner { x_mm: f64::NAN } }));
+        f.insert(crate::rating::Symbol::ZE, f64::INFINITY);
+        assert!(!walk_is_finite(&f));
+        // And the mark is off again after the walk.
+        assert!(!FIRST_WALK.get());
     }
 
     #[test]

@@ -175,15 +175,15 @@ impl std::ops::Index<Symbol> for Factors {
 }
 
 impl Serialize for Factors {
-    /// A map of key to value (the JSON). The one serializer that is not human-readable, the
-    /// finiteness audit's first walk (`finite`, which asks only whether some number is NaN or
-    /// infinite), takes the sum of the values instead: it is finite when every value is (a sum
+    /// A map of key to value (the JSON). The finiteness audit's first walk (`finite`, which
+    /// asks only whether some number is NaN or infinite; `finite::is_first_walk`) takes the sum
+    /// of the values instead: it is finite when every value is (a sum
     /// that overflows sends the audit to its second walk, which is human-readable and names the
     /// field or finds none), so that a sweep does not visit ~40 keyed entries per rated gear
     /// and load case to find nothing.
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeMap;
-        if !s.is_human_readable() {
+        if crate::finite::is_first_walk(&s) {
             return s.serialize_f64(self.slots().map(|i| self.values[i]).sum());
         }
         let mut m = s.serialize_map(Some(self.len()))?;
