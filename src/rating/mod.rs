@@ -426,9 +426,16 @@ impl Method {
     /// forms, materials and the design's overrides resolved once. Rate its load cases with
     /// [`PreparedMesh::rate`]. The load-case part of `p` ([`PairInput::load`]) is not used.
     pub fn prepare(self, p: &PairInput) -> PreparedMesh {
-        reuse::prepared(self, p, || match self {
+        reuse::prepared(self, p, || self.prepare_fresh(p))
+    }
+
+    /// [`Self::prepare`] without the sweep's store: the one place a method's mesh is built, for
+    /// the store's two lookups (`reuse::prepared`, `reuse::prepared_shared`), so that a mesh is
+    /// the same whichever of them prepared it first (review-21b F3).
+    pub(crate) fn prepare_fresh(self, p: &PairInput) -> PreparedMesh {
+        match self {
             Method::Iso6336_2006B => PreparedMesh(Prepared::Iso6336_2006B(iso6336_2006::Mesh::new(p))),
-        })
+        }
     }
 }
 

@@ -526,14 +526,10 @@ pub fn prepared(
 /// The mesh `method` prepares from `p`, in a sweep the one this thread prepared before from
 /// the same input less its load case ([`PairKey`], as [`prepared`] keys it), shared and not
 /// copied: a few kB, of which a copy cost the strength gate's bound of a set and the duty's
-/// bins about 1.5 k instructions each (issue 14). Prepared as [`super::Method::prepare`]
-/// prepares it.
+/// bins about 1.5 k instructions each (issue 14). Prepared by the same
+/// `Method::prepare_fresh` as [`super::Method::prepare`].
 pub(crate) fn prepared_shared(method: super::Method, p: &super::PairInput) -> std::rc::Rc<super::PreparedMesh> {
-    let fresh = || match method {
-        super::Method::Iso6336_2006B => {
-            super::PreparedMesh(super::Prepared::Iso6336_2006B(super::iso6336_2006::Mesh::new(p)))
-        }
-    };
+    let fresh = || method.prepare_fresh(p);
     if !on() {
         return std::rc::Rc::new(fresh());
     }
