@@ -738,9 +738,18 @@ mod tests {
         let fresh_4500 = json(&study("life_h = 4500.0", "min_safety_bending = 1.4 "));
         let fresh_1_5 = json(&study("life_h = 4500.0", "min_safety_bending = 1.5 "));
         assert_ne!(fresh_4500, json(&study("life_h = 3000.0", "min_safety_bending = 1.4 ")));
-        let grade_8 = ("accuracy_grade_ring = 7", "accuracy_grade_ring = 8");
-        let fresh_grade_8 = json(&study_with(&[grade_8]));
-        assert_ne!(fresh_grade_8, json(&study_with(&[])), "the ring's grade moves the life");
+        // Other accuracy grades, which a mesh's preparation reads (its PairKey) and so every bin
+        // of it: the ring's (the planet–ring mesh) and the sun's (the sun–planet mesh), each
+        // fresh at 3000 h and at 4500 h.
+        let longer = ("life_h = 3000.0", "life_h = 4500.0");
+        let grades = [
+            ("accuracy_grade_ring = 7", "accuracy_grade_ring = 8"),
+            ("accuracy_grade_sun = 6", "accuracy_grade_sun = 7"),
+        ];
+        let fresh_grades = grades.map(|g| [json(&study_with(&[g])), json(&study_with(&[g, longer]))]);
+        for (f, g) in fresh_grades.iter().zip(&grades) {
+            assert_ne!(f[0], json(&study_with(&[])), "{} moves the life", g.1);
+        }
         let entries = || BINS.with_borrow(|s| s.entries_len());
         crate::rating::reuse::within(|| {
             clear_reuse();
@@ -763,14 +772,18 @@ mod tests {
             assert_eq!(json(&b), fresh_1_5);
             let b = study("life_h = 4500.0", "min_safety_bending = 1.5 ");
             assert_eq!(json(&b), fresh_1_5, "taken");
-            // Another ring accuracy grade, which the planet–ring mesh's preparation reads (its
-            // PairKey) and so every bin of it: never the kept bins of grade 7, at its first,
-            // second (kept) or third (taken) sighting.
-            for k in 0..3 {
-                let c = json(&study_with(&[grade_8]));
-                assert_eq!(c, fresh_grade_8, "grade 8, sighting {}", k + 1);
+            // Each other grade: never the kept bins of the design's grades, at its first, second
+            // (kept) or third sighting, which is at other hours so that the whole-life store
+            // (LIVES, keyed by the hours too) does not answer it and the bins are taken from
+            // this store (review-21b F1).
+            for (i, (g, fresh)) in grades.iter().zip(&fresh_grades).enumerate() {
+                for k in 0..2 {
+                    assert_eq!(json(&study_with(&[*g])), fresh[0], "{}, sighting {}", g.1, k + 1);
+                }
+                assert_eq!(entries(), 3 + i, "{} kept at its second sighting", g.1);
+                assert_eq!(json(&study_with(&[*g, longer])), fresh[1], "{} at 4500 h, taken", g.1);
+                assert_eq!(entries(), 3 + i, "{} at 4500 h is the kept entry", g.1);
             }
-            assert_eq!(entries(), 3);
             clear_reuse();
         });
     }
