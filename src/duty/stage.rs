@@ -260,7 +260,7 @@ impl LifeKey {
     /// fingerprint of the duty alone took the second material's life for the first's duty come
     /// again, and kept a copy of a life that no variant took (issue 14).
     fn fingerprint(ctx: StageContext, spectrum: &Spectrum, points: &[Point], s: &DutySettings) -> u64 {
-        let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+        let mix = fingerprint_mix;
         let h = spectrum.bins.iter().flat_map(LifeKey::bin).fold(points.len() as u64, mix);
         let h = points.iter().fold(h, |h, p| {
             let (nums, loads) = LifeKey::point(p);
@@ -367,20 +367,27 @@ type RatedBins = ([[Vec<BinLoad>; 2]; 4], Vec<StaticCheck>, [[Vec<BinPrep>; 2]; 
 thread_local! {
     /// The bin ratings of a sweep's recent duties, by their meshes' inputs and [`BinsKey`]
     /// (issue 14: a sweep of `rating.life_h` changes every bin's hours and nothing the ratings
-    /// read).
+    /// read), each kept only the second time its inputs come (their [`bins_fingerprint`] in
+    /// `BINS_SEEN`): a sweep that moves a load every variant copies nothing into it.
     static BINS: std::cell::RefCell<Recent<([PairKey; 2], BinsKey), RatedBins>> =
         const { std::cell::RefCell::new(Recent::new(4)) };
     /// Fingerprints of bin ratings made once and not kept ([`bins_fingerprint`]).
     static BINS_SEEN: std::cell::RefCell<SeenOnce> = const { std::cell::RefCell::new(SeenOnce::new()) };
 }
 
+/// One step of the store fingerprints' hash ([`bins_fingerprint`], `LifeKey::fingerprint`):
+/// a rotate, xor and odd multiply of the bits taken so far.
+fn fingerprint_mix(h: u64, x: u64) -> u64 {
+    (h.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95)
+}
+
 /// A fingerprint of what the bins of `points` on the meshes of `inputs` are rated from: each
-/// point's torque, speed and both meshes' loads without their cycles, and of each mesh its
-/// working centre distance, face widths and both gears' σ_Hlim and σ_Flim, as bits (equal
-/// inputs, equal fingerprints). It decides only whether a rating is kept, never whether one is
-/// taken.
+/// point's torque and speed and both meshes' F_t and n_1 (not K_A: a sweep of K_A alone keeps
+/// less, nothing is taken wrongly), and of each mesh its working centre distance, face widths
+/// and both gears' σ_Hlim and σ_Flim, as bits (equal inputs, equal fingerprints). It decides
+/// only whether a rating is kept, never whether one is taken.
 fn bins_fingerprint(inputs: &[PairInput; 2], points: &[Point]) -> u64 {
-    let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    let mix = fingerprint_mix;
     let h = inputs.iter().fold(points.len() as u64, |h, p| {
         [
             p.mesh.working_center_distance_mm,
@@ -395,8 +402,8 @@ fn bins_fingerprint(inputs: &[PairInput; 2], points: &[Point]) -> u64 {
         .fold(h, |h, x| mix(h, x.to_bits()))
     });
     points.iter().fold(h, |h, p| {
-        let loads = p.inputs.map(without_cycles);
-        [p.spec.torque_nm, p.spec.speed_rpm, loads[0].f_t_n, loads[0].n1_rpm, loads[1].f_t_n, loads[1].n1_rpm]
+        let [a, b] = &p.inputs;
+        [p.spec.torque_nm, p.spec.speed_rpm, a.f_t_n, a.n1_rpm, b.f_t_n, b.n1_rpm]
             .into_iter()
             .fold(h, |h, x| mix(h, x.to_bits()))
     })
@@ -413,8 +420,9 @@ pub(crate) fn clear_reuse() {
 
 /// Both meshes prepared from `inputs`, every point's bins rated on them and the static check
 /// at the duty's peak sun torque (K_A = 1, on the static limb), with each bin's [`BinPrep`]; in
-/// a sweep reused from an earlier variant whose meshes and [`BinsKey`] are the same, with this
-/// duty's hours and cycles put into the bins (a prep reads neither).
+/// a sweep reused from an earlier variant whose meshes and [`BinsKey`] are the same (kept in
+/// `BINS` the second time its inputs came), with this duty's hours and cycles put into the
+/// bins (a prep reads neither).
 fn rated_bins(ctx: StageContext, inputs: &[PairInput; 2], points: &[Point], s: &DutySettings) -> RatedBins {
     let r = ctx.rating;
     let mats = ctx.materials;

@@ -154,8 +154,9 @@ thread_local! {
 
 /// Fingerprints of inputs seen once and not kept, the last eight: a store keeps a result only
 /// the second time its inputs come, so that a sweep whose every variant is new copies nothing
-/// into it (the stage's scuffing, the efficiency, the life over the duty). A fingerprint only
-/// decides whether a result is kept, never whether one is taken.
+/// into it (the stage's scuffing, the efficiency, the life over the duty, the duty's bin
+/// ratings, the clutch results). A fingerprint only decides whether a result is kept, never
+/// whether one is taken.
 pub(crate) struct SeenOnce(VecDeque<u64>);
 
 impl SeenOnce {
@@ -511,7 +512,7 @@ thread_local! {
 
 /// A prepared mesh ([`super::Method::prepare`]: its tooth forms, tolerances and stiffness),
 /// reused in a sweep when the pair's input but for its load case is that of an earlier
-/// variant; a copy of the mesh `prepared_shared` shares.
+/// variant; a copy of the mesh the store holds (the crate's own callers share that one).
 pub fn prepared(
     method: super::Method,
     p: &super::PairInput,
