@@ -93,7 +93,19 @@ pub fn score(
     g: &GearSet,
     strength: Option<StrengthMargin>,
 ) -> Option<Score> {
-    let err = g.ratio_error_pct.abs();
+    score_at_error(objective, preference, g, strength, g.ratio_error_pct)
+}
+
+/// [`score`] of `g` with `ratio_error_pct` in place of its own ratio error (the score of a kept
+/// set at another ratio target, without a retargeted copy of it).
+pub(crate) fn score_at_error(
+    objective: SearchObjective,
+    preference: PhasingPreference,
+    g: &GearSet,
+    strength: Option<StrengthMargin>,
+    ratio_error_pct: f64,
+) -> Option<Score> {
+    let err = ratio_error_pct.abs();
     let term = |name, value| ScoreTerm { name, value };
     let (value, terms) = match objective {
         SearchObjective::RatioError => {

@@ -809,9 +809,7 @@ fn helix_and_sun_shift(
 /// The ratio against its target: the ratio, its error, % and the ratio condition. The only
 /// part of a built stage that reads `planetary.target_ratio` (see [`retarget`]).
 fn ratio_condition(p: &PlanetarySpec, t: Teeth) -> (f64, f64, Condition) {
-    let ratio = 1.0 + f64::from(t.ring) / f64::from(t.sun);
-    let err = (ratio / p.target_ratio - 1.0) * 100.0;
-    let ratio_ok = err.abs() <= p.ratio_tolerance_pct + 1e-12;
+    let (ratio, err, ratio_ok) = ratio_judgement(p, t);
     let c = cond(
         ConditionKind::Ratio,
         ratio_ok,
@@ -826,6 +824,23 @@ fn ratio_condition(p: &PlanetarySpec, t: Teeth) -> (f64, f64, Condition) {
         ),
     );
     (ratio, err, c)
+}
+
+/// The ratio of `t`, its error against `p`'s target, % and whether the ratio condition holds:
+/// the numbers [`ratio_condition`] judges, without its text.
+fn ratio_judgement(p: &PlanetarySpec, t: Teeth) -> (f64, f64, bool) {
+    let ratio = 1.0 + f64::from(t.ring) / f64::from(t.sun);
+    let err = (ratio / p.target_ratio - 1.0) * 100.0;
+    (ratio, err, err.abs() <= p.ratio_tolerance_pct + 1e-12)
+}
+
+/// What [`retarget`] would make of `g`'s ratio error and of [`GearSet::pass`] for `p`, without
+/// changing (or copying) `g`: the search reads no more of a kept set before it rates it whole.
+pub(crate) fn retargeted_judgement(g: &GearSet, p: &PlanetarySpec) -> (f64, bool) {
+    let (_, err, ratio_ok) = ratio_judgement(p, g.teeth);
+    // The condition `retarget` replaces, judged anew; every other as it was.
+    let at = g.conditions.iter().position(|k| k.kind == ConditionKind::Ratio);
+    (err, g.conditions.iter().enumerate().all(|(i, k)| if Some(i) == at { ratio_ok } else { k.pass }))
 }
 
 /// `g`, built by [`build`] for a design that differs from `p` at most in

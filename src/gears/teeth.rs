@@ -660,6 +660,75 @@ enum Eval {
     /// holds a set as it was first evaluated (a copy of the candidate cost about 3 k
     /// instructions, for every set a sweep's search built).
     Done(std::rc::Rc<Candidate>),
+    /// Taken from this thread's [`Evaluations`], evaluated for another ratio target and shared
+    /// as it is there, with its ratio error and feasibility at this search's target: all the
+    /// search reads of it before it rates it whole (its gear set's bound reads no ratio). It is
+    /// retargeted ([`retargeted`], a copy of its gear set) only when rated whole or chosen; most
+    /// kept sets a ratio sweep's search looks at are only bounded.
+    Kept(std::rc::Rc<Candidate>, Retarget),
+}
+
+/// What [`retargeted`] changes of a kept set that the search reads before it rates the set
+/// whole: its ratio error, % and whether it meets every condition at the new target.
+#[derive(Debug, Clone, Copy)]
+struct Retarget {
+    ratio_error_pct: f64,
+    feasible: bool,
+}
+
+impl Eval {
+    /// Whether the set is known to meet every condition.
+    fn feasible(&self) -> bool {
+        match self {
+            Eval::Done(c) => c.feasible,
+            Eval::Kept(_, r) => r.feasible,
+            Eval::Unknown | Eval::Infeasible => false,
+        }
+    }
+
+    /// The built set's geometry (the same in a kept set as in its retargeted copy).
+    fn gear_set(&self) -> Option<&GearSet> {
+        match self {
+            Eval::Done(c) | Eval::Kept(c, _) => c.gear_set.as_ref(),
+            Eval::Unknown | Eval::Infeasible => None,
+        }
+    }
+
+    /// The set's key before it is rated (enumeration index `seq`) for `d`: for a kept set, the
+    /// key of its retargeted copy ([`RankKey::of`] of [`retargeted`]), made without the copy.
+    fn unrated_key(&self, d: &Design, seq: usize) -> Option<RankKey> {
+        match self {
+            Eval::Done(c) => Some(RankKey::of(c, seq)),
+            Eval::Kept(c, r) => {
+                let g = c.gear_set.as_ref()?;
+                // As `judged` scores the retargeted set: unrated, at the new ratio error.
+                let p = &d.planetary;
+                let score =
+                    || ranking::score_at_error(p.search_objective, p.phasing_preference, g, None, r.ratio_error_pct);
+                Some(RankKey {
+                    feasible: r.feasible,
+                    weak: false,
+                    score: q(if r.feasible { score().map_or(f64::MAX, |s| s.value) } else { 0.0 }),
+                    ratio_error: q(r.ratio_error_pct.abs()),
+                    strength: q(0.0),
+                    ring_d: q(g.ring.reference_diameter_mm),
+                    sun: c.teeth.sun,
+                    planets: c.planets,
+                    seq,
+                })
+            }
+            Eval::Unknown | Eval::Infeasible => None,
+        }
+    }
+
+    /// The set's candidate for `d` (not rated): a copy, retargeted for a kept set.
+    fn candidate(&self, d: &Design) -> Option<Candidate> {
+        match self {
+            Eval::Done(c) => Some((**c).clone()),
+            Eval::Kept(c, _) => Some(retargeted(d, c)),
+            Eval::Unknown | Eval::Infeasible => None,
+        }
+    }
 }
 
 /// Whether a set surely fails a condition of `stage::build`, decided before it is sized or
@@ -798,7 +867,7 @@ impl Memo {
     /// is the margin.
     pub fn best(&mut self, d: &Design, sun: &SunLoad, gate: Option<&Gate>) -> (Option<Candidate>, usize) {
         // The best so far, with the part of its rating that gave its smallest margin.
-        let mut best: Option<(RankKey, Candidate, Option<usize>)> = None;
+        let mut best: Best = None;
         let mut used = 0;
         let mut key = SearchKey::default();
         let mut k = 0;
@@ -825,7 +894,7 @@ impl Memo {
                     used += usize::from(built);
                     self.evaluated[seq] = e;
                 }
-                if matches!(&self.evaluated[seq], Eval::Done(c) if c.feasible) {
+                if self.evaluated[seq].feasible() {
                     members.push((seq, slot));
                 }
             }
@@ -833,12 +902,14 @@ impl Memo {
                 members[..=at].rotate_right(1);
             }
             for &(seq, slot) in &members {
-                let Eval::Done(base) = &self.evaluated[seq] else { continue };
-                let (Some(gate), Some(g)) = (gate, base.gear_set.as_ref()) else {
+                let base = &self.evaluated[seq];
+                let Some(unrated) = base.unrated_key(d, seq) else { continue };
+                let (Some(gate), Some(g)) = (gate, base.gear_set()) else {
                     // Nothing to rate it by: its key is known.
-                    let key = RankKey::of(base, seq);
-                    if best.as_ref().is_none_or(|(b, ..)| key.cmp(b).is_lt()) {
-                        best = Some((key, (**base).clone(), None));
+                    if best.as_ref().is_none_or(|(b, ..)| unrated.cmp(b).is_lt())
+                        && let Some(c) = base.candidate(d)
+                    {
+                        best = Some((unrated, c, None));
                     }
                     continue;
                 };
@@ -853,7 +924,6 @@ impl Memo {
                     let d = decider.filter(|q| *q == p || *q == p ^ 1).unwrap_or(p);
                     [decider.filter(|q| *q != p && *q != p ^ 1), Some(d), Some(d ^ 1)]
                 });
-                let unrated = RankKey::of(base, seq);
                 let mut decided = None;
                 for part in parts.into_iter().flatten() {
                     let Some(m) = (gate.bound)(g, part) else { continue };
@@ -875,11 +945,7 @@ impl Memo {
                     }
                     None => {}
                 }
-                let (c, point) = rated(d, base, seq, gate);
-                hint = point.or(hint);
-                if best.as_ref().is_none_or(|(b, ..)| c.0.cmp(b).is_lt()) {
-                    best = Some((c.0, c.1, point));
-                }
+                hint = rate_into_best(d, base, seq, gate, &mut best).or(hint);
             }
             // A set whose rating passes ends the search at the end of its group; one that
             // misses it ranks after every set that passes, so the search goes on.
@@ -892,11 +958,7 @@ impl Memo {
         {
             // No set passes: the best is the least of the weak ones.
             for seq in weak {
-                let Eval::Done(base) = &self.evaluated[seq] else { continue };
-                let (c, point) = rated(d, base, seq, gate);
-                if best.as_ref().is_none_or(|(b, ..)| c.0.cmp(b).is_lt()) {
-                    best = Some((c.0, c.1, point));
-                }
+                rate_into_best(d, &self.evaluated[seq], seq, gate, &mut best);
             }
         }
         let point = best.as_ref().and_then(|b| b.2).or(hint);
@@ -911,18 +973,28 @@ impl Memo {
     }
 }
 
-/// `base` rated whole by `gate`, with its key (enumeration index `seq`) and the part of its
-/// rating that gave its smallest margin.
-fn rated(d: &Design, base: &Candidate, seq: usize, gate: &Gate) -> ((RankKey, Candidate), Option<usize>) {
-    let g = base.gear_set.as_ref();
+/// The best so far of [`Memo::best`]: its key, the set, and the part of its rating that gave
+/// its smallest margin.
+type Best = Option<(RankKey, Candidate, Option<usize>)>;
+
+/// `base`'s candidate for `d` ([`Eval::candidate`]) rated whole by `gate`, kept in `best` when
+/// its key (enumeration index `seq`) ranks before the best's; the part of its rating that gave
+/// its smallest margin (None when the set is not evaluated). The candidate is made in place
+/// and moved once (a candidate is a large record).
+fn rate_into_best(d: &Design, base: &Eval, seq: usize, gate: &Gate, best: &mut Best) -> Option<usize> {
+    let mut c = base.candidate(d)?;
+    let g = c.gear_set.as_ref();
     let (strength, point) = g.map_or((None, None), |g| (gate.rate)(g));
-    let mut c = base.clone();
     c.strength = strength;
     c.rated = g.is_some();
-    if let (Some(g), SearchObjective::Strength) = (g, d.planetary.search_objective) {
+    if let (Some(g), SearchObjective::Strength) = (c.gear_set.as_ref(), d.planetary.search_objective) {
         c.score = ranking::score(SearchObjective::Strength, d.planetary.phasing_preference, g, c.strength);
     }
-    ((RankKey::of(&c, seq), c), point)
+    let key = RankKey::of(&c, seq);
+    if best.as_ref().is_none_or(|(b, ..)| key.cmp(b).is_lt()) {
+        *best = Some((key, c, point));
+    }
+    point
 }
 
 /// Whether a set whose min(S_H/S_Hmin, S_F/S_Fmin) is at most `bound` surely misses a minimum
@@ -1120,9 +1192,9 @@ fn evaluation(d: &Design, slot: Slot, sun: &SunLoad, smallest_module_mm: f64, ke
             // Retargeting changes only the ratio's condition: a set that fails another (or
             // could not be built) fails at every target, and the search reads no more of it.
             Some(Eval::Done(c)) if fails_whatever_the_ratio(c) => Some(Eval::Infeasible),
-            Some(Eval::Done(c)) => Some(Eval::Done(std::rc::Rc::new(retargeted(d, c)))),
+            Some(Eval::Done(c)) => Some(kept(d, c)),
             Some(Eval::Infeasible) => Some(Eval::Infeasible),
-            Some(Eval::Unknown) | None => None,
+            Some(Eval::Unknown | Eval::Kept(..)) | None => None,
         }
     });
     if let Some(e) = kept {
@@ -1136,6 +1208,19 @@ fn evaluation(d: &Design, slot: Slot, sun: &SunLoad, smallest_module_mm: f64, ke
         ev.sets.insert(id, e.clone());
     });
     (e, built)
+}
+
+/// The kept evaluation `c` (built and failing no condition but perhaps the ratio's) shared for
+/// the search of `d`, with its ratio error and feasibility at `d`'s target.
+fn kept(d: &Design, c: &std::rc::Rc<Candidate>) -> Eval {
+    match &c.gear_set {
+        Some(g) => {
+            let (ratio_error_pct, feasible) = stage::retargeted_judgement(g, &d.planetary);
+            Eval::Kept(c.clone(), Retarget { ratio_error_pct, feasible })
+        }
+        // Not reached (such a set fails whatever the ratio): copied as before.
+        None => Eval::Done(std::rc::Rc::new(retargeted(d, c))),
+    }
 }
 
 /// Whether `c` is infeasible at every ratio target: it could not be built, or its stage fails
@@ -1550,6 +1635,69 @@ mod tests {
         assert!(not_copied > 0 && not_copied < compared, "{not_copied} of {compared}");
         // The retargeting did something: most records differ between the two targets.
         assert!(changed * 2 > compared, "{changed} of {compared}");
+    }
+
+    #[test]
+    fn a_kept_set_judged_at_a_new_target_is_its_fresh_evaluation_there() {
+        // What the search reads of a kept set without copying it ([`Eval::Kept`]: feasibility,
+        // the key before rating, the geometry the bound rates) and the copy it rates or
+        // chooses, against the set's fresh evaluation at the new target, for every objective,
+        // loud and quiet: the same bits (Debug prints every number exactly).
+        let base = study();
+        let sun = sun();
+        let objectives = [
+            SearchObjective::RatioError,
+            SearchObjective::Size,
+            SearchObjective::Strength,
+            SearchObjective::Phasing,
+            SearchObjective::HuntingTooth,
+        ];
+        let (mut compared, mut became_feasible, mut became_infeasible, mut key_moved) = (0, 0, 0, 0);
+        for quiet in [false, true] {
+            for objective in objectives {
+                for (from, to, tol) in [(5.0, 5.013, 1.0), (5.2, 5.23, 0.5), (5.4, 5.1, 2.0)] {
+                    let mut a = base.clone();
+                    a.planetary.search_objective = objective;
+                    a.planetary.target_ratio = from;
+                    let mut b = a.clone();
+                    b.planetary.target_ratio = to;
+                    b.planetary.ratio_tolerance_pct = tol;
+                    let mut run = || {
+                        let range = a.planetary.planets..=a.planetary.planets_max;
+                        for (seq, s) in slots(&a, range.clone()).into_iter().chain(slots(&b, range)).enumerate() {
+                            let old = std::rc::Rc::new(candidate_rated(&a, s.teeth, s.planets, &sun, None));
+                            if fails_whatever_the_ratio(&old) {
+                                continue;
+                            }
+                            let fresh = candidate_rated(&b, s.teeth, s.planets, &sun, None);
+                            let e = kept(&b, &old);
+                            let at = format!("{objective:?} {:?} {from} -> {to}", s.teeth);
+                            assert!(matches!(e, Eval::Kept(..)), "{at}");
+                            assert_eq!(e.feasible(), fresh.feasible, "{at}");
+                            let key = e.unrated_key(&b, seq).map(|k| format!("{k:?}"));
+                            assert_eq!(key, Some(format!("{:?}", RankKey::of(&fresh, seq))), "{at}");
+                            assert_eq!(format!("{:?}", e.candidate(&b)), format!("{:?}", Some(&fresh)), "{at}");
+                            // The bound rates the kept set's geometry: that of the fresh one.
+                            let geometry = |g: &GearSet| {
+                                format!("{:?}", (&g.sun, &g.planet, &g.ring, &g.sun_planet, &g.planet_ring, g.planets))
+                            };
+                            assert_eq!(e.gear_set().map(geometry), fresh.gear_set.as_ref().map(geometry), "{at}");
+                            compared += 1;
+                            became_feasible += usize::from(fresh.feasible && !old.feasible);
+                            became_infeasible += usize::from(!fresh.feasible && old.feasible);
+                            key_moved += usize::from(key != Some(format!("{:?}", RankKey::of(&old, seq))));
+                        }
+                    };
+                    if quiet { crate::with_quiet(&mut run) } else { run() }
+                }
+            }
+        }
+        // The targets move sets across the tolerance both ways, and the keys with them.
+        assert!(
+            compared > 1000 && became_feasible > 0 && became_infeasible > 0,
+            "{compared} {became_feasible} {became_infeasible}"
+        );
+        assert!(key_moved * 2 > compared, "{key_moved} of {compared}");
     }
 
     #[test]
