@@ -923,6 +923,7 @@ impl<'a> Plan<'a> {
         let done = AtomicUsize::new(0);
         let finished = AtomicBool::new(false);
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(count.max(1));
+        let block = variant_block(count, threads);
         std::thread::scope(|scope| {
             if progress {
                 let (done, finished) = (&done, &finished);
@@ -937,36 +938,38 @@ impl<'a> Plan<'a> {
                             let mut known = audit::Known::default();
                             let mut scratch = Scratch::default();
                             loop {
-                                let j = next.fetch_add(1, Ordering::Relaxed);
-                                if j >= count {
+                                let first = next.fetch_add(block, Ordering::Relaxed);
+                                if first >= count {
                                     break;
                                 }
-                                let i = self.variant_index(j);
-                                // A panic is a bug: it is caught so that the sweep can name the
-                                // variant and fail, instead of losing this worker's results.
-                                let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                                    #[cfg(test)]
-                                    if tests::PANIC_AT.load(Ordering::Relaxed) == i + 1 {
-                                        panic!("injected by the test");
+                                for j in first..count.min(first + block) {
+                                    let i = self.variant_index(j);
+                                    // A panic is a bug: it is caught so that the sweep can name the
+                                    // variant and fail, instead of losing this worker's results.
+                                    let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                                        #[cfg(test)]
+                                        if tests::PANIC_AT.load(Ordering::Relaxed) == i + 1 {
+                                            panic!("injected by the test");
+                                        }
+                                        self.run_variant(i, &mut memos, &mut known, &mut scratch)
+                                    }));
+                                    match run {
+                                        Ok(o) => acc.add(o, self.objective, self.keep),
+                                        Err(payload) => {
+                                            acc.panics.push((i, panic_text(payload.as_ref())));
+                                            // The memo may hold a half-made search.
+                                            memos = Memos::default();
+                                            known = audit::Known::default();
+                                            scratch = Scratch::default();
+                                            crate::rating::reuse::clear();
+                                            crate::duty::stage::clear_reuse();
+                                            crate::clutch::clear_reuse();
+                                            crate::gears::teeth::clear_reuse();
+                                            crate::clear_reuse();
+                                        }
                                     }
-                                    self.run_variant(i, &mut memos, &mut known, &mut scratch)
-                                }));
-                                match run {
-                                    Ok(o) => acc.add(o, self.objective, self.keep),
-                                    Err(payload) => {
-                                        acc.panics.push((i, panic_text(payload.as_ref())));
-                                        // The memo may hold a half-made search.
-                                        memos = Memos::default();
-                                        known = audit::Known::default();
-                                        scratch = Scratch::default();
-                                        crate::rating::reuse::clear();
-                                        crate::duty::stage::clear_reuse();
-                                        crate::clutch::clear_reuse();
-                                        crate::gears::teeth::clear_reuse();
-                                        crate::clear_reuse();
-                                    }
+                                    done.fetch_add(1, Ordering::Relaxed);
                                 }
-                                done.fetch_add(1, Ordering::Relaxed);
                             }
                             acc
                         })
@@ -1292,6 +1295,15 @@ pub(crate) fn kinds_of(table: &toml::Table) -> Option<&'static str> {
     }
 }
 
+/// How many neighbouring variants a worker of [`Plan::run_parallel`] takes at a time: a worker's
+/// stores (the kept tooth-count evaluations, prepared meshes, ...) serve the variants next to
+/// its last, so variants handed out one by one left each worker every other ratio of a sweep,
+/// with every new set prepared by both. At most 64, and at least 8 blocks for each of
+/// `threads` workers (a short sweep still spreads over them; the last block is shorter).
+fn variant_block(count: usize, threads: usize) -> usize {
+    (count / (8 * threads.max(1))).clamp(1, 64)
+}
+
 fn draw_progress(done: &AtomicUsize, finished: &AtomicBool, total: usize, start: Instant) {
     use std::io::Write;
     let mut drawn = false;
@@ -1353,6 +1365,30 @@ mod tests {
         }
     }
 
+    #[test]
+    fn the_workers_blocks_cover_every_variant_once_and_spread_a_short_sweep() {
+        // The blocks as `run_parallel` hands them out (`first` from the counter, to
+        // `count.min(first + block)`), against the variants 0 to count - 1 each once; and every
+        // worker gets a block when there are at least as many variants as workers.
+        for threads in [1, 2, 3, 8] {
+            for count in [0, 1, 2, 7, 15, 16, 17, 100, 2001, 100_000] {
+                let block = variant_block(count, threads);
+                assert!((1..=64).contains(&block), "{count} {threads}: {block}");
+                let mut seen = vec![0u8; count];
+                let mut first = 0;
+                let mut blocks = 0;
+                while first < count {
+                    for n in &mut seen[first..count.min(first + block)] {
+                        *n += 1;
+                    }
+                    first += block;
+                    blocks += 1;
+                }
+                assert!(seen.iter().all(|n| *n == 1), "{count} {threads}");
+                assert!(blocks >= threads.min(count), "{count} {threads}: {blocks} blocks of {block}");
+            }
+        }
+    }
     #[test]
     fn item3_a_panicking_variant_fails_the_sweep() {
         let _one = SWEEPS.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
