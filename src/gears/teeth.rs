@@ -664,8 +664,10 @@ enum Eval {
     /// as it is there, with its ratio error and feasibility at this search's target: all the
     /// search reads of it before it rates it whole (its gear set's bound reads no ratio). It is
     /// retargeted ([`retargeted`], a copy of its gear set) only when rated whole or chosen; most
-    /// kept sets a ratio sweep's search looks at are only bounded.
-    Kept(std::rc::Rc<Candidate>, Retarget),
+    /// kept sets a ratio sweep's search looks at are only bounded. Boxed by an `Rc` of its own
+    /// so that an `Eval` stays two words: a search's `evaluated` starts as one `Unknown` for
+    /// each of its sets (a third word cost about 2 k instructions a ratio variant).
+    Kept(std::rc::Rc<(std::rc::Rc<Candidate>, Retarget)>),
 }
 
 /// What [`retargeted`] changes of a kept set that the search reads before it rates the set
@@ -681,7 +683,7 @@ impl Eval {
     fn feasible(&self) -> bool {
         match self {
             Eval::Done(c) => c.feasible,
-            Eval::Kept(_, r) => r.feasible,
+            Eval::Kept(k) => k.1.feasible,
             Eval::Unknown | Eval::Infeasible => false,
         }
     }
@@ -689,7 +691,8 @@ impl Eval {
     /// The built set's geometry (the same in a kept set as in its retargeted copy).
     fn gear_set(&self) -> Option<&GearSet> {
         match self {
-            Eval::Done(c) | Eval::Kept(c, _) => c.gear_set.as_ref(),
+            Eval::Done(c) => c.gear_set.as_ref(),
+            Eval::Kept(k) => k.0.gear_set.as_ref(),
             Eval::Unknown | Eval::Infeasible => None,
         }
     }
@@ -699,7 +702,8 @@ impl Eval {
     fn unrated_key(&self, d: &Design, seq: usize) -> Option<RankKey> {
         match self {
             Eval::Done(c) => Some(RankKey::of(c, seq)),
-            Eval::Kept(c, r) => {
+            Eval::Kept(k) => {
+                let (c, r) = &**k;
                 let g = c.gear_set.as_ref()?;
                 // As `judged` scores the retargeted set: unrated, at the new ratio error.
                 let p = &d.planetary;
@@ -725,7 +729,7 @@ impl Eval {
     fn candidate(&self, d: &Design) -> Option<Candidate> {
         match self {
             Eval::Done(c) => Some((**c).clone()),
-            Eval::Kept(c, _) => Some(retargeted(d, c)),
+            Eval::Kept(k) => Some(retargeted(d, &k.0)),
             Eval::Unknown | Eval::Infeasible => None,
         }
     }
@@ -1216,7 +1220,7 @@ fn kept(d: &Design, c: &std::rc::Rc<Candidate>) -> Eval {
     match &c.gear_set {
         Some(g) => {
             let (ratio_error_pct, feasible) = stage::retargeted_judgement(g, &d.planetary);
-            Eval::Kept(c.clone(), Retarget { ratio_error_pct, feasible })
+            Eval::Kept(std::rc::Rc::new((c.clone(), Retarget { ratio_error_pct, feasible })))
         }
         // Not reached (such a set fails whatever the ratio): copied as before.
         None => Eval::Done(std::rc::Rc::new(retargeted(d, c))),
@@ -1635,6 +1639,12 @@ mod tests {
         assert!(not_copied > 0 && not_copied < compared, "{not_copied} of {compared}");
         // The retargeting did something: most records differ between the two targets.
         assert!(changed * 2 > compared, "{changed} of {compared}");
+    }
+
+    #[test]
+    fn an_evaluation_is_two_words() {
+        // A search's `evaluated` is filled with `Unknown` for every set it holds.
+        assert_eq!(std::mem::size_of::<Eval>(), 2 * std::mem::size_of::<usize>());
     }
 
     #[test]
