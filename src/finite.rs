@@ -536,6 +536,31 @@ mod tests {
         assert!(!FIRST_WALK.get());
     }
 
+    /// Factors whose values are finite but whose sum overflows: the first walk's stand-in (the
+    /// sum) is not finite, the values are. So the first walk says "not finite" only if it gives
+    /// the stand-in, and the second walk, which takes every value, finds nothing (review-21c
+    /// F3: without the mark the first walk would see the values and say "finite").
+    #[test]
+    fn the_first_walk_takes_the_stand_in_and_a_nested_walk_keeps_the_mark() {
+        let mut f = crate::rating::Factors::new();
+        f.insert(crate::rating::Symbol::KV, 1e308);
+        f.insert(crate::rating::Symbol::ZE, 1e308);
+        assert!(!walk_is_finite(&f), "the first walk takes the sum");
+        assert_eq!(first_non_finite(&f), None, "the second walk takes the values");
+        // A walk inside a walk (a type's Serialize that asks for another value's verdict) leaves
+        // the outer walk marked, so that what it serializes after still gets its stand-in.
+        struct Nested(crate::rating::Factors);
+        impl Serialize for Nested {
+            fn serialize<S: ser::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                let inner = walk_is_finite(&1.0);
+                assert!(inner);
+                self.0.serialize(s)
+            }
+        }
+        assert!(!walk_is_finite(&Nested(f)), "still the stand-in after the nested walk");
+        assert!(!FIRST_WALK.get());
+    }
+
     #[test]
     fn finds_the_first_non_finite_with_its_path() {
         let side = |t| Side { torque_nm: t, label: "x".into() };
