@@ -382,8 +382,9 @@ fn fingerprint_mix(h: u64, x: u64) -> u64 {
 }
 
 /// A fingerprint of what the bins of `points` on the meshes of `inputs` are rated from: each
-/// point's torque and speed and both meshes' F_t and n_1 (not K_A: a sweep of K_A alone keeps
-/// less, nothing is taken wrongly), and of each mesh its working centre distance, face widths
+/// point's torque and speed and both meshes' F_t and n_1 (not K_A: a sweep of K_A alone keeps a
+/// rating every second variant that the store's key, which holds K_A, never gives out: a copy
+/// for nothing, never a wrong take), and of each mesh its working centre distance, face widths
 /// and both gears' σ_Hlim and σ_Flim, as bits (equal inputs, equal fingerprints). It decides
 /// only whether a rating is kept, never whether one is taken.
 fn bins_fingerprint(inputs: &[PairInput; 2], points: &[Point]) -> u64 {
