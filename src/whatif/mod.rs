@@ -937,12 +937,8 @@ impl<'a> Plan<'a> {
                             let mut memos = Memos::default();
                             let mut known = audit::Known::default();
                             let mut scratch = Scratch::default();
-                            loop {
-                                let first = next.fetch_add(block, Ordering::Relaxed);
-                                if first >= count {
-                                    break;
-                                }
-                                for j in first..count.min(first + block) {
+                            while let Some(variants) = next_block(&next, count, block) {
+                                for j in variants {
                                     let i = self.variant_index(j);
                                     // A panic is a bug: it is caught so that the sweep can name the
                                     // variant and fail, instead of losing this worker's results.
@@ -1304,6 +1300,13 @@ fn variant_block(count: usize, threads: usize) -> usize {
     (count / (8 * threads.max(1))).clamp(1, 64)
 }
 
+/// The next block of `block` neighbouring variants of `0..count` a worker takes from the shared
+/// counter `next` (the last block shorter), or None when every variant is handed out.
+fn next_block(next: &AtomicUsize, count: usize, block: usize) -> Option<std::ops::Range<usize>> {
+    let first = next.fetch_add(block, Ordering::Relaxed);
+    (first < count).then(|| first..count.min(first + block))
+}
+
 fn draw_progress(done: &AtomicUsize, finished: &AtomicBool, total: usize, start: Instant) {
     use std::io::Write;
     let mut drawn = false;
@@ -1367,24 +1370,30 @@ mod tests {
 
     #[test]
     fn the_workers_blocks_cover_every_variant_once_and_spread_a_short_sweep() {
-        // The blocks as `run_parallel` hands them out (`first` from the counter, to
-        // `count.min(first + block)`), against the variants 0 to count - 1 each once; and every
-        // worker gets a block when there are at least as many variants as workers.
+        // The blocks as `run_parallel` hands them out (`next_block` on one shared counter, taken
+        // by `threads` workers at once), against the variants 0 to count - 1 each once, none
+        // past the end (review-21c F1: the test copied the loop); and every worker gets a block
+        // when there are at least as many variants as workers.
         for threads in [1, 2, 3, 8] {
             for count in [0, 1, 2, 7, 15, 16, 17, 100, 2001, 100_000] {
                 let block = variant_block(count, threads);
                 assert!((1..=64).contains(&block), "{count} {threads}: {block}");
+                let next = AtomicUsize::new(0);
+                let taken: Vec<Vec<std::ops::Range<usize>>> = std::thread::scope(|scope| {
+                    let workers: Vec<_> = (0..threads)
+                        .map(|_| scope.spawn(|| std::iter::from_fn(|| next_block(&next, count, block)).collect()))
+                        .collect();
+                    workers.into_iter().map(|w| w.join().unwrap()).collect()
+                });
                 let mut seen = vec![0u8; count];
-                let mut first = 0;
-                let mut blocks = 0;
-                while first < count {
-                    for n in &mut seen[first..count.min(first + block)] {
+                for r in taken.iter().flatten() {
+                    assert!(r.end <= count && r.len() <= block, "{count} {threads}: {r:?}");
+                    for n in &mut seen[r.clone()] {
                         *n += 1;
                     }
-                    first += block;
-                    blocks += 1;
                 }
                 assert!(seen.iter().all(|n| *n == 1), "{count} {threads}");
+                let blocks = taken.iter().map(Vec::len).sum::<usize>();
                 assert!(blocks >= threads.min(count), "{count} {threads}: {blocks} blocks of {block}");
             }
         }
