@@ -67,7 +67,7 @@ pub struct Sizing {
 }
 
 // The finiteness audit's first walk over the sizing (`crate::finite::Finite`; issue 14: the
-// chosen set's sizing and gear set were a ratio variant's last serde walk): every field named,
+// chosen set's sizing and gear set were walked through serde in every ratio variant): every field named,
 // so that a field added fails to compile here until it is checked or said to hold no number.
 
 impl Finite for SizingInputs {

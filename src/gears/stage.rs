@@ -292,7 +292,7 @@ impl GearSet {
 }
 
 // The finiteness audit's first walk over a gear set (`crate::finite::Finite`; issue 14: the
-// chosen set's sizing and gear set were a ratio variant's last serde walk, 7.8 k instructions):
+// chosen set's sizing and gear set were walked through serde in every ratio variant, 8.2 k):
 // every field named, so that a field added fails to compile here until it is checked or said
 // to hold no number (counts, kinds, classes and texts hold none). The meshes' and the
 // phasing's are kept here, beside the set that holds them; the set's gears, meshes, positions,

@@ -336,8 +336,8 @@ impl RankKey {
 }
 
 /// Every candidate within the ratio tolerance for planets in `planets`, ranked: feasible ones
-/// first, then by the design's objective (`gears::ranking`; `strength` needs
-/// `candidates_rated`), |ratio error|, ring diameter and sun teeth. Only the best
+/// first, then by the design's objective (`gears::ranking`; `strength` by the stage ratings the
+/// pipeline passes in), |ratio error|, ring diameter and sun teeth. Only the best
 /// [`KEPT_CANDIDATES`] are kept: the list is ranked and cut whenever it doubles that (ranked by
 /// a total order that ends in the enumeration order, so the kept ones are those a ranking of
 /// all would put first, in the same order).
@@ -1446,7 +1446,8 @@ impl GearStage {
     }
 }
 
-/// Runs the gear stage, ranking by the design's objective (`strength` needs `select_rated`).
+/// Runs the gear stage, ranking by the design's objective (`strength` needs the stage ratings
+/// that the pipeline, [`crate::analyse`], passes in).
 pub fn select(d: &Design, sun: SunLoad) -> GearStage {
     select_rated(d, sun, None)
 }

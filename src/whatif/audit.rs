@@ -51,12 +51,12 @@ impl SetVerdicts {
     /// Whether the chosen candidate's sizing and gear set are finite: the verdict of the first
     /// time this memo gave the set, else their own checks.
     fn of(&mut self, c: &Candidate) -> bool {
-        let walk = || set_is_finite(c);
-        let Some(key) = c.gear_set.as_ref().map(set_key) else { return walk() };
+        let check = || set_is_finite(c);
+        let Some(key) = c.gear_set.as_ref().map(set_key) else { return check() };
         if let Some((_, v)) = self.kept.iter().find(|(k, _)| *k == key) {
             return *v;
         }
-        let v = walk();
+        let v = check();
         if self.kept.len() >= Self::KEPT {
             self.kept.remove(0);
         }
